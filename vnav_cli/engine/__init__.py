@@ -1,0 +1,1 @@
+"""vnav_cli.engine."""

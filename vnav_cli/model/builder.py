@@ -1,0 +1,331 @@
+"""Build a vnav-pdb/1 Performance Database by integrating the OpenAP point-mass model.
+
+Each row of a climb or descent table is one 1,000 ft band flown at constant IAS or Mach from the
+row's start weight, integrated in altitude sub-steps with the weight decreasing as fuel burns
+(maximum climb thrust in climb, idle in descent). Acceleration and deceleration rows are
+integrated in IAS sub-steps with the excess power shared between speed and altitude. Cruise rows
+are the fuel flow at thrust = drag. Every grid cell is integrated at once with numpy.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from vnav_cli import atmosphere as atm
+from vnav_cli.model import physics as phy
+import importlib
+from vnav_cli.pdb.table import Table
+
+ProgressFn = Callable[[str], None]
+
+#: Rate of climb below which a climb band is beyond the aircraft's climb capability. The band is
+#: still tabulated (the grid must be dense) at this minimum rate, and counted in `build:` so that
+#: a user can see how much of the grid lies outside the envelope.
+MIN_ROC_FPM = 100.0
+#: Same for descents: a band where idle thrust would not let the aircraft descend (never seen in
+#: practice) is tabulated at this minimum rate of descent.
+MIN_ROD_FPM = 100.0
+#: Smallest rate of speed change while accelerating or decelerating (kt/s), same idea.
+MIN_SPEED_RATE_KT_S = 0.05
+
+
+@dataclass(frozen=True)
+class BuildGrid:
+    """The axis values of the tables to build."""
+
+    ias_kt: tuple[float, ...]
+    mach: tuple[float, ...]
+    weight_kg: tuple[float, ...]
+    isa_dev_c: tuple[float, ...]
+    band_altitude_ft: tuple[float, ...]  # lower edges of the 1,000 ft bands
+    cruise_altitude_ft: tuple[float, ...]
+    accel_ias_kt: tuple[float, ...] = (220.0, 230.0, 240.0, 250.0, 260.0, 270.0, 280.0, 290.0, 300.0)
+    accel_altitude_ft: tuple[float, ...] = (8000.0, 10000.0, 12000.0)
+    decel_ias_kt: tuple[float, ...] = tuple(float(v) for v in range(230, 360, 10))
+    decel_altitude_ft: tuple[float, ...] = (8000.0, 10000.0, 12000.0)
+    delta_ias_kt: tuple[float, ...] = tuple(float(v) for v in range(0, 130, 10))
+
+
+@dataclass
+class BuildReport:
+    """What a build did: counts of grid cells beyond the envelope, per table."""
+
+    cells: dict[str, int] = field(default_factory=dict)
+    beyond_envelope: dict[str, int] = field(default_factory=dict)
+
+
+def default_grid(model: phy.AircraftModel) -> BuildGrid:
+    """The grid vnav ships: IAS 220-340 kt, Mach 0.60-MMO, OEW-MTOW, ISA -20..+20 C, 2,000 ft up."""
+    max_alt_ft = math.floor(model.ceiling_ft / 1000.0) * 1000.0
+    machs = [round(0.60 + 0.02 * i, 2) for i in range(int(round((model.mmo - 0.60) / 0.02)) + 1)]
+    if machs[-1] < model.mmo - 1e-9:
+        machs.append(round(model.mmo, 3))
+    weights = np.linspace(model.oew_kg, model.mtow_kg, 8)
+    return BuildGrid(
+        ias_kt=tuple(float(v) for v in range(220, 350, 10)),
+        mach=tuple(machs),
+        weight_kg=tuple(float(round(w)) for w in weights),
+        isa_dev_c=(-20.0, -10.0, 0.0, 10.0, 20.0),
+        band_altitude_ft=tuple(float(a) for a in np.arange(2000.0, max_alt_ft, 1000.0)),
+        cruise_altitude_ft=tuple(float(a) for a in np.arange(2000.0, max_alt_ft + 1.0, 1000.0)),
+    )
+
+
+def _band_table(
+    model: phy.AircraftModel,
+    name: str,
+    schedule: str,
+    speeds: tuple[float, ...],
+    grid: BuildGrid,
+    climbing: bool,
+    report: BuildReport,
+    substeps: int = 20,
+) -> Table:
+    """Integrate every 1,000 ft band of a climb or descent table at once (RK2 in altitude)."""
+    spd, w0, isa, lower = np.meshgrid(
+        np.array(speeds), np.array(grid.weight_kg), np.array(grid.isa_dev_c),
+        np.array(grid.band_altitude_ft), indexing="ij",
+    )
+    thrust = "climb" if climbing else "idle"
+    dh_ft = (1000.0 if climbing else -1000.0) / substeps
+    h = lower.copy() if climbing else lower + 1000.0
+    m = w0.copy()
+    x_m = np.zeros_like(w0)
+    slow = np.zeros(w0.shape, dtype=bool)
+
+    def rates(mass: np.ndarray, alt: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        roc, tas, ff = phy.climb_rates(model, schedule, spd, mass, alt, isa, thrust)
+        if climbing:
+            limited = roc < MIN_ROC_FPM
+            roc = np.maximum(roc, MIN_ROC_FPM)
+        else:
+            limited = roc > -MIN_ROD_FPM
+            roc = np.minimum(roc, -MIN_ROD_FPM)
+        slow[...] |= limited
+        return roc, tas, ff
+
+    for _ in range(substeps):
+        roc0, _tas0, ff0 = rates(m, h)
+        dt0_s = dh_ft * 60.0 / roc0
+        roc1, tas1, ff1 = rates(m - ff0 * dt0_s / 2, h + dh_ft / 2)
+        dt_s = dh_ft * 60.0 / roc1
+        v = tas1 * atm.KT_M_S
+        vs = roc1 * phy.FPM_M_S
+        x_m += np.sqrt(np.maximum(v * v - vs * vs, 0.0)) * dt_s
+        m = m - ff1 * dt_s
+        h = h + dh_ft
+    report.cells[name] = int(w0.size)
+    report.beyond_envelope[name] = int(slow.sum())
+    axis0 = "ias_kt" if schedule == "ias" else "mach"
+    return Table(
+        name=name,
+        axes=(axis0, "weight_kg", "isa_dev_c", "altitude_ft"),
+        grids=(np.array(speeds), np.array(grid.weight_kg), np.array(grid.isa_dev_c),
+               np.array(grid.band_altitude_ft)),
+        outputs=("fuel_kg", "distance_nm"),
+        values={"fuel_kg": w0 - m, "distance_nm": x_m / atm.NM_M},
+    )
+
+
+def _speed_change(
+    model: phy.AircraftModel,
+    ias_start: np.ndarray,
+    delta: np.ndarray,
+    mass_start: np.ndarray,
+    alt_start: np.ndarray,
+    isa: np.ndarray,
+    accelerating: bool,
+    substeps: int,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Integrate an IAS change of `delta` kt (RK2 in IAS).
+
+    Accelerating: forward in time from the start state, with climb thrust. Decelerating: the
+    start state is the END of the deceleration and the integration runs backward in time (IAS
+    rising), with idle thrust, so that the table can say where a deceleration must start to end
+    at a given altitude. Returns fuel (kg), distance (m), |altitude change| (ft), time (s) and a
+    mask of cells whose rate was limited.
+    """
+    thrust = "climb" if accelerating else "idle"
+    sign = 1.0 if accelerating else -1.0  # forward time: +1; backward: -1
+    d_ias = delta / substeps
+    ias, h, m = ias_start.copy(), alt_start.copy(), mass_start.copy()
+    x_m = np.zeros_like(m)
+    t_s = np.zeros_like(m)
+    slow = np.zeros(m.shape, dtype=bool)
+    moving = delta > 0
+
+    def rates(i: np.ndarray, mass: np.ndarray, alt: np.ndarray) -> tuple[np.ndarray, ...]:
+        dias_dt, dh_dt, tas, ff = phy.speed_change_rates(model, i, mass, alt, isa, thrust)
+        speed_rate = sign * dias_dt  # >0 when the aircraft changes speed the intended way
+        slow[...] |= moving & (speed_rate < MIN_SPEED_RATE_KT_S)
+        speed_rate = np.maximum(speed_rate, MIN_SPEED_RATE_KT_S)
+        return speed_rate, dh_dt, tas, ff
+
+    for _ in range(substeps):
+        r0, dh0, _tas0, ff0 = rates(ias, m, h)
+        dt0 = d_ias / r0
+        # In backward time the altitude moves against dh/dt and the mass grows.
+        r1, dh1, tas1, ff1 = rates(ias + d_ias / 2, m - sign * ff0 * dt0 / 2, h + sign * dh0 * dt0 / 2)
+        dt = d_ias / r1
+        h = h + sign * dh1 * dt
+        m = m - sign * ff1 * dt
+        x_m += tas1 * atm.KT_M_S * dt
+        t_s += dt
+        ias = ias + d_ias
+    fuel = sign * (mass_start - m)
+    return fuel, x_m, np.abs(h - alt_start), t_s, slow
+
+
+def _accel_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> Table:
+    """Climb acceleration: from (weight, IAS, altitude) by delta IAS, with climb thrust."""
+    axes_vals = (grid.weight_kg, grid.accel_ias_kt, grid.accel_altitude_ft, grid.delta_ias_kt,
+                 grid.isa_dev_c)
+    w, ias0, alt, delta, isa = np.meshgrid(*[np.array(v) for v in axes_vals], indexing="ij")
+    fuel, x_m, gain, _t, slow = _speed_change(model, ias0, delta, w, alt, isa, True, 40)
+    report.cells["climb_accel"] = int(w.size)
+    report.beyond_envelope["climb_accel"] = int(slow.sum())
+    return Table(
+        name="climb_accel",
+        axes=("weight_kg", "ias_kt", "altitude_ft", "delta_ias_kt", "isa_dev_c"),
+        grids=tuple(np.array(v) for v in axes_vals),
+        outputs=("fuel_kg", "distance_nm", "altitude_gain_ft"),
+        values={"fuel_kg": fuel, "distance_nm": x_m / atm.NM_M, "altitude_gain_ft": gain},
+    )
+
+
+def _decel_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> Table:
+    """Descent deceleration from IAS by delta IAS that ENDS at the row's altitude, idle thrust."""
+    axes_vals = (grid.weight_kg, grid.decel_ias_kt, grid.decel_altitude_ft, grid.delta_ias_kt,
+                 grid.isa_dev_c)
+    w, ias0, alt_end, delta, isa = np.meshgrid(*[np.array(v) for v in axes_vals], indexing="ij")
+    ias_end = ias0 - delta
+    # The row's weight is the weight at the START; integrate back from the end with the end
+    # weight estimated from a first pass.
+    fuel, *_ = _speed_change(model, ias_end, delta, w, alt_end, isa, False, 40)
+    fuel, x_m, loss, _t, slow = _speed_change(model, ias_end, delta, w - fuel, alt_end, isa,
+                                              False, 40)
+    report.cells["descent_decel"] = int(w.size)
+    report.beyond_envelope["descent_decel"] = int(slow.sum())
+    return Table(
+        name="descent_decel",
+        axes=("weight_kg", "ias_kt", "altitude_ft", "delta_ias_kt", "isa_dev_c"),
+        grids=tuple(np.array(v) for v in axes_vals),
+        outputs=("fuel_kg", "distance_nm", "altitude_loss_ft"),
+        values={"fuel_kg": fuel, "distance_nm": x_m / atm.NM_M, "altitude_loss_ft": loss},
+    )
+
+
+def _cruise_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> Table:
+    """Cruise: fuel flow at thrust = drag, level flight."""
+    axes_vals = (grid.mach, grid.weight_kg, grid.isa_dev_c, grid.cruise_altitude_ft)
+    mach, w, isa, alt = np.meshgrid(*[np.array(v) for v in axes_vals], indexing="ij")
+    tas = atm.mach_to_tas_kt(mach, alt, isa)
+    drag = phy.drag_n(model, w, tas, alt, isa)
+    max_thrust = phy.max_climb_thrust_n(model, tas, alt, isa, 0.0)
+    report.cells["cruise_mach"] = int(w.size)
+    report.beyond_envelope["cruise_mach"] = int((drag > max_thrust).sum())
+    ff_kg_h = phy.fuel_flow_kg_s(model, drag) * 3600.0
+    return Table(
+        name="cruise_mach",
+        axes=("mach", "weight_kg", "isa_dev_c", "altitude_ft"),
+        grids=tuple(np.array(v) for v in axes_vals),
+        outputs=("fuel_flow_kg_h",),
+        values={"fuel_flow_kg_h": ff_kg_h},
+    )
+
+
+def build_tables(
+    model: phy.AircraftModel, grid: BuildGrid, progress: ProgressFn | None = None
+) -> tuple[dict[str, Table], BuildReport]:
+    """Integrate all seven sub-databases on `grid`."""
+    report = BuildReport()
+    steps: list[tuple[str, Callable[[], Table]]] = [
+        ("climb_ias", lambda: _band_table(model, "climb_ias", "ias", grid.ias_kt, grid, True,
+                                          report)),
+        ("climb_accel", lambda: _accel_table(model, grid, report)),
+        ("climb_mach", lambda: _band_table(model, "climb_mach", "mach", grid.mach, grid, True,
+                                           report)),
+        ("cruise_mach", lambda: _cruise_table(model, grid, report)),
+        ("descent_mach", lambda: _band_table(model, "descent_mach", "mach", grid.mach, grid,
+                                             False, report)),
+        ("descent_decel", lambda: _decel_table(model, grid, report)),
+        ("descent_ias", lambda: _band_table(model, "descent_ias", "ias", grid.ias_kt, grid,
+                                            False, report)),
+    ]
+    tables: dict[str, Table] = {}
+    for name, make in steps:
+        if progress is not None:
+            progress(name)
+        tables[name] = make()
+    return tables, report
+
+
+def aircraft_yaml(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> dict[str, Any]:
+    """The aircraft.yaml mapping of a PDB built from OpenAP."""
+    from vnav_cli import __version__  # noqa: PLC0415
+
+    openap_version = _openap_version()
+    cruise_alt_ft = min(
+        math.floor(model.ref_cruise_altitude_ft / 1000.0) * 1000.0, grid.cruise_altitude_ft[-1]
+    )
+    cruise_mach = min(round(model.ref_cruise_mach, 2), model.mmo)
+    return {
+        "format": "vnav-pdb/1",
+        "name": model.typecode,
+        "description": model.description,
+        "source": f"built by vnav {__version__} from OpenAP {openap_version} aircraft data "
+        "(drag polar, engine, fuel-flow model)",
+        "license": "GPL-3.0-only (derived from OpenAP's aircraft data, "
+        "https://github.com/junzis/openap; see pdb/LICENSE)",
+        "limits": {
+            "mtow_kg": model.mtow_kg,
+            "oew_kg": model.oew_kg,
+            "mlw_kg": model.mlw_kg,
+            "max_altitude_ft": float(grid.cruise_altitude_ft[-1]),
+            "vmo_kt": model.vmo_kt,
+            "mmo": model.mmo,
+        },
+        "defaults": {
+            "climb_ias_kt": 300.0 if model.vmo_kt >= 330 else 290.0,
+            "climb_mach": cruise_mach,
+            "cruise_mach": cruise_mach,
+            "cruise_altitude_ft": cruise_alt_ft,
+            "descent_mach": cruise_mach,
+            "descent_ias_kt": 300.0 if model.vmo_kt >= 330 else 290.0,
+        },
+        "build": {
+            "model": f"openap {openap_version}",
+            "engine": model.engine,
+            "thrust": "maximum climb thrust in climb and acceleration, idle (7 % of take-off) "
+            "in descent and deceleration, thrust = drag in cruise",
+            "energy_share_accel": phy.ENERGY_SHARE_ACCEL,
+            "min_rate_of_climb_fpm": MIN_ROC_FPM,
+            "cells": dict(report.cells),
+            "cells_beyond_envelope": dict(report.beyond_envelope),
+        },
+    }
+
+
+def _openap_version() -> str:
+    from importlib.metadata import version  # noqa: PLC0415
+
+    return version("openap")
+
+
+def build_pdb(
+    typecode: str, out_dir: Path, progress: ProgressFn | None = None
+) -> tuple[Path, BuildReport]:
+    """Build the PDB of one OpenAP aircraft type into `out_dir`."""
+    model = phy.load_openap_model(typecode)
+    grid = default_grid(model)
+    tables, report = build_tables(model, grid, progress)
+    if progress is not None:
+        progress("writing")
+    importlib.import_module("vnav_cli.pdb.format").write_pdb(out_dir, aircraft_yaml(model, grid, report), tables)
+    return out_dir, report
