@@ -1,0 +1,212 @@
+"""Writers of flight results: a per-phase table (tabulate), CSV, JSON and GeoJSON.
+
+Every number is rounded here, once, so that the same result always prints the same bytes.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from collections.abc import Sequence
+from typing import Any
+
+from vnav_cli.engine.result import FlightResult, Phase, Segment
+
+FT_M = 0.3048
+#: (CSV/JSON key, decimals) of a phase or segment row, in column order.
+ROW_FIELDS: tuple[tuple[str, int | None], ...] = (
+    ("phase", None),
+    ("start_nm", 2),
+    ("end_nm", 2),
+    ("distance_nm", 2),
+    ("start_altitude_ft", 0),
+    ("end_altitude_ft", 0),
+    ("speed", None),
+    ("start_tas_kt", 1),
+    ("end_tas_kt", 1),
+    ("start_weight_kg", 1),
+    ("end_weight_kg", 1),
+    ("fuel_kg", 2),
+    ("time_min", 3),
+    ("start_lat_deg", 5),
+    ("start_lon_deg", 5),
+    ("end_lat_deg", 5),
+    ("end_lon_deg", 5),
+)
+TOTAL_FIELDS: tuple[tuple[str, int], ...] = (
+    ("fuel_kg", 2),
+    ("time_min", 3),
+    ("cost_kg", 2),
+    ("distance_nm", 2),
+    ("landing_weight_kg", 1),
+    ("toc_nm", 2),
+    ("tod_nm", 2),
+)
+
+
+def _value(item: Phase | Segment, key: str) -> Any:
+    if key == "time_min":
+        return item.time_s / 60.0
+    if key.endswith("_deg"):
+        return getattr(item, key[: -len("_deg")])
+    return getattr(item, key)
+
+
+def _round(value: Any, decimals: int | None) -> Any:
+    if decimals is None:
+        return value
+    r = round(float(value), decimals)
+    return int(r) if decimals == 0 else r + 0.0  # + 0.0 turns -0.0 into 0.0
+
+
+def row_dict(item: Phase | Segment) -> dict[str, Any]:
+    """One phase or segment as an ordered mapping of rounded values."""
+    return {key: _round(_value(item, key), dec) for key, dec in ROW_FIELDS}
+
+
+def totals_dict(result: FlightResult) -> dict[str, Any]:
+    """The totals of a flight, rounded."""
+    t = result.totals
+    out = {key: _round(getattr(t, key), dec) for key, dec in TOTAL_FIELDS}
+    out["cost_index_kg_h"] = result.cost_index_kg_h
+    return out
+
+
+def result_dict(result: FlightResult, segments: bool = False) -> dict[str, Any]:
+    """The JSON object of one flight (the contract other tools parse)."""
+    out: dict[str, Any] = {
+        "name": result.name,
+        "aircraft": result.aircraft,
+        "cruise_altitude_ft": _round(result.cruise_altitude_ft, 0),
+        "totals": totals_dict(result),
+        "phases": [row_dict(p) for p in result.phases],
+        "warnings": list(result.warnings),
+    }
+    if segments:
+        out["segments"] = [row_dict(s) for s in result.segments]
+    return out
+
+
+def to_json(results: Sequence[FlightResult], segments: bool = False) -> str:
+    """One plan gives one object, several give a list."""
+    objs = [result_dict(r, segments) for r in results]
+    data: Any = objs[0] if len(objs) == 1 else objs
+    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+
+
+def to_csv(results: Sequence[FlightResult], segments: bool = False) -> str:
+    """One row per phase (or segment) and a `total` row per plan; units in every header."""
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    header = ["plan", "aircraft"] + [k for k, _ in ROW_FIELDS] + ["cost_kg"]
+    writer.writerow(header)
+    for r in results:
+        items: Sequence[Phase | Segment] = r.segments if segments else r.phases
+        for item in items:
+            d = row_dict(item)
+            writer.writerow([r.name, r.aircraft, *d.values(), ""])
+        t = totals_dict(r)
+        first, last = r.segments[0], r.segments[-1]
+        total = {k: "" for k, _ in ROW_FIELDS}
+        total.update(
+            phase="total",
+            start_nm=_round(first.start_nm, 2),
+            end_nm=_round(last.end_nm, 2),
+            distance_nm=t["distance_nm"],
+            start_altitude_ft=_round(first.start_altitude_ft, 0),
+            end_altitude_ft=_round(last.end_altitude_ft, 0),
+            start_weight_kg=_round(first.start_weight_kg, 1),
+            end_weight_kg=t["landing_weight_kg"],
+            fuel_kg=t["fuel_kg"],
+            time_min=t["time_min"],
+        )
+        writer.writerow([r.name, r.aircraft, *total.values(), t["cost_kg"]])
+    return buf.getvalue()
+
+
+TABLE_COLUMNS: tuple[tuple[str, str, str], ...] = (
+    # (key, header, number format)
+    ("phase", "phase", ""),
+    ("start_nm", "from\n(nm)", ".1f"),
+    ("distance_nm", "dist\n(nm)", ".1f"),
+    ("start_altitude_ft", "alt start\n(ft)", ".0f"),
+    ("end_altitude_ft", "alt end\n(ft)", ".0f"),
+    ("speed", "speed", ""),
+    ("start_weight_kg", "weight\n(kg)", ".0f"),
+    ("fuel_kg", "fuel\n(kg)", ".1f"),
+    ("time_min", "time\n(min)", ".2f"),
+)
+
+
+def to_table(results: Sequence[FlightResult], segments: bool = False) -> str:
+    """Human-readable per-phase (or per-segment) tables with a totals line."""
+    from tabulate import tabulate  # noqa: PLC0415
+
+    blocks = []
+    for r in results:
+        items: Sequence[Phase | Segment] = r.segments if segments else r.phases
+        rows = []
+        for item in items:
+            d = row_dict(item)
+            rows.append([_fmt(d[k], f) for k, _h, f in TABLE_COLUMNS])
+        t = r.totals
+        rows.append(
+            ["total", _fmt(r.segments[0].start_nm, ".1f"), _fmt(t.distance_nm, ".1f"),
+             "", "", "", _fmt(r.segments[0].start_weight_kg, ".0f"), _fmt(t.fuel_kg, ".1f"),
+             _fmt(t.time_min, ".2f")]
+        )
+        headers = [h for _k, h, _f in TABLE_COLUMNS]
+        title = (
+            f"{r.name} ({r.aircraft}): fuel {t.fuel_kg:.1f} kg, time {t.time_min:.2f} min, "
+            f"cost {t.cost_kg:.1f} kg (CI {r.cost_index_kg_h:g} kg/h), distance "
+            f"{t.distance_nm:.1f} nm, landing weight {t.landing_weight_kg:.0f} kg, "
+            f"TOC {t.toc_nm:.1f} nm, TOD {t.tod_nm:.1f} nm"
+        )
+        text = title + "\n" + tabulate(rows, headers=headers, tablefmt="simple",
+                                       disable_numparse=True, colalign=("left",) + ("right",) * 4
+                                       + ("left",) + ("right",) * 3)
+        for w in r.warnings:
+            text += f"\nwarning: {w}"
+        blocks.append(text)
+    return "\n\n".join(blocks) + "\n"
+
+
+def _fmt(value: Any, fmt: str) -> str:
+    if not fmt:
+        return str(value)
+    return format(float(value), fmt)
+
+
+def to_geojson(results: Sequence[FlightResult]) -> str:
+    """A FeatureCollection: one LineString [lon, lat, altitude_m] per flight (RFC 7946)."""
+    features = []
+    for r in results:
+        segs = r.segments
+        coords = [[_round(segs[0].start_lon, 6), _round(segs[0].start_lat, 6),
+                   _round(segs[0].start_altitude_ft * FT_M, 1)]]
+        coords += [[_round(s.end_lon, 6), _round(s.end_lat, 6),
+                    _round(s.end_altitude_ft * FT_M, 1)] for s in segs]
+        features.append(
+            {
+                "type": "Feature",
+                "geometry": {"type": "LineString", "coordinates": coords},
+                "properties": {
+                    "name": r.name,
+                    "aircraft": r.aircraft,
+                    **{f"total_{k}": v for k, v in totals_dict(r).items()},
+                    "phases": [p.phase for p in r.phases],
+                },
+            }
+        )
+    return json.dumps({"type": "FeatureCollection", "features": features}, indent=1) + "\n"
+
+
+WRITERS = {"table": to_table, "csv": to_csv, "json": to_json}
+
+
+def render(results: Sequence[FlightResult], fmt: str, segments: bool = False) -> str:
+    """Render results in one of the formats table, csv, json, geojson."""
+    if fmt == "geojson":
+        return to_geojson(results)
+    return WRITERS[fmt](results, segments)
