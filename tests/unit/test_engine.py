@@ -36,18 +36,27 @@ def _band(name: str, speed_axis: str, speeds: np.ndarray, fuel: float, dist: flo
     )
 
 
-def _speed_change(name: str, third: str, fuel_per_kt: float, dist_per_kt: float,
-                  alt_per_kt: float) -> Table:
-    grids = (WEIGHTS, np.array([200.0, 350.0]), np.array([8000.0, 12000.0]),
-             np.array([0.0, 150.0]), ISA)
+def _speed_change(
+    name: str, third: str, fuel_per_kt: float, dist_per_kt: float, alt_per_kt: float
+) -> Table:
+    grids = (
+        WEIGHTS,
+        np.array([200.0, 350.0]),
+        np.array([8000.0, 12000.0]),
+        np.array([0.0, 150.0]),
+        ISA,
+    )
     delta = np.broadcast_to(grids[3][None, None, None, :, None], tuple(len(g) for g in grids))
     return Table(
         name=name,
         axes=("weight_kg", "ias_kt", "altitude_ft", "delta_ias_kt", "isa_dev_c"),
         grids=grids,
         outputs=("fuel_kg", "distance_nm", third),
-        values={"fuel_kg": fuel_per_kt * delta, "distance_nm": dist_per_kt * delta,
-                third: alt_per_kt * delta},
+        values={
+            "fuel_kg": fuel_per_kt * delta,
+            "distance_nm": dist_per_kt * delta,
+            third: alt_per_kt * delta,
+        },
     )
 
 
@@ -62,8 +71,10 @@ def synthetic_pdb() -> SimpleNamespace:
         climb_accel=_speed_change("climb_accel", "altitude_gain_ft", 1.0, 0.1, 10.0),
         descent_decel=_speed_change("descent_decel", "altitude_loss_ft", 0.5, 0.2, 10.0),
         cruise_mach=Table(
-            name="cruise_mach", axes=("mach", "weight_kg", "isa_dev_c", "altitude_ft"),
-            grids=(MACH, WEIGHTS, ISA, CRUISE_ALTS), outputs=("fuel_flow_kg_h",),
+            name="cruise_mach",
+            axes=("mach", "weight_kg", "isa_dev_c", "altitude_ft"),
+            grids=(MACH, WEIGHTS, ISA, CRUISE_ALTS),
+            outputs=("fuel_flow_kg_h",),
             values={"fuel_flow_kg_h": np.full(cruise_shape, 3000.0)},
         ),
     )
@@ -71,10 +82,20 @@ def synthetic_pdb() -> SimpleNamespace:
 
 def synthetic_plan(**over: object) -> SimpleNamespace:
     fields: dict[str, object] = dict(
-        name="synthetic", source="synthetic.yaml", weight_kg=70000.0,
-        cruise_altitude_ft=35000.0, cruise_mach=0.78, climb_ias_kt=300.0, climb_mach=0.78,
-        descent_mach=0.78, descent_ias_kt=300.0, low_ias_kt=250.0, step_climbs=(),
-        waypoint_spacing_nm=25.0, cost_index_kg_h=0.0, tolerance_nm=0.5,
+        name="synthetic",
+        source="synthetic.yaml",
+        weight_kg=70000.0,
+        cruise_altitude_ft=35000.0,
+        cruise_mach=0.78,
+        climb_ias_kt=300.0,
+        climb_mach=0.78,
+        descent_mach=0.78,
+        descent_ias_kt=300.0,
+        low_ias_kt=250.0,
+        step_climbs=(),
+        waypoint_spacing_nm=25.0,
+        cost_index_kg_h=0.0,
+        tolerance_nm=0.5,
     )
     fields.update(over)
     isa = float(fields.pop("isa_dev_c", 0.0))  # type: ignore[arg-type]
@@ -103,8 +124,15 @@ XC = atm.crossover_altitude_ft(300.0, 0.78)
 def test_phases_in_flight_order() -> None:
     r = cost_flight(synthetic_pdb(), synthetic_plan(), FlatRoute(500.0))
     assert [p.phase for p in r.phases] == [
-        "climb_ias_250", "acceleration", "climb_ias", "climb_mach", "cruise",
-        "descent_mach", "descent_ias", "deceleration", "descent_ias_250",
+        "climb_ias_250",
+        "acceleration",
+        "climb_ias",
+        "climb_mach",
+        "cruise",
+        "descent_mach",
+        "descent_ias",
+        "deceleration",
+        "descent_ias_250",
     ]
 
 
@@ -191,8 +219,9 @@ def test_step_climb_by_hand() -> None:
 
 
 def test_no_acceleration_when_climb_ias_is_250() -> None:
-    r = cost_flight(synthetic_pdb(), synthetic_plan(climb_ias_kt=250.0, descent_ias_kt=250.0),
-                    FlatRoute(500.0))
+    r = cost_flight(
+        synthetic_pdb(), synthetic_plan(climb_ias_kt=250.0, descent_ias_kt=250.0), FlatRoute(500.0)
+    )
     names = [p.phase for p in r.phases]
     assert "acceleration" not in names and "deceleration" not in names
 

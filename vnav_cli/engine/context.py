@@ -52,7 +52,7 @@ class FlightContext:
 
 def speed_label(schedule: str, speed: float) -> str:
     """How a scheduled speed is shown: `290 kt` or `M0.78`."""
-    return f"{speed:g} kt" if schedule == "ias" else f"M{speed:.2f}".rstrip("0")
+    return f"{speed:g} kt" if schedule == "ias" else "M" + f"{speed:.3f}".rstrip("0")
 
 
 def tas_kt(schedule: str, speed: float, altitude_ft: float, isa_dev_c: float) -> float:
@@ -81,7 +81,11 @@ def walk_bands(
     climbing = to_altitude_ft > state.altitude_ft
     label = speed_label(schedule, speed)
     lookup = table.lookup_all
+    isa_at = ctx.plan.isa_dev_at
+    to_tas = atm.ias_to_tas_kt if schedule == "ias" else atm.mach_to_tas_kt
     d_nm, alt, w = state.distance_nm, state.altitude_ft, state.weight_kg
+    isa = isa_at(d_nm)
+    start_tas = to_tas(speed, alt, isa)
     while (to_altitude_ft - alt > ALT_EPS_FT) if climbing else (alt - to_altitude_ft > ALT_EPS_FT):
         if climbing:
             lower = math.floor(alt / BAND_FT + 1e-9) * BAND_FT
@@ -90,11 +94,10 @@ def walk_bands(
             lower = math.ceil(alt / BAND_FT - 1e-9) * BAND_FT - BAND_FT
             end_alt = max(lower, to_altitude_ft)
         fraction = abs(end_alt - alt) / BAND_FT
-        isa = ctx.isa_at(d_nm)
         fuel_kg, dist_nm = lookup(speed, w, isa, lower)
         fuel_kg *= fraction
         dist_nm *= fraction
-        mid_tas = tas_kt(schedule, speed, 0.5 * (alt + end_alt), isa)
+        mid_tas = to_tas(speed, 0.5 * (alt + end_alt), isa)
         time_s = dist_nm / mid_tas * 3600.0
         if climbing and time_s > 0.0:
             roc_fpm = (end_alt - alt) / (time_s / 60.0)
@@ -104,25 +107,17 @@ def walk_bands(
                     f"{w:.0f} kg is only {roc_fpm:.0f} ft/min: above the aircraft's "
                     "climb capability at this weight and temperature"
                 )
+        end_tas = to_tas(speed, end_alt, isa)
         out.append(
-            Segment(
-                phase=phase,
-                start_nm=d_nm,
-                end_nm=d_nm + dist_nm,
-                start_altitude_ft=alt,
-                end_altitude_ft=end_alt,
-                start_tas_kt=tas_kt(schedule, speed, alt, isa),
-                end_tas_kt=tas_kt(schedule, speed, end_alt, isa),
-                speed=label,
-                start_weight_kg=w,
-                fuel_kg=fuel_kg,
-                time_s=time_s,
-                isa_dev_c=isa,
-            )
+            Segment(phase, d_nm, d_nm + dist_nm, alt, end_alt, start_tas, end_tas, label, w,
+                    fuel_kg, time_s, isa)
         )
         d_nm += dist_nm
         w -= fuel_kg
         alt = end_alt
+        next_isa = isa_at(d_nm)
+        start_tas = end_tas if next_isa == isa else to_tas(speed, alt, next_isa)
+        isa = next_isa
     return State(d_nm, to_altitude_ft, w)
 
 

@@ -112,7 +112,7 @@ class Enroute:
 def cruise_segment(ctx: FlightContext, start: State, end_nm: float) -> Segment:
     """One cruise leg: fuel = fuel flow (Cruise Mach table, start weight) x distance / TAS."""
     plan = ctx.plan
-    isa = ctx.isa_at(start.distance_nm)
+    isa = plan.isa_dev_at(start.distance_nm)
     mach = plan.cruise_mach
     ff_kg_h = ctx.pdb.cruise_mach.lookup("fuel_flow_kg_h", mach, start.weight_kg, isa,
                                          start.altitude_ft)

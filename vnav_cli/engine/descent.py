@@ -45,27 +45,21 @@ def _descend_and_decelerate(
     """IAS descent down to where the deceleration starts, then the deceleration to 10,000 ft.
 
     The Deceleration table gives the altitude lost while slowing down for a deceleration that
-    ENDS at 10,000 ft, looked up with the weight at its start; that weight depends (weakly) on
-    where it starts, so the start altitude is found by two fixed-point passes.
+    ENDS at 10,000 ft; its fuel and distance are looked up with the weight at its start.
     """
     pdb = ctx.pdb
     delta = from_ias_kt - to_ias_kt
     isa = ctx.isa_at(state.distance_nm)
-    weight_at_decel = state.weight_kg
-    start_alt = SPEED_LIMIT_ALTITUDE_FT
-    trial: list[Segment] = []
-    ias_state = state
-    for _ in range(2):
-        _f, _d, loss_ft = speed_change_lookup(
-            pdb.descent_decel, weight_at_decel, from_ias_kt, SPEED_LIMIT_ALTITUDE_FT, delta, isa
-        )
-        start_alt = min(SPEED_LIMIT_ALTITUDE_FT + loss_ft, state.altitude_ft)
-        trial = []
-        ias_state = walk_bands(ctx, pdb.descent_ias, "descent_ias", "ias", from_ias_kt, state,
-                               start_alt, trial)
-        weight_at_decel = ias_state.weight_kg
-        isa = ctx.isa_at(ias_state.distance_nm)
-    segs.extend(trial)
+    # The altitude lost while decelerating hardly depends on the weight (for a fixed share of
+    # the energy it does not at all), so the weight at the top of the IAS descent places it.
+    _f, _d, loss_ft = speed_change_lookup(
+        pdb.descent_decel, state.weight_kg, from_ias_kt, SPEED_LIMIT_ALTITUDE_FT, delta, isa
+    )
+    start_alt = min(SPEED_LIMIT_ALTITUDE_FT + loss_ft, state.altitude_ft)
+    ias_state = walk_bands(ctx, pdb.descent_ias, "descent_ias", "ias", from_ias_kt, state,
+                           start_alt, segs)
+    weight_at_decel = ias_state.weight_kg
+    isa = ctx.isa_at(ias_state.distance_nm)
     fuel_kg, dist_nm, _loss = speed_change_lookup(
         pdb.descent_decel, weight_at_decel, from_ias_kt, SPEED_LIMIT_ALTITUDE_FT, delta, isa
     )

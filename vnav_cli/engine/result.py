@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 #: The phase names, in the order they can occur (cruise and step_climb alternate as flown).
 PHASE_NAMES = (
@@ -155,12 +155,10 @@ def with_positions(
 ) -> tuple[Segment, ...]:
     """Attach lat/lon to segments from positions at [start_0, end_0, end_1, ...]."""
     return tuple(
-        replace(
-            seg,
-            start_lat=lats[i],
-            start_lon=lons[i],
-            end_lat=lats[i + 1],
-            end_lon=lons[i + 1],
+        Segment(
+            s.phase, s.start_nm, s.end_nm, s.start_altitude_ft, s.end_altitude_ft,
+            s.start_tas_kt, s.end_tas_kt, s.speed, s.start_weight_kg, s.fuel_kg, s.time_s,
+            s.isa_dev_c, lats[i], lons[i], lats[i + 1], lons[i + 1],
         )
-        for i, seg in enumerate(segments)
+        for i, s in enumerate(segments)
     )

@@ -25,8 +25,9 @@ from vnav_cli.pdb.table import Table
 ProgressFn = Callable[[str], None]
 
 #: Rate of climb below which a climb band is beyond the aircraft's climb capability. The band is
-#: still tabulated (the grid must be dense) at this minimum rate, and counted in `build:` so that
-#: a user can see how much of the grid lies outside the envelope.
+#: still tabulated (the grid must be dense) at this minimum rate, with the fuel flow of the
+#: thrust that rate needs (above maximum climb thrust, so that more weight still costs more),
+#: and counted in `build:` so that a user can see how much of the grid lies outside the envelope.
 MIN_ROC_FPM = 100.0
 #: Same for descents: a band where idle thrust would not let the aircraft descend (never seen in
 #: practice) is tabulated at this minimum rate of descent.
@@ -103,6 +104,9 @@ def _band_table(
         roc, tas, ff = phy.climb_rates(model, schedule, spd, mass, alt, isa, thrust)
         if climbing:
             limited = roc < MIN_ROC_FPM
+            if limited.any():
+                needed = phy.thrust_for_climb_n(model, schedule, spd, mass, alt, isa, MIN_ROC_FPM)
+                ff = np.where(limited, phy.fuel_flow_kg_s(model, needed), ff)
             roc = np.maximum(roc, MIN_ROC_FPM)
         else:
             limited = roc > -MIN_ROD_FPM
@@ -272,9 +276,10 @@ def aircraft_yaml(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport
 
     openap_version = _openap_version()
     cruise_alt_ft = min(
-        math.floor(model.ref_cruise_altitude_ft / 1000.0) * 1000.0, grid.cruise_altitude_ft[-1]
+        math.floor(model.typical_cruise_altitude_ft / 1000.0) * 1000.0,
+        grid.cruise_altitude_ft[-1],
     )
-    cruise_mach = min(round(model.ref_cruise_mach, 2), model.mmo)
+    cruise_mach = min(round(model.typical_cruise_mach, 2), model.mmo)
     return {
         "format": "vnav-pdb/1",
         "name": model.typecode,
@@ -312,6 +317,18 @@ def aircraft_yaml(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport
     }
 
 
+#: Decimals kept when writing: far below the model's own accuracy, and it keeps the CSVs small.
+OUTPUT_DECIMALS = {"fuel_kg": 4, "distance_nm": 5, "altitude_gain_ft": 2, "altitude_loss_ft": 2,
+                   "fuel_flow_kg_h": 3}
+
+
+def _rounded(table: Table) -> Table:
+    return Table(
+        name=table.name, axes=table.axes, grids=table.grids, outputs=table.outputs,
+        values={k: np.round(v, OUTPUT_DECIMALS[k]) for k, v in table.values.items()},
+    )
+
+
 def _openap_version() -> str:
     from importlib.metadata import version  # noqa: PLC0415
 
@@ -327,5 +344,6 @@ def build_pdb(
     tables, report = build_tables(model, grid, progress)
     if progress is not None:
         progress("writing")
+    tables = {name: _rounded(t) for name, t in tables.items()}
     importlib.import_module("vnav_cli.pdb.format").write_pdb(out_dir, aircraft_yaml(model, grid, report), tables)
     return out_dir, report

@@ -59,6 +59,8 @@ class AircraftModel:
     cruise_thrust_n: float  # per engine, at the reference cruise condition
     ref_cruise_altitude_ft: float
     ref_cruise_mach: float
+    typical_cruise_mach: float  # the aircraft's usual cruise Mach (OpenAP `cruise.mach`)
+    typical_cruise_altitude_ft: float
     fuel_flow: Any  # openap.FuelFlow; its at_thrust(total thrust N) gives kg/s
 
 
@@ -98,6 +100,8 @@ def load_openap_model(typecode: str) -> AircraftModel:
         cruise_thrust_n=float(thrust.eng_cruise_thrust),
         ref_cruise_altitude_ft=float(thrust.cruise_alt),
         ref_cruise_mach=float(thrust.cruise_mach),
+        typical_cruise_mach=float(ac["cruise"]["mach"]),
+        typical_cruise_altitude_ft=float(ac["cruise"]["height"]) / 0.3048,
         fuel_flow=fuel,
     )
 
@@ -230,6 +234,25 @@ def climb_rates(
         d_n = drag_n(model, mass_kg, tas, altitude_ft, isa_dev_c, cos_g)
         roc_fpm = (t_n - d_n) * v / (mass_kg * atm.G0_M_S2 * accel_factor) / FPM_M_S
     return roc_fpm, tas, fuel_flow_kg_s(model, t_n)
+
+
+def thrust_for_climb_n(
+    model: AircraftModel,
+    schedule: str,
+    speed: Array,
+    mass_kg: Array,
+    altitude_ft: Array,
+    isa_dev_c: Array,
+    roc_fpm: Array,
+) -> Array:
+    """Thrust needed to climb at `roc_fpm` at constant IAS/Mach (the power balance solved for T)."""
+    tas = tas_kt_at(schedule, speed, altitude_ft, isa_dev_c)
+    v = tas * atm.KT_M_S
+    dv_dh = dtas_dh_per_ft(schedule, speed, altitude_ft, isa_dev_c) * atm.KT_M_S / 0.3048
+    accel_factor = 1.0 + v / atm.G0_M_S2 * dv_dh
+    sin_g = np.clip(roc_fpm * FPM_M_S / v, -0.5, 0.5)
+    d_n = drag_n(model, mass_kg, tas, altitude_ft, isa_dev_c, np.sqrt(1.0 - sin_g * sin_g))
+    return d_n + mass_kg * atm.G0_M_S2 * accel_factor * roc_fpm * FPM_M_S / v
 
 
 def speed_change_rates(

@@ -1,0 +1,44 @@
+format: vnav-pdb/1
+name: B738
+description: Boeing 737-800, CFM56-7B26 engines
+source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow
+  model)
+license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap;
+  see pdb/LICENSE)
+limits:
+  mtow_kg: 79000.0
+  oew_kg: 41400.0
+  mlw_kg: 66300.0
+  max_altitude_ft: 41000.0
+  vmo_kt: 340.0
+  mmo: 0.82
+defaults:
+  climb_ias_kt: 300.0
+  climb_mach: 0.79
+  cruise_mach: 0.79
+  cruise_altitude_ft: 36000.0
+  descent_mach: 0.79
+  descent_ias_kt: 300.0
+build:
+  model: openap 2.6.2
+  engine: CFM56-7B26
+  thrust: maximum climb thrust in climb and acceleration, idle (7 % of take-off) in
+    descent and deceleration, thrust = drag in cruise
+  energy_share_accel: 0.3
+  min_rate_of_climb_fpm: 100.0
+  cells:
+    climb_ias: 20280
+    climb_accel: 14040
+    climb_mach: 18720
+    cruise_mach: 19200
+    descent_mach: 18720
+    descent_decel: 20280
+    descent_ias: 20280
+  cells_beyond_envelope:
+    climb_ias: 761
+    climb_accel: 401
+    climb_mach: 3558
+    cruise_mach: 3295
+    descent_mach: 0
+    descent_decel: 0
+    descent_ias: 0

@@ -1,0 +1,115 @@
+"""The PDB search path: shipped folder, VNAV_PDB_PATH, explicit paths, the load cache."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from tests.pdbfactory import write_tiny_pdb
+from vnav_cli.errors import PdbError
+from vnav_cli.pdb import find_pdb, list_pdbs, load_pdb, search
+from vnav_cli.pdb.search import search_path, shipped_pdb_dir
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture
+def shipped(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A stand-in for the shipped folder, holding A320 and B738, and an empty VNAV_PDB_PATH."""
+    folder = tmp_path / "shipped"
+    write_tiny_pdb(folder, "B738")
+    write_tiny_pdb(folder, "A320")
+    (folder / "not-a-pdb").mkdir()
+    monkeypatch.setattr(search, "shipped_pdb_dir", lambda: folder)
+    monkeypatch.delenv("VNAV_PDB_PATH", raising=False)
+    search._read_cached.cache_clear()
+    return folder
+
+
+def test_shipped_dir_is_the_repositorys_pdb_folder() -> None:
+    assert shipped_pdb_dir().resolve() == (REPO / "pdb").resolve()
+
+
+def test_search_path_starts_with_the_shipped_folder(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("VNAV_PDB_PATH", raising=False)
+    assert search_path() == [shipped_pdb_dir()]
+
+
+def test_search_path_adds_vnav_pdb_path_in_order(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("HOME", str(tmp_path))
+    monkeypatch.setenv("VNAV_PDB_PATH", os.pathsep.join(["/b", "", "~/a"]))
+    assert search_path() == [shipped_pdb_dir(), Path("/b"), tmp_path / "a"]
+
+
+def test_list_pdbs_in_search_path_order_first_name_wins(
+    shipped: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    mine, theirs = tmp_path / "mine", tmp_path / "theirs"
+    write_tiny_pdb(mine, "E190")
+    write_tiny_pdb(mine, "A320")  # shadowed by the shipped A320
+    write_tiny_pdb(theirs, "E190")  # shadowed by mine
+    monkeypatch.setenv(
+        "VNAV_PDB_PATH", os.pathsep.join([str(mine), str(tmp_path / "none"), str(theirs)])
+    )
+    assert list_pdbs() == [
+        ("A320", shipped / "A320"),
+        ("B738", shipped / "B738"),
+        ("E190", mine / "E190"),
+    ]
+    assert find_pdb("E190") == mine / "E190"
+    assert find_pdb("A320") == shipped / "A320"
+
+
+def test_find_by_name_accepts_other_case(shipped: Path) -> None:
+    assert find_pdb("A320") == shipped / "A320"
+    assert find_pdb("b738") == shipped / "B738"
+
+
+@pytest.mark.parametrize("name", ["A321", "not-a-pdb", "a3"])
+def test_unknown_name_lists_what_is_available(shipped: Path, name: str) -> None:
+    with pytest.raises(PdbError) as err:
+        find_pdb(name)
+    assert str(err.value) == (
+        f"unknown aircraft '{name}'; available: A320, B738 "
+        f"(search path: {shipped}; add folders with VNAV_PDB_PATH)"
+    )
+
+
+def test_explicit_paths(shipped: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    folder = write_tiny_pdb(tmp_path / "own", "MINE")
+    assert find_pdb(str(folder)) == folder
+    monkeypatch.chdir(tmp_path)
+    assert find_pdb("./own/MINE") == Path("own/MINE")
+    assert find_pdb("own/MINE") == Path("own/MINE")
+    monkeypatch.setenv("HOME", str(tmp_path))
+    assert find_pdb("~/own/MINE") == folder
+    with pytest.raises(PdbError, match=r"^\./own/NOPE: no such PDB folder$"):
+        find_pdb("./own/NOPE")
+    with pytest.raises(PdbError, match=r"^own\\MINE: no such PDB folder$"):
+        find_pdb("own\\MINE")
+
+
+def test_paths_can_be_refused(shipped: Path, tmp_path: Path) -> None:
+    folder = write_tiny_pdb(tmp_path / "own", "MINE")
+    with pytest.raises(PdbError, match="unknown aircraft"):
+        find_pdb(str(folder), allow_path=False)
+
+
+def test_load_pdb_reads_once_per_folder(shipped: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    first = load_pdb("A320")
+    assert first.name == "A320"
+    assert first.aircraft.mtow_kg == 78000.0
+    assert load_pdb("A320") is first
+    monkeypatch.chdir(shipped)
+    assert load_pdb("./A320") is first
+    assert load_pdb("B738") is not first
+
+
+def test_load_pdb_reports_an_invalid_pdb(shipped: Path) -> None:
+    (shipped / "B738" / "climb_ias.csv").unlink()
+    with pytest.raises(PdbError, match=r"climb_ias\.csv: missing table file"):
+        load_pdb("B738")

@@ -1,0 +1,56 @@
+"""The `vnav` command: a thin click layer over the core; vnav errors become one-line messages."""
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+import click
+
+from vnav_cli import __version__
+from vnav_cli.errors import VnavError
+
+
+class VnavGroup(click.Group):
+    """A click group that turns every VnavError into `Error: message` and exit status 1."""
+
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except VnavError as exc:
+            raise click.ClickException(str(exc)) from None
+
+
+@click.group(cls=VnavGroup, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="vnav")
+def cli() -> None:
+    """vnav: flight cost (fuel, time, cost index) of a whole vertical profile from a PDB.
+
+    \b
+    Example:
+      vnav cost flightplans/cyul-cyvr-e190.yaml
+      vnav pdb list
+    """
+
+
+def _register() -> None:
+    from vnav_cli.cli import pdb_cmd  # noqa: PLC0415
+
+    cli.add_command(pdb_cmd.pdb)
+    try:
+        from vnav_cli.cli import cost_cmd  # noqa: PLC0415
+    except ImportError:  # pragma: no cover - during development only
+        return
+    cli.add_command(cost_cmd.cost)
+
+
+_register()
+
+
+def main() -> None:
+    """Entry point of the console script."""
+    try:
+        cli(prog_name="vnav")
+    except KeyboardInterrupt:  # pragma: no cover - interactive only
+        click.echo("interrupted", err=True)
+        sys.exit(130)

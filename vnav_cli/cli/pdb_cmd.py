@@ -1,0 +1,137 @@
+"""`vnav pdb list|info|check|build`: find, inspect, validate and build Performance Databases."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import click
+
+
+@click.group()
+def pdb() -> None:
+    """Performance Databases: list, inspect, check and build them.
+
+    \b
+    Examples:
+      vnav pdb list
+      vnav pdb info A320
+      vnav pdb check ./my-pdb/B772
+      vnav pdb build --model openap --aircraft A320 -o pdb/A320
+    """
+
+
+@pdb.command("list")
+def list_cmd() -> None:
+    """One line per PDB on the search path: name, description, folder.
+
+    The search path is the PDBs shipped with vnav, then the folders in VNAV_PDB_PATH.
+    """
+    from vnav_cli.pdb.format import read_aircraft_yaml  # noqa: PLC0415
+    from vnav_cli.pdb.search import list_pdbs  # noqa: PLC0415
+
+    for name, path in list_pdbs():
+        try:
+            description = read_aircraft_yaml(path).description
+        except Exception as exc:  # a broken PDB on the path is still listed, with its defect
+            description = f"(invalid: {exc})"
+        click.echo(f"{name}\t{description}\t{path}")
+
+
+@pdb.command("info")
+@click.argument("name")
+def info_cmd(name: str) -> None:
+    """Limits, grids, sizes and source of one PDB (a name on the search path or a folder).
+
+    \b
+    Example:
+      vnav pdb info A333
+    """
+    from tabulate import tabulate  # noqa: PLC0415
+
+    from vnav_cli.pdb.search import load_pdb  # noqa: PLC0415
+
+    p = load_pdb(name)
+    ac = p.aircraft
+    click.echo(f"{ac.name}: {ac.description}")
+    click.echo(f"folder:  {p.path}")
+    click.echo(f"source:  {ac.source}")
+    click.echo(f"license: {ac.license}")
+    limits = [
+        ("mtow_kg", ac.mtow_kg), ("oew_kg", ac.oew_kg), ("mlw_kg", ac.mlw_kg),
+        ("max_altitude_ft", ac.max_altitude_ft), ("vmo_kt", ac.vmo_kt), ("mmo", ac.mmo),
+    ]
+    click.echo("\nlimits:")
+    click.echo(tabulate(limits, tablefmt="plain"))
+    if ac.defaults:
+        click.echo("\nplan defaults:")
+        click.echo(tabulate(sorted(ac.defaults.items()), tablefmt="plain"))
+    rows = []
+    for tname, table in p.tables().items():
+        n_rows = 1
+        for g in table.grids:
+            n_rows *= len(g)
+        grids = "; ".join(
+            f"{axis} {_fmt(g[0])}..{_fmt(g[-1])} ({len(g)})"
+            for axis, g in zip(table.axes, table.grids, strict=True)
+        )
+        rows.append((tname, n_rows, ", ".join(table.outputs), grids))
+    click.echo("\ntables:")
+    click.echo(tabulate(rows, headers=["table", "rows", "outputs", "axes: range (points)"]))
+
+
+def _fmt(value: float) -> str:
+    return f"{value:g}"
+
+
+@pdb.command("check")
+@click.argument("path", type=click.Path(path_type=Path))
+def check_cmd(path: Path) -> None:
+    """Validate a PDB folder: exit 0 when valid, 1 with every problem listed otherwise.
+
+    \b
+    Example:
+      vnav pdb check pdb/A320
+    """
+    from vnav_cli.pdb.format import check_pdb  # noqa: PLC0415
+
+    problems = check_pdb(path)
+    if problems:
+        for problem in problems:
+            click.echo(problem, err=True)
+        click.echo(f"{path}: {len(problems)} problem(s)", err=True)
+        raise SystemExit(1)
+    click.echo(f"{path}: valid vnav-pdb/1")
+
+
+@pdb.command("build")
+@click.option("--model", "model_name", type=click.Choice(["openap"]), default="openap",
+              show_default=True, help="Aircraft performance model to integrate.")
+@click.option("--aircraft", required=True, help="Aircraft type code, e.g. A320, B738, A333, E190.")
+@click.option("-o", "--output", "out_dir", type=click.Path(path_type=Path), required=True,
+              help="Folder to write the PDB into (created).")
+def build_cmd(model_name: str, aircraft: str, out_dir: Path) -> None:
+    """Build a PDB by integrating an aircraft model band by band (needs vnav-cli[model]).
+
+    \b
+    Example:
+      vnav pdb build --model openap --aircraft A320 -o pdb/A320
+    """
+    from vnav_cli.model.builder import build_pdb  # noqa: PLC0415
+
+    start = time.perf_counter()
+    names = ["climb_ias", "climb_accel", "climb_mach", "cruise_mach", "descent_mach",
+             "descent_decel", "descent_ias", "writing"]
+
+    def progress(step: str) -> None:
+        i = names.index(step) + 1 if step in names else 0
+        click.echo(f"[{i}/{len(names)}] {step} ({time.perf_counter() - start:.1f} s)", err=True)
+
+    path, report = build_pdb(aircraft, out_dir, progress)
+    total = sum(report.cells.values())
+    beyond = sum(report.beyond_envelope.values())
+    click.echo(
+        f"wrote {path}: {total} grid cells in 7 tables, {beyond} beyond the aircraft's envelope "
+        f"(tabulated at minimum rates; see build: in aircraft.yaml), "
+        f"{time.perf_counter() - start:.1f} s"
+    )

@@ -1,0 +1,16 @@
+"""From plan text to a costed flight: parse, load the PDB, build the route, run the engine."""
+
+from __future__ import annotations
+
+from vnav_cli.engine.flight import cost_flight
+from vnav_cli.engine.result import FlightResult
+from vnav_cli.plan import check_against_route, parse_plan
+from vnav_cli.route import build_route
+
+
+def cost_plan_text(text: str, source: str) -> FlightResult:
+    """Cost one flight plan given as YAML text (`source` names it in error messages)."""
+    plan, pdb = parse_plan(text, source)
+    route = build_route(plan.places())
+    check_against_route(plan, route.length_nm)
+    return cost_flight(pdb, plan, route)

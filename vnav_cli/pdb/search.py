@@ -1,0 +1,87 @@
+"""Where PDBs are found: the shipped folder, then the folders of VNAV_PDB_PATH."""
+
+from __future__ import annotations
+
+import functools
+import importlib.resources
+import importlib.util
+import os
+from pathlib import Path
+
+from vnav_cli.errors import PdbError
+from vnav_cli.pdb.format import AIRCRAFT_FILE, Pdb, read_pdb
+
+ENV_VAR = "VNAV_PDB_PATH"
+_SHIPPED_PACKAGE = "vnav_cli.shipped_pdb"
+
+
+def shipped_pdb_dir() -> Path:
+    """The folder of the open PDBs that ship with vnav (the repository's top-level pdb/)."""
+    try:
+        folder = importlib.resources.files(_SHIPPED_PACKAGE)
+    except ModuleNotFoundError:
+        # Running from a source tree that was never installed: pdb/ sits beside vnav_cli/.
+        return Path(__file__).resolve().parents[2] / "pdb"
+    if isinstance(folder, Path):
+        return folder
+    # The folder has no __init__.py, so it may import as a namespace package (a MultiplexedPath).
+    spec = importlib.util.find_spec(_SHIPPED_PACKAGE)
+    locations = list(spec.submodule_search_locations or []) if spec else []
+    return Path(locations[0]) if locations else Path(__file__).resolve().parents[2] / "pdb"
+
+
+def search_path() -> list[Path]:
+    """The folders searched for PDBs by name, in order: shipped first, then VNAV_PDB_PATH."""
+    extra = os.environ.get(ENV_VAR, "")
+    return [shipped_pdb_dir(), *(Path(p).expanduser() for p in extra.split(os.pathsep) if p)]
+
+
+def list_pdbs() -> list[tuple[str, Path]]:
+    """Every PDB on the search path as (name, folder); the first of two same names wins."""
+    found: dict[str, Path] = {}
+    for folder in search_path():
+        if not folder.is_dir():
+            continue
+        for sub in sorted(folder.iterdir()):
+            if sub.name not in found and (sub / AIRCRAFT_FILE).is_file():
+                found[sub.name] = sub
+    return list(found.items())
+
+
+def _is_explicit_path(name_or_path: str) -> bool:
+    # A backslash counts everywhere, as in flight plans: no aircraft name contains one.
+    separators = {os.sep, "/", "\\", *([os.altsep] if os.altsep else [])}
+    return name_or_path.startswith((".", "~")) or any(s in name_or_path for s in separators)
+
+
+def find_pdb(name_or_path: str, allow_path: bool = True) -> Path:
+    """The folder of a PDB given by name (on the search path) or, if allowed, by path."""
+    if allow_path and _is_explicit_path(name_or_path):
+        folder = Path(name_or_path).expanduser()
+        if not folder.is_dir():
+            raise PdbError(f"{name_or_path}: no such PDB folder")
+        return folder
+    available = list_pdbs()
+    by_name = dict(available)
+    if name_or_path in by_name:
+        return by_name[name_or_path]
+    # Aircraft types are often typed in lower case (a320): accept that when it is unambiguous.
+    folded = [p for n, p in available if n.casefold() == name_or_path.casefold()]
+    if len(folded) == 1:
+        return folded[0]
+    names = ", ".join(n for n, _ in available) or "none"
+    where = os.pathsep.join(str(p) for p in search_path())
+    raise PdbError(
+        f"unknown aircraft {name_or_path!r}; available: {names} (search path: {where}; "
+        f"add folders with {ENV_VAR})"
+    )
+
+
+def load_pdb(name_or_path: str) -> Pdb:
+    """The PDB of an aircraft name or folder, read once per process and folder."""
+    return _read_cached(find_pdb(name_or_path).resolve())
+
+
+@functools.lru_cache(maxsize=16)
+def _read_cached(folder: Path) -> Pdb:
+    return read_pdb(folder)

@@ -1,0 +1,314 @@
+"""PDB tables on a dense grid and their multilinear interpolation (no extrapolation)."""
+
+from __future__ import annotations
+
+from bisect import bisect_right
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+import numpy as np
+
+from vnav_cli.errors import PdbError, PdbRangeError
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    """The columns of one of the seven PDB tables, axes in canonical order."""
+
+    axes: tuple[str, ...]
+    outputs: tuple[str, ...]
+    description: str
+    optional_axes: tuple[str, ...] = ()
+
+    @property
+    def columns(self) -> tuple[str, ...]:
+        """Every column a file of this table may hold: axes, optional axes, outputs."""
+        return self.axes + self.optional_axes + self.outputs
+
+
+_BAND = ("fuel_kg", "distance_nm")
+_SPEED_BAND = ("ias_kt", "weight_kg", "isa_dev_c", "altitude_ft")
+_MACH_BAND = ("mach", "weight_kg", "isa_dev_c", "altitude_ft")
+_SPEED_CHANGE = ("weight_kg", "ias_kt", "altitude_ft", "delta_ias_kt")
+
+# Read-only: the tables of the format are fixed (changing them means a new format number).
+TABLE_SPECS: Mapping[str, TableSpec] = MappingProxyType(
+    {
+        "climb_ias": TableSpec(_SPEED_BAND, _BAND, "1,000 ft climb bands at constant IAS"),
+        "climb_accel": TableSpec(
+            _SPEED_CHANGE,
+            ("fuel_kg", "distance_nm", "altitude_gain_ft"),
+            "accelerations while climbing",
+            optional_axes=("isa_dev_c",),
+        ),
+        "climb_mach": TableSpec(_MACH_BAND, _BAND, "1,000 ft climb bands at constant Mach"),
+        "cruise_mach": TableSpec(_MACH_BAND, ("fuel_flow_kg_h",), "level flight fuel flow"),
+        "descent_mach": TableSpec(_MACH_BAND, _BAND, "1,000 ft descent bands at constant Mach"),
+        "descent_decel": TableSpec(
+            _SPEED_CHANGE,
+            ("fuel_kg", "distance_nm", "altitude_loss_ft"),
+            "decelerations while descending",
+            optional_axes=("isa_dev_c",),
+        ),
+        "descent_ias": TableSpec(_SPEED_BAND, _BAND, "1,000 ft descent bands at constant IAS"),
+    }
+)
+
+# A coordinate this far beyond a bound, relative to the axis' range, is rounding noise: clamp it.
+_CLAMP_FRACTION = 1e-9
+
+
+def fmt_number(x: float) -> str:
+    """A number written compactly for a message: 45000, 0.82, 1013.25."""
+    return f"{x:.12g}"
+
+
+class _Kernel:
+    """What the scalar lookups need, computed once per table, as plain Python lists and ints."""
+
+    __slots__ = (
+        "axes",
+        "combine",
+        "flat",
+        "flat_all",
+        "grids",
+        "last",
+        "n",
+        "name",
+        "offsets",
+        "strides",
+        "tol",
+    )
+
+    def __init__(self, table: Table) -> None:
+        self.name = table.name
+        self.axes = table.axes
+        self.n = len(table.axes)
+        self.grids = tuple(g.tolist() for g in table.grids)
+        self.last = tuple(len(g) - 2 for g in table.grids)
+        self.tol = tuple(_CLAMP_FRACTION * float(g[-1] - g[0]) for g in table.grids)
+        strides = [1] * self.n
+        for k in range(self.n - 2, -1, -1):
+            strides[k] = strides[k + 1] * table.grids[k + 1].size
+        self.strides = tuple(strides)
+        # Corner c of a cell has bit (n-1-k) set when it sits at the upper node of axis k.
+        self.offsets = [
+            sum(s for k, s in enumerate(strides) if c >> (self.n - 1 - k) & 1)
+            for c in range(1 << self.n)
+        ]
+        self.flat = {o: table.values[o].ravel().tolist() for o in table.outputs}
+        self.flat_all = tuple(self.flat[o] for o in table.outputs)
+        self.combine: Callable[[list[float], int, list[float]], float] = (
+            self._combine4 if self.n == 4 else self._combine
+        )
+
+    def range_error(self, k: int, x: float) -> PdbRangeError:
+        """The error for coordinate x of axis k outside the grid."""
+        g = self.grids[k]
+        return PdbRangeError(
+            f"{self.name}: {self.axes[k]} {fmt_number(x)} is outside the table's grid "
+            f"{fmt_number(g[0])}..{fmt_number(g[-1])}"
+        )
+
+    def bracket(self, coords: Sequence[float]) -> tuple[int, list[float]]:
+        """Flat index of the enclosing cell's first corner and the fraction along each axis."""
+        if len(coords) != self.n:
+            raise TypeError(f"{self.name}: {len(coords)} coordinates for axes {self.axes}")
+        grids, last, strides = self.grids, self.last, self.strides
+        base = 0
+        ts = []
+        for k, x in enumerate(coords):
+            g = grids[k]
+            i = bisect_right(g, x) - 1
+            if i < 0 or i > last[k]:
+                i, x = self._edge(k, x)
+            lo = g[i]
+            # Division rather than a precomputed inverse: it makes t exactly 1.0 at the top node.
+            ts.append((x - lo) / (g[i + 1] - lo))
+            base += i * strides[k]
+        return base, ts
+
+    def _edge(self, k: int, x: float) -> tuple[int, float]:
+        """Clamp a coordinate at or within rounding of a bound; raise beyond it or for NaN."""
+        g = self.grids[k]
+        if g[0] - self.tol[k] <= x < g[0]:
+            return 0, g[0]
+        if g[-1] <= x <= g[-1] + self.tol[k]:
+            return self.last[k], g[-1]
+        raise self.range_error(k, x)
+
+    def _combine(self, f: list[float], base: int, ts: list[float]) -> float:
+        """Reduce the 2^n corners of the cell, last axis first (any number of axes)."""
+        vals = [f[base + o] for o in self.offsets]
+        h = len(vals)
+        for t in reversed(ts):
+            u = 1.0 - t
+            h >>= 1
+            for j in range(h):
+                vals[j] = vals[2 * j] * u + vals[2 * j + 1] * t
+        return vals[0]
+
+    def _combine4(self, f: list[float], b: int, ts: list[float]) -> float:
+        """The 4-axis case unrolled: most PDB tables have 4 axes and this halves the cost."""
+        s0, s1, s2, s3 = self.strides
+        t0, t1, t2, t3 = ts
+        u1, u2, u3 = 1.0 - t1, 1.0 - t2, 1.0 - t3
+        c, d = b + s2, b + s1
+        e = d + s2
+        a0 = (f[b] * u3 + f[b + s3] * t3) * u2 + (f[c] * u3 + f[c + s3] * t3) * t2
+        a1 = (f[d] * u3 + f[d + s3] * t3) * u2 + (f[e] * u3 + f[e + s3] * t3) * t2
+        b += s0
+        c, d = b + s2, b + s1
+        e = d + s2
+        a2 = (f[b] * u3 + f[b + s3] * t3) * u2 + (f[c] * u3 + f[c + s3] * t3) * t2
+        a3 = (f[d] * u3 + f[d + s3] * t3) * u2 + (f[e] * u3 + f[e + s3] * t3) * t2
+        return (a0 * u1 + a1 * t1) * (1.0 - t0) + (a2 * u1 + a3 * t1) * t0
+
+
+@dataclass(frozen=True, eq=False)
+class Table:
+    """One PDB table: outputs on a dense grid of axis values, interpolated multilinearly."""
+
+    name: str
+    axes: tuple[str, ...]
+    grids: tuple[np.ndarray, ...] = field(repr=False)
+    outputs: tuple[str, ...]
+    values: dict[str, np.ndarray] = field(repr=False)
+    _kernel: _Kernel = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        """Check the shapes, freeze the arrays and precompute what the lookups need."""
+        object.__setattr__(self, "axes", tuple(self.axes))
+        object.__setattr__(self, "outputs", tuple(self.outputs))
+        if set(self.values) != set(self.outputs):
+            raise PdbError(f"{self.name}: values for {sorted(self.values)}, not {self.outputs}")
+        # Copies, so that freezing them below cannot surprise the caller who owns the originals.
+        grids = tuple(np.array(g, dtype=np.float64) for g in self.grids)
+        values = {o: np.array(self.values[o], dtype=np.float64, order="C") for o in self.outputs}
+        object.__setattr__(self, "grids", grids)
+        object.__setattr__(self, "values", values)
+        self._validate()
+        for a in (*grids, *values.values()):
+            a.flags.writeable = False
+        object.__setattr__(self, "_kernel", _Kernel(self))
+
+    def _validate(self) -> None:
+        """Raise PdbError, naming the table, if the grid and the values do not fit together."""
+        spec = TABLE_SPECS.get(self.name)
+        if spec is not None:
+            if self.axes not in (spec.axes, spec.axes + spec.optional_axes):
+                raise PdbError(f"{self.name}: axes {self.axes} are not {spec.axes} (in this order)")
+            if self.outputs != spec.outputs:
+                raise PdbError(f"{self.name}: outputs {self.outputs} are not {spec.outputs}")
+        if not self.axes or len(set(self.axes)) != len(self.axes):
+            raise PdbError(f"{self.name}: axes {self.axes} must be distinct, and at least one")
+        if len(self.grids) != len(self.axes):
+            raise PdbError(f"{self.name}: {len(self.grids)} grids for {len(self.axes)} axes")
+        for axis, g in zip(self.axes, self.grids, strict=True):
+            if g.ndim != 1 or g.size < 2 or not np.all(np.isfinite(g)) or np.any(np.diff(g) <= 0):
+                raise PdbError(
+                    f"{self.name}: the grid of {axis} must hold 2 or more increasing finite values"
+                )
+        shape = self.shape
+        for o, v in self.values.items():
+            if v.shape != shape:
+                raise PdbError(f"{self.name}: {o} has shape {v.shape}, the grid {shape}")
+            if not np.all(np.isfinite(v)):
+                raise PdbError(f"{self.name}: {o} holds a NaN or infinite value")
+
+    def __repr__(self) -> str:
+        shape = "x".join(str(g.size) for g in self.grids)
+        return f"Table({self.name!r}, axes={self.axes}, grid {shape}, outputs={self.outputs})"
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """Number of grid values along each axis."""
+        return tuple(g.size for g in self.grids)
+
+    def has_axis(self, axis: str) -> bool:
+        """Whether the table has this axis (e.g. the optional isa_dev_c of climb_accel)."""
+        return axis in self.axes
+
+    def bounds(self, axis: str) -> tuple[float, float]:
+        """Smallest and largest grid value of an axis."""
+        g = self.grids[self._axis_index(axis)]
+        return float(g[0]), float(g[-1])
+
+    def _axis_index(self, axis: str) -> int:
+        try:
+            return self.axes.index(axis)
+        except ValueError:
+            raise KeyError(f"{self.name} has no axis {axis!r}; its axes: {self.axes}") from None
+
+    def _no_output(self, output: str) -> KeyError:
+        return KeyError(f"{self.name} has no output {output!r}; its outputs: {self.outputs}")
+
+    def lookup(self, output: str, *coords: float) -> float:
+        """One output at one point, coordinates in axis order (the scalar fast path)."""
+        kn = self._kernel
+        try:
+            f = kn.flat[output]
+        except KeyError:
+            raise self._no_output(output) from None
+        base, ts = kn.bracket(coords)
+        return kn.combine(f, base, ts)
+
+    def lookup_all(self, *coords: float) -> tuple[float, ...]:
+        """Every output (in `outputs` order) at one point, sharing the cell search."""
+        kn = self._kernel
+        base, ts = kn.bracket(coords)
+        combine = kn.combine
+        return tuple([combine(f, base, ts) for f in kn.flat_all])
+
+    def _bracket_array(
+        self, coords: Sequence[object]
+    ) -> tuple[tuple[int, ...], np.ndarray, list[np.ndarray]]:
+        """The array version of _bracket: shape of the broadcast coordinates, bases, fractions."""
+        kn = self._kernel
+        if len(coords) != kn.n:
+            raise TypeError(f"{self.name}: {len(coords)} coordinates for axes {self.axes}")
+        xs = np.broadcast_arrays(*(np.asarray(c, dtype=np.float64) for c in coords))
+        shape = xs[0].shape
+        base = np.zeros(xs[0].size, dtype=np.intp)
+        ts = []
+        for k, x in enumerate(x.ravel() for x in xs):
+            g = self.grids[k]
+            lo_b, hi_b, tol = g[0], g[-1], kn.tol[k]
+            inside = (x >= lo_b - tol) & (x <= hi_b + tol)
+            if not inside.all():
+                raise kn.range_error(k, float(x[~inside][0]))
+            x = np.clip(x, lo_b, hi_b)
+            i = np.searchsorted(g, x, side="right") - 1
+            np.clip(i, 0, g.size - 2, out=i)
+            lo = g[i]
+            ts.append((x - lo) / (g[i + 1] - lo))
+            base += i * kn.strides[k]
+        return shape, base, ts
+
+    def _combine_array(
+        self, flat: np.ndarray, shape: tuple[int, ...], base: np.ndarray, ts: list[np.ndarray]
+    ) -> np.ndarray:
+        """Depth-first reduction of the 2^n corners, so only n+1 arrays are alive at once."""
+        strides = self._kernel.strides
+        us = [1.0 - t for t in ts]
+
+        def reduce(k: int, idx: np.ndarray) -> np.ndarray:
+            if k == len(ts):
+                return flat[idx]
+            return reduce(k + 1, idx) * us[k] + reduce(k + 1, idx + strides[k]) * ts[k]
+
+        return reduce(0, base).reshape(shape)
+
+    def lookup_array(self, output: str, *coords: object) -> np.ndarray:
+        """One output at many points: coordinates are arrays broadcast against each other."""
+        if output not in self.values:
+            raise self._no_output(output)
+        shape, base, ts = self._bracket_array(coords)
+        return self._combine_array(self.values[output].ravel(), shape, base, ts)
+
+    def lookup_all_array(self, *coords: object) -> tuple[np.ndarray, ...]:
+        """Every output (in `outputs` order) at many points, sharing the cell search."""
+        shape, base, ts = self._bracket_array(coords)
+        v = self.values
+        return tuple(self._combine_array(v[o].ravel(), shape, base, ts) for o in self.outputs)

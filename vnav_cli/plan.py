@@ -1,0 +1,665 @@
+"""The YAML flight plan: a flat mapping parsed with line numbers and validated against the aircraft.
+
+The YAML is composed into nodes with a safe loader that refuses anchors and aliases (so an alias
+bomb fails at its first anchor) and the Python values are built here from those nodes, so every
+key keeps its line and every error reads `FILE:LINE: KEY: what is wrong`. docs/flight-plan.md is
+the user's description of the format; the rules below are the ones it lists.
+"""
+
+from __future__ import annotations
+
+import bisect
+import difflib
+import math
+import operator
+import os
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any, NoReturn
+
+import yaml
+
+from vnav_cli.errors import FlightPlanError, PdbError, RouteError
+from vnav_cli.route import Place, find_airport
+
+MAX_PLAN_BYTES = 1 << 20
+KEYS = (
+    "name", "aircraft", "origin", "destination", "weight_kg", "via", "cruise_altitude_ft",
+    "cruise_mach", "climb_ias_kt", "climb_mach", "descent_mach", "descent_ias_kt", "low_ias_kt",
+    "isa_dev_c", "step_climbs", "waypoint_spacing_nm", "cost_index", "tolerance_nm",
+)  # fmt: skip
+REQUIRED_KEYS = ("aircraft", "origin", "destination", "weight_kg")
+# Keys whose default comes from the PDB's aircraft defaults.
+AIRCRAFT_DEFAULT_KEYS = (
+    "cruise_altitude_ft", "cruise_mach", "climb_ias_kt", "climb_mach", "descent_mach",
+    "descent_ias_kt",
+)  # fmt: skip
+DEFAULT_LOW_IAS_KT = 250.0
+DEFAULT_SPACING_NM = 25.0
+DEFAULT_TOLERANCE_NM = 0.5
+STEP_CLIMB_FT = 2000.0
+ISA_LIMIT_C = 60.0
+_MIN_ALTITUDE_FT = 3000.0
+_MIN_MACH = 0.4
+_MIN_IAS_KT = 150.0
+_first = operator.itemgetter(0)
+
+
+@dataclass(frozen=True)
+class StepClimb:
+    """A planned step climb: at at_nm from the origin, climb to altitude_ft; line in the plan."""
+
+    at_nm: float
+    altitude_ft: float
+    line: int
+
+
+@dataclass(frozen=True)
+class FlightPlan:
+    """A validated flight plan, defaults resolved; `lines` maps key paths to 1-based lines."""
+
+    name: str
+    aircraft: str
+    source: str
+    origin: Place
+    destination: Place
+    via: tuple[Place, ...]
+    weight_kg: float
+    cruise_altitude_ft: float
+    cruise_mach: float
+    climb_ias_kt: float
+    climb_mach: float
+    descent_mach: float
+    descent_ias_kt: float
+    low_ias_kt: float
+    isa_dev_c: float
+    isa_profile: tuple[tuple[float, float], ...]
+    step_climbs: tuple[StepClimb, ...]
+    waypoint_spacing_nm: float
+    cost_index_kg_h: float
+    tolerance_nm: float
+    lines: Mapping[str, int] = field(
+        default_factory=lambda: MappingProxyType({}), compare=False, hash=False, repr=False
+    )
+
+    def isa_dev_at(self, distance_nm: float) -> float:
+        """ISA deviation (C) at distance_nm along the route: linear between profile points."""
+        profile = self.isa_profile
+        if not profile:
+            return self.isa_dev_c
+        i = bisect.bisect_right(profile, distance_nm, key=_first)
+        if i == 0:
+            return profile[0][1]
+        if i == len(profile):
+            return profile[-1][1]
+        (x0, y0), (x1, y1) = profile[i - 1], profile[i]
+        return y0 + (y1 - y0) * (distance_nm - x0) / (x1 - x0)
+
+    def places(self) -> tuple[Place, ...]:
+        """The route's points: origin, via points, destination."""
+        return (self.origin, *self.via, self.destination)
+
+    def location(self, key: str) -> str:
+        """`FILE:LINE` of a key path such as 'cruise_mach' or 'step_climbs[1].at_nm'."""
+        path = key
+        while path not in self.lines and ("." in path or "[" in path):
+            path = re.sub(r"(\.[^.\[]*|\[\d+\])$", "", path)
+        return f"{self.source}:{self.lines.get(path, self.lines.get('aircraft', 1))}"
+
+    def error(self, key: str, message: str) -> FlightPlanError:
+        """A FlightPlanError reading `FILE:LINE: KEY: message` for a key path of this plan."""
+        return FlightPlanError(f"{self.location(key)}: {key}: {message}")
+
+
+# --- YAML with lines -----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class _Node:
+    """A YAML value (scalar, list of _Node, or dict of str to _Node) and its 1-based line."""
+
+    value: Any
+    line: int
+
+
+class _AnchorError(Exception):
+    def __init__(self, line: int) -> None:
+        super().__init__(line)
+        self.line = line
+
+
+class _PlanLoader(yaml.SafeLoader):
+    """A safe loader that refuses anchors and aliases: no shared nodes, no alias bombs."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+            raise _AnchorError(event.start_mark.line + 1)
+        return super().compose_node(parent, index)
+
+
+_TAG = "tag:yaml.org,2002:"
+# PyYAML (YAML 1.1) reads 4.5e4 or 1e3 as text; unquoted, they are meant as numbers.
+_PLAIN_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+_MAX_DEPTH = 20
+
+
+def _compose(text: str, source: str) -> _Node | None:
+    loader: _PlanLoader | None = None
+    try:
+        loader = _PlanLoader(text)
+        root = loader.get_single_node()
+        return None if root is None else _build(root, loader, source, None, 0)
+    except _AnchorError as exc:
+        raise FlightPlanError(
+            f"{source}:{exc.line}: YAML anchors and aliases (&name, *name) are not allowed in a "
+            "flight plan; write each value out"
+        ) from None
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark is not None else 1
+        what = exc.problem or "cannot parse"
+        if exc.context:
+            since = f" from line {exc.context_mark.line + 1}" if exc.context_mark else ""
+            what = f"{what} ({exc.context}{since})"
+        raise FlightPlanError(f"{source}:{line}: malformed YAML: {what}") from None
+    except yaml.reader.ReaderError as exc:
+        line = text.count("\n", 0, exc.position) + 1
+        raise FlightPlanError(
+            f"{source}:{line}: malformed YAML: character #x{exc.character:04x} is not allowed"
+        ) from None
+    except yaml.YAMLError as exc:
+        message = " ".join(str(exc).split())
+        raise FlightPlanError(f"{source}:1: malformed YAML: {message}") from None
+    except RecursionError:
+        raise FlightPlanError(f"{source}:1: malformed YAML: nested too deeply") from None
+    finally:
+        if loader is not None:
+            loader.dispose()
+
+
+def _build(
+    node: yaml.Node, loader: _PlanLoader, source: str, line: int | None, depth: int
+) -> _Node:
+    own_line = node.start_mark.line + 1
+    if depth > _MAX_DEPTH:
+        raise FlightPlanError(f"{source}:{own_line}: malformed YAML: nested too deeply")
+    if isinstance(node, yaml.ScalarNode):
+        return _Node(_scalar(node, loader, source), own_line)
+    if isinstance(node, yaml.SequenceNode) and node.tag == _TAG + "seq":
+        items = [_build(item, loader, source, None, depth + 1) for item in node.value]
+        return _Node(items, line or own_line)
+    if isinstance(node, yaml.MappingNode) and node.tag == _TAG + "map":
+        entries: dict[str, _Node] = {}
+        key_lines: dict[str, int] = {}
+        for key_node, value_node in node.value:
+            key_line = key_node.start_mark.line + 1
+            if not (isinstance(key_node, yaml.ScalarNode) and key_node.tag == _TAG + "str"):
+                shown = key_node.value if isinstance(key_node, yaml.ScalarNode) else "?"
+                raise FlightPlanError(
+                    _one_line(
+                        f"{source}:{key_line}: {shown}: a key must be a name such as cruise_mach"
+                    )
+                )
+            key = key_node.value
+            if key in entries:
+                raise FlightPlanError(
+                    _one_line(
+                        f"{source}:{key_line}: {key}: duplicate key (first given at line "
+                        f"{key_lines[key]}); give each key once"
+                    )
+                )
+            key_lines[key] = key_line
+            entries[key] = _build(value_node, loader, source, key_line, depth + 1)
+        return _Node(entries, line or own_line)
+    raise FlightPlanError(f"{source}:{own_line}: unsupported YAML tag {_short(node.tag)}")
+
+
+def _scalar(node: yaml.ScalarNode, loader: _PlanLoader, source: str) -> Any:
+    tag = node.tag.removeprefix(_TAG)
+    try:
+        if tag == "str":
+            if node.style is None and _PLAIN_NUMBER.fullmatch(node.value):
+                return float(node.value)
+            return node.value
+        if tag == "timestamp":  # a date is text here (e.g. a name), never a date object
+            return node.value
+        if tag == "null":
+            return None
+        if tag == "bool":
+            return loader.construct_yaml_bool(node)
+        if tag == "int":
+            return loader.construct_yaml_int(node)
+        if tag == "float":
+            return loader.construct_yaml_float(node)
+    except (ValueError, KeyError, IndexError):  # e.g. !!bool maybe, or 5,000 digits
+        raise FlightPlanError(
+            f"{source}:{node.start_mark.line + 1}: malformed YAML: {node.value[:20]!r}"
+            f"{'...' if len(node.value) > 20 else ''} is not a valid {_short(node.tag)}"
+        ) from None
+    raise FlightPlanError(
+        f"{source}:{node.start_mark.line + 1}: unsupported YAML tag {_short(node.tag)}"
+    )
+
+
+def _short(tag: str) -> str:
+    return tag.replace(_TAG, "!!") if tag.startswith(_TAG) else tag
+
+
+def _record_lines(node: _Node, path: str, lines: dict[str, int]) -> None:
+    if isinstance(node.value, dict):
+        for key, child in node.value.items():
+            child_path = f"{path}.{key}" if path else key
+            lines[child_path] = child.line
+            _record_lines(child, child_path, lines)
+    elif isinstance(node.value, list):
+        for index, child in enumerate(node.value):
+            lines[f"{path}[{index}]"] = child.line
+            _record_lines(child, f"{path}[{index}]", lines)
+
+
+# --- validation ----------------------------------------------------------------------------------
+
+
+def _one_line(message: str) -> str:
+    """The message with newlines and other unprintable characters escaped, as one line."""
+    if message.isprintable():
+        return message
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in message)
+
+
+def _fmt(x: float) -> str:
+    if math.isfinite(x) and x == int(x) and abs(x) < 1e15:
+        return str(int(x))
+    return repr(float(x))
+
+
+def _what(value: Any) -> str:
+    if value is None:
+        return "no value (null)"
+    if isinstance(value, bool):
+        return f"{str(value).lower()} (a yes/no value)"
+    if isinstance(value, str):
+        return f"text {value[:40]!r}"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    return f"the number {str(value)[:20]}"
+
+
+@dataclass(frozen=True)
+class _Range:
+    """Allowed values of a number: low..high (high None: no upper limit), with their names."""
+
+    low: float
+    low_name: str
+    high: float | None
+    high_name: str
+    unit: str
+
+    def allowed(self) -> str:
+        unit = f" {self.unit}" if self.unit else ""
+        if self.high is None:
+            return f"a number of at least {_fmt(self.low)}{unit}"
+        return f"a number from {_fmt(self.low)} to {_fmt(self.high)}{unit}"
+
+
+def _fixed(low: float, high: float | None, unit: str) -> _Range:
+    unit_text = f" {unit}" if unit else ""
+    high_name = "" if high is None else f"the maximum {_fmt(high)}{unit_text}"
+    return _Range(low, f"the minimum {_fmt(low)}{unit_text}", high, high_name, unit)
+
+
+class _Checker:
+    """Reads typed, range-checked values out of the nodes; every failure names FILE:LINE: KEY."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, line: int, key: str, message: str) -> NoReturn:
+        raise FlightPlanError(_one_line(f"{self.source}:{line}: {key}: {message}"))
+
+    def keys(
+        self, node: _Node, path: str, known: tuple[str, ...], required: tuple[str, ...]
+    ) -> None:
+        for key, child in sorted(node.value.items(), key=lambda item: item[1].line):
+            if key not in known:
+                close = difflib.get_close_matches(key, known, n=1)
+                hint = (
+                    f"did you mean '{close[0]}'?" if close else f"the keys are {', '.join(known)}"
+                )
+                shown = key if key.strip() else repr(key)
+                self.fail(child.line, f"{path}{shown}", f"unknown key {key!r}; {hint}")
+        for key in required:
+            if key not in node.value:
+                self.fail(node.line, f"{path}{key}", f"missing; required: {', '.join(required)}")
+
+    def number(self, node: _Node, key: str, allowed: _Range, note: str = "") -> float:
+        value = node.value
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            self.fail(node.line, key, f"expected {allowed.allowed()}, got {_what(value)}")
+        try:
+            x = float(value)
+        except OverflowError:
+            self.fail(
+                node.line, key, f"{str(value)[:20]}... is too large; allowed: {allowed.allowed()}"
+            )
+        shown = _fmt(x) + note
+        if not math.isfinite(x):
+            self.fail(
+                node.line, key, f"{shown} is not a finite number; allowed: {allowed.allowed()}"
+            )
+        if x < allowed.low:
+            self.fail(node.line, key, f"{shown} is below {allowed.low_name}")
+        if allowed.high is not None and x > allowed.high:
+            self.fail(node.line, key, f"{shown} is above {allowed.high_name}")
+        return x
+
+    def text(self, node: _Node, key: str, what: str) -> str:
+        if not isinstance(node.value, str) or not node.value.strip():
+            got = "empty text" if isinstance(node.value, str) else _what(node.value)
+            self.fail(node.line, key, f"expected {what}, got {got}")
+        return node.value.strip()
+
+    def items(self, node: _Node, key: str, what: str) -> list[_Node]:
+        if not isinstance(node.value, list):
+            self.fail(node.line, key, f"expected {what}, got {_what(node.value)}")
+        return node.value
+
+    def mapping(
+        self, node: _Node, key: str, known: tuple[str, ...], required: tuple[str, ...]
+    ) -> dict[str, _Node]:
+        if not isinstance(node.value, dict):
+            what = "a mapping {" + ", ".join(known) + "}"
+            self.fail(node.line, key, f"expected {what}, got {_what(node.value)}")
+        self.keys(node, f"{key}.", known, required)
+        return node.value
+
+    def place(self, node: _Node, key: str) -> Place:
+        if isinstance(node.value, str):
+            try:
+                return find_airport(node.value)
+            except RouteError as exc:
+                self.fail(node.line, key, f"{exc}; give an airport code or {{lat: ..., lon: ...}}")
+        if not isinstance(node.value, dict):
+            what = "an ICAO or IATA airport code, or {lat: ..., lon: ...}"
+            self.fail(node.line, key, f"expected {what}, got {_what(node.value)}")
+        entries = self.mapping(node, key, ("lat", "lon", "name"), ("lat", "lon"))
+        lat = self.number(entries["lat"], f"{key}.lat", _fixed(-90.0, 90.0, "degrees"))
+        lon = self.number(entries["lon"], f"{key}.lon", _fixed(-180.0, 180.0, "degrees"))
+        name = None
+        if "name" in entries:
+            name = self.text(entries["name"], f"{key}.name", "text naming the point")
+        return Place(code=None, name=name, lat=lat, lon=lon)
+
+
+def _is_explicit_path(aircraft: str) -> bool:
+    return "/" in aircraft or "\\" in aircraft or aircraft.startswith((".", "~"))
+
+
+def _load_by_default(name_or_path: str) -> Any:
+    from vnav_cli.pdb.search import find_pdb, load_pdb
+
+    if _is_explicit_path(name_or_path):
+        return load_pdb(name_or_path)
+    # A bare name must come from the PDB search path, never from a file of that name here.
+    return load_pdb(str(find_pdb(name_or_path, allow_path=False)))
+
+
+def _aircraft_path(aircraft: str, source: str) -> str:
+    """The name, or the explicit path with ~ expanded and relative to the plan's directory."""
+    if not _is_explicit_path(aircraft):
+        return aircraft
+    expanded = os.path.expanduser(aircraft)
+    base = os.path.dirname(source) if source != "<stdin>" else ""
+    # Joined as text, not through Path, so that './E190' keeps the './' that marks it a path.
+    if base and not os.path.isabs(expanded):
+        return os.path.join(base, expanded)
+    return expanded
+
+
+def parse_plan(
+    text: str, source: str, load_pdb: Callable[[str], Any] | None = None
+) -> tuple[FlightPlan, Any]:
+    """The validated plan in text (source names it in messages) and the PDB it flies."""
+    if len(text) > MAX_PLAN_BYTES:
+        raise FlightPlanError(f"{source}:1: larger than 1 MiB; is it a flight plan?")
+    root = _compose(text, source)
+    if root is None:
+        raise FlightPlanError(
+            f"{source}:1: empty flight plan; required: {', '.join(REQUIRED_KEYS)}"
+        )
+    if not isinstance(root.value, dict):
+        raise FlightPlanError(
+            f"{source}:{root.line}: expected a mapping of keys to values ('key: value' lines), "
+            f"got {_what(root.value)}"
+        )
+    lines: dict[str, int] = {}
+    _record_lines(root, "", lines)
+    check = _Checker(source)
+    check.keys(root, "", KEYS, REQUIRED_KEYS)
+    given: dict[str, _Node] = root.value
+
+    aircraft = check.text(given["aircraft"], "aircraft", "a PDB name such as E190, or a path")
+    aircraft_line = given["aircraft"].line
+    try:
+        pdb = (load_pdb or _load_by_default)(_aircraft_path(aircraft, source))
+    except PdbError as exc:
+        check.fail(aircraft_line, "aircraft", str(exc))
+    info = pdb.aircraft
+    defaults: Mapping[str, Any] = info.defaults or {}
+
+    def value(key: str, allowed: _Range, fallback: tuple[float, str] | None = None) -> float:
+        """The plan's value, else the aircraft's default, else the fallback (value, its name)."""
+        if key in given:
+            return check.number(given[key], key, allowed)
+        if key in AIRCRAFT_DEFAULT_KEYS and defaults.get(key) is not None:
+            default = _Node(defaults[key], aircraft_line)
+            return check.number(default, key, allowed, " (the aircraft's default)")
+        if fallback is not None:
+            note = f" (from {fallback[1]})"
+            return check.number(_Node(fallback[0], aircraft_line), key, allowed, note)
+        check.fail(
+            aircraft_line,
+            key,
+            f"not given, and aircraft {aircraft} has no default; give {allowed.allowed()}",
+        )
+
+    name = Path(source).stem if source != "<stdin>" else "stdin"
+    if "name" in given:
+        name = check.text(given["name"], "name", "text naming the flight")
+    origin = check.place(given["origin"], "origin")
+    via_nodes = (
+        check.items(given["via"], "via", "a list of points, e.g. [CYWG]") if "via" in given else []
+    )
+    via = tuple(check.place(item, f"via[{i}]") for i, item in enumerate(via_nodes))
+    destination = check.place(given["destination"], "destination")
+    _check_consecutive(
+        check, [given["origin"], *via_nodes, given["destination"]], (origin, *via, destination)
+    )
+
+    weight, altitude, mach, ias = _limits(info)
+    weight_kg = check.number(given["weight_kg"], "weight_kg", weight)
+    if weight_kg <= 0.0:
+        check.fail(given["weight_kg"].line, "weight_kg", f"{_fmt(weight_kg)} is not above 0 kg")
+    cruise_altitude_ft = value("cruise_altitude_ft", altitude)
+    cruise_mach = value("cruise_mach", mach)
+    climb_ias_kt = value("climb_ias_kt", ias)
+    climb_mach = value("climb_mach", mach, (cruise_mach, "cruise_mach"))
+    descent_mach = value("descent_mach", mach, (cruise_mach, "cruise_mach"))
+    descent_ias_kt = value("descent_ias_kt", ias, (climb_ias_kt, "climb_ias_kt"))
+    low_ias_kt = value("low_ias_kt", ias, (DEFAULT_LOW_IAS_KT, "the default"))
+    # The PDB accelerates in climb and decelerates in descent at 10,000 ft, never the reverse.
+    for key, ias_kt, phase in (
+        ("climb_ias_kt", climb_ias_kt, "the climb accelerates"),
+        ("descent_ias_kt", descent_ias_kt, "the descent decelerates"),
+    ):
+        if ias_kt < low_ias_kt:
+            line = given[key].line if key in given else aircraft_line
+            message = (
+                f"{_fmt(ias_kt)} is below low_ias_kt {_fmt(low_ias_kt)}; {phase} to it at 10,000 ft"
+            )
+            check.fail(line, key, message)
+    isa_dev_c, isa_profile = _isa(check, given)
+    plan = FlightPlan(
+        name=name,
+        aircraft=aircraft,
+        source=source,
+        origin=origin,
+        destination=destination,
+        via=via,
+        weight_kg=weight_kg,
+        cruise_altitude_ft=cruise_altitude_ft,
+        cruise_mach=cruise_mach,
+        climb_ias_kt=climb_ias_kt,
+        climb_mach=climb_mach,
+        descent_mach=descent_mach,
+        descent_ias_kt=descent_ias_kt,
+        low_ias_kt=low_ias_kt,
+        isa_dev_c=isa_dev_c,
+        isa_profile=isa_profile,
+        step_climbs=_step_climbs(check, given, cruise_altitude_ft, altitude),
+        waypoint_spacing_nm=value(
+            "waypoint_spacing_nm", _fixed(1.0, 500.0, "nm"), (DEFAULT_SPACING_NM, "the default")
+        ),
+        cost_index_kg_h=value("cost_index", _fixed(0.0, None, "kg/h"), (0.0, "the default")),
+        tolerance_nm=value(
+            "tolerance_nm", _fixed(0.01, 50.0, "nm"), (DEFAULT_TOLERANCE_NM, "the default")
+        ),
+        lines=MappingProxyType(lines),
+    )
+    return plan, pdb
+
+
+def _limits(info: Any) -> tuple[_Range, _Range, _Range, _Range]:
+    """The allowed weight, altitude, Mach and IAS ranges of the aircraft info of a PDB."""
+    oew, mtow, max_ft = float(info.oew_kg), float(info.mtow_kg), float(info.max_altitude_ft)
+    mmo, vmo = float(info.mmo), float(info.vmo_kt)
+    return (
+        _Range(
+            oew, f"the aircraft's OEW {_fmt(oew)} kg",
+            mtow, f"the aircraft's MTOW {_fmt(mtow)} kg", "kg",
+        ),
+        _Range(
+            _MIN_ALTITUDE_FT, f"the minimum {_fmt(_MIN_ALTITUDE_FT)} ft",
+            max_ft, f"the aircraft's maximum altitude {_fmt(max_ft)} ft", "ft",
+        ),
+        _Range(_MIN_MACH, f"the minimum {_MIN_MACH}", mmo, f"the aircraft's MMO {_fmt(mmo)}", ""),
+        _Range(
+            _MIN_IAS_KT, f"the minimum {_fmt(_MIN_IAS_KT)} kt",
+            vmo, f"the aircraft's VMO {_fmt(vmo)} kt", "kt",
+        ),
+    )  # fmt: skip
+
+
+def _check_consecutive(check: _Checker, nodes: list[_Node], points: tuple[Place, ...]) -> None:
+    paths = ["origin", *(f"via[{i}]" for i in range(len(points) - 2)), "destination"]
+    for i in range(1, len(points)):
+        if (points[i].lat, points[i].lon) == (points[i - 1].lat, points[i - 1].lon):
+            same = f"{points[i].label()} is the same place as {paths[i - 1]}"
+            message = f"{same}; consecutive points must differ"
+            check.fail(nodes[i].line, paths[i], message)
+
+
+def _isa(check: _Checker, given: dict[str, _Node]) -> tuple[float, tuple[tuple[float, float], ...]]:
+    isa = _fixed(-ISA_LIMIT_C, ISA_LIMIT_C, "C")
+    node = given.get("isa_dev_c")
+    if node is None:
+        return 0.0, ()
+    if not isinstance(node.value, list):
+        if isinstance(node.value, bool) or not isinstance(node.value, int | float):
+            what = f"{isa.allowed()}, or a list of {{at_nm, isa_dev_c}} points"
+            check.fail(node.line, "isa_dev_c", f"expected {what}, got {_what(node.value)}")
+        return check.number(node, "isa_dev_c", isa), ()
+    if not node.value:
+        check.fail(node.line, "isa_dev_c", "empty list; give at least one {at_nm, isa_dev_c} point")
+    profile: list[tuple[float, float]] = []
+    for index, item in enumerate(node.value):
+        path = f"isa_dev_c[{index}]"
+        point = check.mapping(item, path, ("at_nm", "isa_dev_c"), ("at_nm", "isa_dev_c"))
+        at_nm = check.number(point["at_nm"], f"{path}.at_nm", _fixed(0.0, None, "nm"))
+        if profile and at_nm <= profile[-1][0]:
+            message = (
+                f"{_fmt(at_nm)} is not after the previous point's {_fmt(profile[-1][0])} nm; "
+                "points must be in increasing at_nm order"
+            )
+            check.fail(point["at_nm"].line, f"{path}.at_nm", message)
+        profile.append((at_nm, check.number(point["isa_dev_c"], f"{path}.isa_dev_c", isa)))
+    return profile[0][1], tuple(profile)
+
+
+def _step_climbs(
+    check: _Checker, given: dict[str, _Node], cruise_altitude_ft: float, altitude: _Range
+) -> tuple[StepClimb, ...]:
+    node = given.get("step_climbs")
+    if node is None:
+        return ()
+    items = check.items(node, "step_climbs", "a list of {at_nm, altitude_ft} step climbs")
+    steps: list[StepClimb] = []
+    previous_ft = cruise_altitude_ft
+    for index, item in enumerate(items):
+        path = f"step_climbs[{index}]"
+        step = check.mapping(item, path, ("at_nm", "altitude_ft"), ("at_nm",))
+        at_node = step["at_nm"]
+        at_nm = check.number(at_node, f"{path}.at_nm", _fixed(0.0, None, "nm"))
+        if at_nm == 0.0:
+            check.fail(
+                at_node.line, f"{path}.at_nm", "0 is not after the origin; allowed: above 0 nm"
+            )
+        if steps and at_nm <= steps[-1].at_nm:
+            message = (
+                f"{_fmt(at_nm)} is not after the previous step climb's {_fmt(steps[-1].at_nm)} nm; "
+                "step climbs must be in increasing at_nm order"
+            )
+            check.fail(at_node.line, f"{path}.at_nm", message)
+        if "altitude_ft" in step:
+            altitude_node, note = step["altitude_ft"], ""
+        else:
+            altitude_node = _Node(previous_ft + STEP_CLIMB_FT, item.line)
+            note = f" (the default: previous altitude {_fmt(previous_ft)} + {_fmt(STEP_CLIMB_FT)})"
+        altitude_ft = check.number(altitude_node, f"{path}.altitude_ft", altitude, note)
+        if altitude_ft <= previous_ft:
+            message = (
+                f"{_fmt(altitude_ft)} is not above the previous cruise altitude "
+                f"{_fmt(previous_ft)} ft; a step climb must climb"
+            )
+            check.fail(altitude_node.line, f"{path}.altitude_ft", message)
+        steps.append(StepClimb(at_nm=at_nm, altitude_ft=altitude_ft, line=item.line))
+        previous_ft = altitude_ft
+    return tuple(steps)
+
+
+def check_against_route(plan: FlightPlan, route_length_nm: float) -> None:
+    """Refuse step climbs and ISA profile points that do not lie on a route of route_length_nm."""
+    span = f"(0..{route_length_nm:.0f} nm)"
+    for index, step in enumerate(plan.step_climbs):
+        if not 0.0 < step.at_nm < route_length_nm:
+            key = f"step_climbs[{index}].at_nm"
+            raise plan.error(key, f"{_fmt(step.at_nm)} is outside the route {span}")
+    for index, (at_nm, _) in enumerate(plan.isa_profile):
+        if not 0.0 <= at_nm <= route_length_nm:
+            key = f"isa_dev_c[{index}].at_nm"
+            raise plan.error(key, f"{_fmt(at_nm)} is outside the route {span}")
+
+
+def read_plan(path: Path, load_pdb: Callable[[str], Any] | None = None) -> tuple[FlightPlan, Any]:
+    """The validated plan in the file at path (at most 1 MiB of UTF-8) and the PDB it flies."""
+    try:
+        with path.open("rb") as stream:
+            data = stream.read(MAX_PLAN_BYTES + 1)
+    except OSError as exc:
+        raise FlightPlanError(
+            f"{path}: cannot read the flight plan: {exc.strerror or exc}"
+        ) from None
+    if len(data) > MAX_PLAN_BYTES:
+        raise FlightPlanError(f"{path}: larger than 1 MiB; is it a flight plan?")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise FlightPlanError(f"{path}:{line}: not UTF-8 text") from None
+    return parse_plan(text, str(path), load_pdb)

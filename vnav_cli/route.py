@@ -1,0 +1,224 @@
+"""Airports and great-circle (WGS84 geodesic) routes: legs, positions and equidistant waypoints.
+
+Every geodesic computation goes through one lazily created `pyproj.Geod(ellps="WGS84")`. pyproj
+takes longitude first and works in metres; this module converts to nautical miles (1852 m) the
+moment a value leaves pyproj, so everything outside it is (lat, lon) in degrees and distances in nm.
+Airports come from the `airportsdata` package, loaded on first use (never at import time).
+"""
+
+from __future__ import annotations
+
+import bisect
+import functools
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import numpy.typing as npt
+
+from vnav_cli.errors import RouteError
+
+if TYPE_CHECKING:
+    from pyproj import Geod
+
+NM_M = 1852.0
+# A distance this close outside the route is rounding, not a caller's mistake.
+SLACK_NM = 1e-6
+# Two consecutive points closer than this make a leg with no direction.
+MIN_LEG_NM = 1e-6
+
+
+@dataclass(frozen=True)
+class Place:
+    """A point of a route: an airport (code and name) or a bare latitude/longitude in degrees."""
+
+    code: str | None
+    name: str | None
+    lat: float
+    lon: float
+
+    def label(self) -> str:
+        """A short text for messages: the code, else the name, else 'lat,lon'."""
+        if self.code:
+            return self.code
+        if self.name:
+            return self.name
+        return f"{self.lat:.4f},{self.lon:.4f}"
+
+
+@functools.cache
+def _geod() -> Geod:
+    from pyproj import Geod
+
+    return Geod(ellps="WGS84")
+
+
+@functools.cache
+def _airports_by_icao() -> dict[str, Any]:
+    import airportsdata
+
+    return airportsdata.load()
+
+
+@functools.cache
+def _airports_by_iata() -> dict[str, Any]:
+    import airportsdata
+
+    return airportsdata.load("IATA")
+
+
+def find_airport(code: str) -> Place:
+    """The airport of an ICAO (4 letters) or IATA (3 letters) code, case-insensitive."""
+    key = code.strip().upper()
+    if len(key) == 4:
+        entry = _airports_by_icao().get(key)
+    elif len(key) == 3:
+        entry = _airports_by_iata().get(key)
+    else:
+        entry = None
+    if entry is None:
+        shown = code if code.isprintable() else repr(code)[1:-1]
+        raise RouteError(f"unknown airport '{shown}' (not an ICAO or IATA code in airportsdata)")
+    return Place(
+        code=entry["icao"] or key,
+        name=entry["name"] or None,
+        lat=float(entry["lat"]),
+        lon=float(entry["lon"]),
+    )
+
+
+def inverse_nm(start: Place, end: Place) -> tuple[float, float]:
+    """Geodesic distance (nm) and initial azimuth (degrees from true north) from start to end."""
+    azimuth_deg, _, distance_m = _geod().inv(start.lon, start.lat, end.lon, end.lat)
+    return distance_m / NM_M, azimuth_deg
+
+
+def _check_place(place: Place, index: int) -> None:
+    if not (math.isfinite(place.lat) and -90.0 <= place.lat <= 90.0):
+        raise RouteError(f"point {index} ({place.label()}): latitude {place.lat} is not in -90..90")
+    if not (math.isfinite(place.lon) and -180.0 <= place.lon <= 180.0):
+        raise RouteError(
+            f"point {index} ({place.label()}): longitude {place.lon} is not in -180..180"
+        )
+
+
+@dataclass(frozen=True)
+class Route:
+    """A route of geodesic legs through places (origin, via..., destination); distances in nm."""
+
+    places: tuple[Place, ...]
+    leg_lengths_nm: tuple[float, ...]
+    leg_start_nm: tuple[float, ...]
+    leg_azimuths_deg: tuple[float, ...]
+    length_nm: float
+
+    def _checked(self, distances_nm: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
+        if distances_nm.size == 0:
+            return distances_nm
+        low, high = float(np.min(distances_nm)), float(np.max(distances_nm))
+        if not (low >= -SLACK_NM and high <= self.length_nm + SLACK_NM):
+            bad = low if not low >= -SLACK_NM else high
+            raise RouteError(f"distance {bad} nm is outside the route (0..{self.length_nm:.3f} nm)")
+        return np.clip(distances_nm, 0.0, self.length_nm)
+
+    def position(self, distance_nm: float) -> tuple[float, float]:
+        """(lat, lon) in degrees of the point distance_nm along the route from the origin."""
+        if not (-SLACK_NM <= distance_nm <= self.length_nm + SLACK_NM):
+            raise RouteError(
+                f"distance {distance_nm} nm is outside the route (0..{self.length_nm:.3f} nm)"
+            )
+        if distance_nm >= self.length_nm:
+            end = self.places[-1]
+            return end.lat, end.lon
+        distance_nm = max(distance_nm, 0.0)
+        leg = bisect.bisect_right(self.leg_start_nm, distance_nm) - 1
+        start = self.places[leg]
+        along_m = (distance_nm - self.leg_start_nm[leg]) * NM_M
+        if along_m == 0.0:
+            return start.lat, start.lon
+        lon, lat, _ = _geod().fwd(start.lon, start.lat, self.leg_azimuths_deg[leg], along_m)
+        return float(lat), float(lon)
+
+    def positions(
+        self, distances_nm: npt.ArrayLike
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(lat, lon) arrays in degrees of the points distances_nm along the route (any shape)."""
+        requested = np.asarray(distances_nm, dtype=np.float64)
+        flat = self._checked(requested.ravel())
+        lat = np.empty_like(flat)
+        lon = np.empty_like(flat)
+        leg_of = np.searchsorted(np.asarray(self.leg_start_nm), flat, side="right") - 1
+        geod = _geod()
+        for leg, start in enumerate(self.places[:-1]):
+            on_leg = leg_of == leg
+            count = int(np.count_nonzero(on_leg))
+            if count == 0:
+                continue
+            along_m = (flat[on_leg] - self.leg_start_nm[leg]) * NM_M
+            leg_lon, leg_lat, _ = geod.fwd(
+                np.full(count, start.lon),
+                np.full(count, start.lat),
+                np.full(count, self.leg_azimuths_deg[leg]),
+                along_m,
+            )
+            # The leg's start point exactly, not the forward solution's last-bit rounding of it.
+            leg_lat[along_m == 0.0] = start.lat
+            leg_lon[along_m == 0.0] = start.lon
+            lat[on_leg] = leg_lat
+            lon[on_leg] = leg_lon
+        at_end = flat >= self.length_nm  # likewise the destination
+        lat[at_end] = self.places[-1].lat
+        lon[at_end] = self.places[-1].lon
+        return lat.reshape(requested.shape), lon.reshape(requested.shape)
+
+    def waypoints(self, spacing_nm: float) -> list[tuple[float, float, float]]:
+        """(distance_nm, lat, lon) every spacing_nm from the origin, then the destination.
+
+        The spacing runs over the whole route: a via point is passed, not added as a waypoint.
+        """
+        if not (math.isfinite(spacing_nm) and spacing_nm > 0.0):
+            raise RouteError(f"waypoint spacing {spacing_nm} nm must be a positive number")
+        # A remainder shorter than the slack is merged into the last interval, not kept as a
+        # zero-length segment.
+        count = max(1, math.ceil((self.length_nm - SLACK_NM) / spacing_nm))
+        distances_nm = np.append(np.arange(count) * spacing_nm, self.length_nm)
+        lat, lon = self.positions(distances_nm)
+        return [
+            (float(d), float(la), float(lo))
+            for d, la, lo in zip(distances_nm, lat, lon, strict=True)
+        ]
+
+
+def build_route(places: Sequence[Place]) -> Route:
+    """The geodesic route through places: origin, any via points, destination."""
+    points = tuple(places)
+    if len(points) < 2:
+        raise RouteError(
+            f"a route needs at least 2 points (origin and destination), got {len(points)}"
+        )
+    for index, place in enumerate(points):
+        _check_place(place, index)
+    lengths_nm: list[float] = []
+    azimuths_deg: list[float] = []
+    for index, (start, end) in enumerate(itertools.pairwise(points)):
+        length_nm, azimuth_deg = inverse_nm(start, end)
+        if length_nm < MIN_LEG_NM:
+            raise RouteError(
+                f"points {index} ({start.label()}) and {index + 1} ({end.label()}) are the same "
+                "place; consecutive points of a route must differ"
+            )
+        lengths_nm.append(length_nm)
+        azimuths_deg.append(azimuth_deg)
+    starts_nm = [0.0]
+    for length_nm in lengths_nm[:-1]:
+        starts_nm.append(starts_nm[-1] + length_nm)
+    return Route(
+        places=points,
+        leg_lengths_nm=tuple(lengths_nm),
+        leg_start_nm=tuple(starts_nm),
+        leg_azimuths_deg=tuple(azimuths_deg),
+        length_nm=starts_nm[-1] + lengths_nm[-1],
+    )
