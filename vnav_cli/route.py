@@ -70,15 +70,50 @@ def _airports_by_iata() -> dict[str, Any]:
     return airportsdata.load("IATA")
 
 
+_AIRPORTS_HEADER = '"icao","iata","name","city","subd","country","elevation","lat","lon"'
+
+
+@functools.cache
+def _airports_csv() -> str | None:
+    """The text of airportsdata's own airports.csv, or None if its layout is not the known one.
+
+    Scanning it for one line is about 20 times faster than `airportsdata.load()`, which builds a
+    dict of all 28,000 airports: that matters for a command that must answer in half a second.
+    """
+    from importlib.resources import files  # noqa: PLC0415
+
+    try:
+        text = files("airportsdata").joinpath("airports.csv").read_text(encoding="utf-8")
+    except (ModuleNotFoundError, OSError):
+        return None
+    return text if text.startswith(_AIRPORTS_HEADER) else None
+
+
+def _scan_airport(key: str) -> dict[str, Any] | None:
+    """Find one airport's row in airports.csv by ICAO (first column) or IATA (second) code."""
+    import csv  # noqa: PLC0415
+    import re  # noqa: PLC0415
+
+    text = _airports_csv()
+    if text is None:
+        by_code = _airports_by_icao() if len(key) == 4 else _airports_by_iata()
+        return by_code.get(key)
+    pattern = f'^"{re.escape(key)}",' if len(key) == 4 else f'^"[^"]*","{re.escape(key)}",'
+    match = re.search(pattern, text, flags=re.MULTILINE)
+    if match is None:
+        return None
+    end = text.find("\n", match.start())
+    line = text[match.start() : end if end >= 0 else len(text)]
+    header = text[: text.find("\n")]
+    rows = list(csv.reader([header, line]))
+    row = dict(zip(rows[0], rows[1], strict=False))
+    return {"icao": row["icao"], "name": row["name"], "lat": row["lat"], "lon": row["lon"]}
+
+
 def find_airport(code: str) -> Place:
     """The airport of an ICAO (4 letters) or IATA (3 letters) code, case-insensitive."""
     key = code.strip().upper()
-    if len(key) == 4:
-        entry = _airports_by_icao().get(key)
-    elif len(key) == 3:
-        entry = _airports_by_iata().get(key)
-    else:
-        entry = None
+    entry = _scan_airport(key) if len(key) in (3, 4) and key.isalnum() else None
     if entry is None:
         shown = code if code.isprintable() else repr(code)[1:-1]
         raise RouteError(f"unknown airport '{shown}' (not an ICAO or IATA code in airportsdata)")

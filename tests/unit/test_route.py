@@ -261,3 +261,22 @@ def test_importing_the_module_loads_neither_pyproj_nor_airports() -> None:
         "sys.exit(int('pyproj' in sys.modules or 'airportsdata' in sys.modules))"
     )
     assert subprocess.run([sys.executable, "-c", code], check=False).returncode == 0
+
+
+def test_fast_airport_scan_agrees_with_airportsdata() -> None:
+    """find_airport scans airports.csv for speed; it must agree with airportsdata.load()."""
+    import random
+
+    import airportsdata
+
+    from vnav_cli.route import find_airport as find
+
+    icao = airportsdata.load()
+    iata = airportsdata.load("IATA")
+    rng = random.Random(7)
+    for code in rng.sample(sorted(icao), 200):
+        place = find(code)
+        assert (place.lat, place.lon) == (float(icao[code]["lat"]), float(icao[code]["lon"]))
+    for code in rng.sample(sorted(iata), 200):
+        place = find(code)
+        assert (place.lat, place.lon) == (float(iata[code]["lat"]), float(iata[code]["lon"]))

@@ -459,8 +459,11 @@ def _parse_slowly(
     """Line by line, naming every malformed row or cell; returns the rows that parse."""
     rows: list[list[float]] = []
     row_lines: list[int] = []
-    split = [(i + 1, [c.strip() for c in lines[i].split(",")]) for i in range(hline, len(lines))]
-    split = [(line, cells) for line, cells in split if cells != [""] and cells[0][:1] != "#"]
+    split = [
+        (i + 1, [c.strip() for c in lines[i].split(",")])
+        for i in range(hline, len(lines))
+        if _is_data(lines[i])
+    ]
     if not split:
         return np.empty((0, len(header))), []
     typical, n_typical = Counter(len(cells) for _, cells in split).most_common(1)[0]
@@ -617,7 +620,9 @@ def write_pdb(path: Path, aircraft_yaml: dict, tables: Mapping[str, Table]) -> N
     doc["format"] = FORMAT
     if isinstance(doc.get("limits"), dict):
         doc["limits"] = _ordered(doc["limits"], _LIMIT_KEYS)
-    text = yaml.safe_dump(doc, sort_keys=False, allow_unicode=True, default_flow_style=False)
+    text = yaml.safe_dump(
+        doc, sort_keys=False, allow_unicode=True, default_flow_style=False, width=100
+    )
     (path / AIRCRAFT_FILE).write_text(text, encoding="utf-8")
     for name in TABLE_SPECS:
         _write_table(path / f"{name}.csv", tables[name])

@@ -1,0 +1,157 @@
+"""`vnav cost` end to end through click's CliRunner: formats, golden outputs, errors."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from vnav_cli.cli.main import cli
+
+ROOT = Path(__file__).resolve().parents[2]
+PLANS = sorted((ROOT / "flightplans").glob("*.yaml"))
+GOLDEN = ROOT / "tests" / "golden"
+E190 = ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml"
+
+
+def run(*args: str, stdin: str | None = None) -> tuple[int, str, str]:
+    result = CliRunner().invoke(cli, list(args), input=stdin)
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_sample_plans_exist() -> None:
+    names = {p.name for p in PLANS}
+    assert sum(n.startswith("a333-cyul-cyyz") for n in names) == 3
+    assert sum(n.startswith("a333-klax-kmsp") for n in names) == 2
+    assert sum(n.startswith("e190-klax-kmsp") for n in names) == 3
+    assert sum(n.startswith("e190-cyul-cyvr") for n in names) == 2
+    assert any(n.startswith("a320") for n in names) and any(n.startswith("b738") for n in names)
+
+
+@pytest.mark.parametrize("plan", PLANS, ids=lambda p: p.stem)
+def test_every_sample_plan_costs_and_matches_golden(plan: Path, update_golden: bool) -> None:
+    code, out, err = run("cost", str(plan), "--format", "json")
+    assert code == 0, err
+    data = json.loads(out)
+    t = data["totals"]
+    assert t["fuel_kg"] > 0 and t["time_min"] > 0
+    assert t["fuel_kg"] == pytest.approx(sum(p["fuel_kg"] for p in data["phases"]), abs=0.05)
+    assert t["time_min"] == pytest.approx(sum(p["time_min"] for p in data["phases"]), abs=0.01)
+    golden = GOLDEN / f"{plan.stem}.json"
+    if update_golden or not golden.exists():
+        GOLDEN.mkdir(exist_ok=True)
+        golden.write_text(out, encoding="utf-8")
+        if not update_golden:
+            pytest.fail(f"{golden} did not exist and was written; run the tests again")
+    assert out == golden.read_text(encoding="utf-8"), (
+        f"{plan.name} no longer costs what tests/golden/{golden.name} says; if the change is "
+        "intended, run `python -m pytest --update-golden` and commit the new files"
+    )
+
+
+def test_table_output_has_units_and_totals() -> None:
+    code, out, _ = run("cost", str(E190))
+    assert code == 0
+    assert "(nm)" in out and "(kg)" in out and "(min)" in out and "(ft)" in out
+    lines = out.splitlines()
+    assert any(line.startswith("total") for line in lines)
+    for phase in ("climb_ias_250", "acceleration", "climb_ias", "climb_mach", "cruise",
+                  "descent_mach", "descent_ias", "deceleration", "descent_ias_250"):
+        assert any(line.startswith(phase + " ") for line in lines), phase
+
+
+def test_json_contract_one_and_many() -> None:
+    code, out, _ = run("cost", str(E190), "--format", "json")
+    one = json.loads(out)
+    assert set(one) >= {"name", "aircraft", "totals", "phases", "warnings"}
+    assert set(one["totals"]) >= {"fuel_kg", "time_min", "cost_kg", "distance_nm",
+                                  "landing_weight_kg"}
+    assert set(one["phases"][0]) >= {"phase", "fuel_kg", "time_min", "distance_nm",
+                                     "start_altitude_ft", "end_altitude_ft"}
+    code, out, _ = run("cost", str(E190), str(PLANS[0]), "--format", "json")
+    many = json.loads(out)
+    assert isinstance(many, list) and len(many) == 2
+
+
+def test_csv_has_units_in_every_header_and_a_total_row() -> None:
+    code, out, _ = run("cost", str(E190), "--format", "csv")
+    assert code == 0
+    rows = list(csv.DictReader(io.StringIO(out)))
+    header = out.splitlines()[0].split(",")
+    unitless = {"plan", "aircraft", "phase", "speed"}
+    for col in header:
+        assert col in unitless or col.rsplit("_", 1)[-1] in {"nm", "ft", "kt", "kg", "min",
+                                                             "deg"}, col
+    assert rows[-1]["phase"] == "total"
+    assert float(rows[-1]["fuel_kg"]) == pytest.approx(
+        sum(float(r["fuel_kg"]) for r in rows[:-1]), abs=0.05)
+
+
+def test_segments_geojson_stdin_and_output_file(tmp_path: Path) -> None:
+    code, out, _ = run("cost", str(E190), "--segments", "--format", "csv")
+    assert code == 0 and len(out.splitlines()) > 50
+    code, out, _ = run("cost", str(E190), "--format", "geojson")
+    gj = json.loads(out)
+    assert gj["type"] == "FeatureCollection"
+    line = gj["features"][0]["geometry"]
+    assert line["type"] == "LineString"
+    lon, lat, alt_m = line["coordinates"][0]
+    assert (round(lat, 1), round(lon, 1), round(alt_m)) == (45.5, -73.7, 610)
+    target = tmp_path / "out.json"
+    text = E190.read_text()
+    code, out, _ = run("cost", "-", "--format", "json", "-o", str(target), stdin=text)
+    assert code == 0 and out == ""
+    assert json.loads(target.read_text())["totals"]["fuel_kg"] > 0
+
+
+@pytest.mark.parametrize(
+    ("content", "expected"),
+    [
+        ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 99000\n", "MTOW"),
+        ("aircraft: E190\norigin: CYUL\ndestination: ZZZZ\nweight_kg: 45000\n", "ZZZZ"),
+        ("aircraft: NOPE\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n", "NOPE"),
+        ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\ncruise_mach: 1.3\n",
+         "MMO"),
+        ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\ncruise_alt: 1\n",
+         "cruise_alt"),
+        ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+         "step_climbs: [{at_nm: 5000}]\n", "step_climbs"),
+        ("[1, 2", "plan.yaml"),
+        ("", "plan.yaml"),
+    ],
+)
+def test_bad_plans_fail_with_one_line_and_no_traceback(
+    tmp_path: Path, content: str, expected: str
+) -> None:
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(content)
+    code, out, err = run("cost", str(plan))
+    assert code == 1
+    assert "Traceback" not in err
+    lines = [line for line in err.splitlines() if line.strip()]
+    assert len(lines) == 1, err
+    assert expected in lines[0]
+    assert "plan.yaml" in lines[0]
+
+
+def test_missing_and_binary_files(tmp_path: Path) -> None:
+    code, _, err = run("cost", str(tmp_path / "nothing.yaml"))
+    assert code == 1 and "no such flight plan file" in err
+    garbage = tmp_path / "garbage.yaml"
+    garbage.write_bytes(bytes(range(256)) * 4)
+    code, _, err = run("cost", str(garbage))
+    assert code == 1 and "not a text file" in err and "Traceback" not in err
+
+
+def test_every_command_has_help() -> None:
+    for args in (["--help"], ["cost", "--help"], ["pdb", "--help"], ["pdb", "list", "--help"],
+                 ["pdb", "info", "--help"], ["pdb", "check", "--help"],
+                 ["pdb", "build", "--help"]):
+        code, out, _ = run(*args)
+        assert code == 0 and "Usage" in out, args
+    code, out, _ = run("cost", "--help")
+    assert "Example" in out
