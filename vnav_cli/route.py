@@ -80,7 +80,7 @@ def _airports_csv() -> str | None:
     Scanning it for one line is about 20 times faster than `airportsdata.load()`, which builds a
     dict of all 28,000 airports: that matters for a command that must answer in half a second.
     """
-    from importlib.resources import files  # noqa: PLC0415
+    from importlib.resources import files
 
     try:
         text = files("airportsdata").joinpath("airports.csv").read_text(encoding="utf-8")
@@ -91,8 +91,8 @@ def _airports_csv() -> str | None:
 
 def _scan_airport(key: str) -> dict[str, Any] | None:
     """Find one airport's row in airports.csv by ICAO (first column) or IATA (second) code."""
-    import csv  # noqa: PLC0415
-    import re  # noqa: PLC0415
+    import csv
+    import re
 
     text = _airports_csv()
     if text is None:

@@ -59,20 +59,40 @@ def test_table_output_has_units_and_totals() -> None:
     assert "(nm)" in out and "(kg)" in out and "(min)" in out and "(ft)" in out
     lines = out.splitlines()
     assert any(line.startswith("total") for line in lines)
-    for phase in ("climb_ias_250", "acceleration", "climb_ias", "climb_mach", "cruise",
-                  "descent_mach", "descent_ias", "deceleration", "descent_ias_250"):
+    for phase in (
+        "climb_ias_250",
+        "acceleration",
+        "climb_ias",
+        "climb_mach",
+        "cruise",
+        "descent_mach",
+        "descent_ias",
+        "deceleration",
+        "descent_ias_250",
+    ):
         assert any(line.startswith(phase + " ") for line in lines), phase
 
 
 def test_json_contract_one_and_many() -> None:
-    code, out, _ = run("cost", str(E190), "--format", "json")
+    _code, out, _ = run("cost", str(E190), "--format", "json")
     one = json.loads(out)
     assert set(one) >= {"name", "aircraft", "totals", "phases", "warnings"}
-    assert set(one["totals"]) >= {"fuel_kg", "time_min", "cost_kg", "distance_nm",
-                                  "landing_weight_kg"}
-    assert set(one["phases"][0]) >= {"phase", "fuel_kg", "time_min", "distance_nm",
-                                     "start_altitude_ft", "end_altitude_ft"}
-    code, out, _ = run("cost", str(E190), str(PLANS[0]), "--format", "json")
+    assert set(one["totals"]) >= {
+        "fuel_kg",
+        "time_min",
+        "cost_kg",
+        "distance_nm",
+        "landing_weight_kg",
+    }
+    assert set(one["phases"][0]) >= {
+        "phase",
+        "fuel_kg",
+        "time_min",
+        "distance_nm",
+        "start_altitude_ft",
+        "end_altitude_ft",
+    }
+    _code, out, _ = run("cost", str(E190), str(PLANS[0]), "--format", "json")
     many = json.loads(out)
     assert isinstance(many, list) and len(many) == 2
 
@@ -84,11 +104,18 @@ def test_csv_has_units_in_every_header_and_a_total_row() -> None:
     header = out.splitlines()[0].split(",")
     unitless = {"plan", "aircraft", "phase", "speed"}
     for col in header:
-        assert col in unitless or col.rsplit("_", 1)[-1] in {"nm", "ft", "kt", "kg", "min",
-                                                             "deg"}, col
+        assert col in unitless or col.rsplit("_", 1)[-1] in {
+            "nm",
+            "ft",
+            "kt",
+            "kg",
+            "min",
+            "deg",
+        }, col
     assert rows[-1]["phase"] == "total"
     assert float(rows[-1]["fuel_kg"]) == pytest.approx(
-        sum(float(r["fuel_kg"]) for r in rows[:-1]), abs=0.05)
+        sum(float(r["fuel_kg"]) for r in rows[:-1]), abs=0.05
+    )
 
 
 def test_segments_geojson_stdin_and_output_file(tmp_path: Path) -> None:
@@ -114,12 +141,19 @@ def test_segments_geojson_stdin_and_output_file(tmp_path: Path) -> None:
         ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 99000\n", "MTOW"),
         ("aircraft: E190\norigin: CYUL\ndestination: ZZZZ\nweight_kg: 45000\n", "ZZZZ"),
         ("aircraft: NOPE\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n", "NOPE"),
-        ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\ncruise_mach: 1.3\n",
-         "MMO"),
-        ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\ncruise_alt: 1\n",
-         "cruise_alt"),
-        ("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
-         "step_climbs: [{at_nm: 5000}]\n", "step_climbs"),
+        (
+            "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\ncruise_mach: 1.3\n",
+            "MMO",
+        ),
+        (
+            "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\ncruise_alt: 1\n",
+            "cruise_alt",
+        ),
+        (
+            "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+            "step_climbs: [{at_nm: 5000}]\n",
+            "step_climbs",
+        ),
         ("[1, 2", "plan.yaml"),
         ("", "plan.yaml"),
     ],
@@ -129,7 +163,7 @@ def test_bad_plans_fail_with_one_line_and_no_traceback(
 ) -> None:
     plan = tmp_path / "plan.yaml"
     plan.write_text(content)
-    code, out, err = run("cost", str(plan))
+    code, _out, err = run("cost", str(plan))
     assert code == 1
     assert "Traceback" not in err
     lines = [line for line in err.splitlines() if line.strip()]
@@ -148,9 +182,15 @@ def test_missing_and_binary_files(tmp_path: Path) -> None:
 
 
 def test_every_command_has_help() -> None:
-    for args in (["--help"], ["cost", "--help"], ["pdb", "--help"], ["pdb", "list", "--help"],
-                 ["pdb", "info", "--help"], ["pdb", "check", "--help"],
-                 ["pdb", "build", "--help"]):
+    for args in (
+        ["--help"],
+        ["cost", "--help"],
+        ["pdb", "--help"],
+        ["pdb", "list", "--help"],
+        ["pdb", "info", "--help"],
+        ["pdb", "check", "--help"],
+        ["pdb", "build", "--help"],
+    ):
         code, out, _ = run(*args)
         assert code == 0 and "Usage" in out, args
     code, out, _ = run("cost", "--help")

@@ -10,8 +10,8 @@ import pytest
 
 pytest.importorskip("openap")
 
-from vnav_cli.model import builder, physics  # noqa: E402
-from vnav_cli.pdb import load_pdb, read_pdb  # noqa: E402
+from vnav_cli.model import builder, physics
+from vnav_cli.pdb import load_pdb, read_pdb
 
 
 @pytest.fixture(scope="module")
@@ -25,8 +25,12 @@ _default_grid = builder.default_grid
 def small_grid(model: physics.AircraftModel) -> builder.BuildGrid:
     g = _default_grid(model)
     return dataclasses.replace(
-        g, ias_kt=(250.0, 290.0), mach=(0.72, 0.78), weight_kg=g.weight_kg[::3],
-        isa_dev_c=(-20.0, 0.0, 20.0), band_altitude_ft=(2000.0, 10000.0, 30000.0),
+        g,
+        ias_kt=(250.0, 290.0),
+        mach=(0.72, 0.78),
+        weight_kg=g.weight_kg[::3],
+        isa_dev_c=(-20.0, 0.0, 20.0),
+        band_altitude_ft=(2000.0, 10000.0, 30000.0),
         cruise_altitude_ft=(10000.0, 35000.0),
     )
 
@@ -41,8 +45,9 @@ def test_build_matches_the_shipped_pdb(e190: physics.AircraftModel) -> None:
         pts = np.meshgrid(*table.grids, indexing="ij")
         for out in table.outputs:
             got = ref.lookup_array(out, *pts)
-            np.testing.assert_allclose(got, table.values[out], rtol=1e-5, atol=0.011,
-                                       err_msg=f"{name}.{out}")
+            np.testing.assert_allclose(
+                got, table.values[out], rtol=1e-5, atol=0.011, err_msg=f"{name}.{out}"
+            )
 
 
 def test_substeps_converged(e190: physics.AircraftModel) -> None:
@@ -55,8 +60,9 @@ def test_substeps_converged(e190: physics.AircraftModel) -> None:
         np.testing.assert_allclose(coarse.values[out], fine.values[out], rtol=5e-4)
 
 
-def test_build_writes_a_valid_pdb(tmp_path: Path, e190: physics.AircraftModel,
-                                  monkeypatch: pytest.MonkeyPatch) -> None:
+def test_build_writes_a_valid_pdb(
+    tmp_path: Path, e190: physics.AircraftModel, monkeypatch: pytest.MonkeyPatch
+) -> None:
     monkeypatch.setattr(builder, "default_grid", small_grid)
     steps: list[str] = []
     out, report = builder.build_pdb("E190", tmp_path / "E190", steps.append)
@@ -70,8 +76,9 @@ def test_build_writes_a_valid_pdb(tmp_path: Path, e190: physics.AircraftModel,
 
 def test_isa_deviation_uses_pressure_altitude(e190: physics.AircraftModel) -> None:
     """Warmer air at the same pressure altitude: higher TAS at the same IAS, so a longer band."""
-    cold = builder._band_table(e190, "climb_ias", "ias", (250.0, 290.0), small_grid(e190), True,
-                               builder.BuildReport())
+    cold = builder._band_table(
+        e190, "climb_ias", "ias", (250.0, 290.0), small_grid(e190), True, builder.BuildReport()
+    )
     d = cold.values["distance_nm"][0, :, :, :]
     assert np.all(np.diff(d, axis=1) > 0)  # axis 1 here is isa_dev_c
 

@@ -7,6 +7,7 @@ recomputes independently.
 
 from __future__ import annotations
 
+import itertools
 import math
 from types import SimpleNamespace
 
@@ -196,7 +197,7 @@ def test_sums_weights_and_cost() -> None:
     assert r.totals.cost_kg == pytest.approx(r.totals.fuel_kg + 30.0 * r.totals.time_min / 60)
     assert r.totals.landing_weight_kg == pytest.approx(70000.0 - r.totals.fuel_kg)
     w = [s.start_weight_kg for s in r.segments] + [r.segments[-1].end_weight_kg]
-    assert all(b <= a for a, b in zip(w, w[1:], strict=False))
+    assert all(b <= a for a, b in itertools.pairwise(w))
     # segments are contiguous
     for a, b in zip(r.segments, r.segments[1:], strict=False):
         assert b.start_nm == pytest.approx(a.end_nm)
@@ -212,7 +213,7 @@ def test_step_climb_by_hand() -> None:
     assert sc.start_nm == pytest.approx(300.0)
     assert (sc.fuel_kg, sc.distance_nm) == pytest.approx((160.0, 6.0))
     assert sc.end_altitude_ft == 37000.0
-    second_cruise = [s for s in r.segments if s.phase == "cruise" and s.start_nm > 300][0]
+    second_cruise = next(s for s in r.segments if s.phase == "cruise" and s.start_nm > 300)
     assert second_cruise.start_nm == pytest.approx(306.0)  # waypoints restart at the climb's end
     assert second_cruise.start_altitude_ft == 37000.0
     assert phase(r, "descent_mach").start_altitude_ft == 37000.0

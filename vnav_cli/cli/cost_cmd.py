@@ -1,4 +1,4 @@
-"""`vnav cost PLAN.yaml [PLAN ...]`: cost flight plans and print per-phase tables, CSV, JSON, GeoJSON."""
+"""`vnav cost PLAN.yaml [PLAN ...]`: cost flight plans; per-phase table, CSV, JSON, GeoJSON."""
 
 from __future__ import annotations
 
@@ -13,12 +13,24 @@ MAX_STDIN_BYTES = 1 << 20
 
 @click.command()
 @click.argument("plans", nargs=-1, required=True)
-@click.option("-f", "--format", "fmt", type=click.Choice(["table", "csv", "json", "geojson"]),
-              default="table", show_default=True, help="Output format.")
-@click.option("--segments", is_flag=True,
-              help="Every band and waypoint segment instead of one row per phase.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path),
-              help="Write to this file instead of standard output.")
+@click.option(
+    "-f",
+    "--format",
+    "fmt",
+    type=click.Choice(["table", "csv", "json", "geojson"]),
+    default="table",
+    show_default=True,
+    help="Output format.",
+)
+@click.option(
+    "--segments", is_flag=True, help="Every band and waypoint segment instead of one row per phase."
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="Write to this file instead of standard output.",
+)
 def cost(plans: tuple[str, ...], fmt: str, segments: bool, output: Path | None) -> None:
     """Cost flight plans: fuel, time and cost (fuel + CI x time), phase by phase.
 
@@ -30,8 +42,8 @@ def cost(plans: tuple[str, ...], fmt: str, segments: bool, output: Path | None) 
       vnav cost flightplans/*.yaml --format csv -o results.csv
       vnav cost plan.yaml --format geojson > flight.geojson
     """
-    from vnav_cli.costing import cost_plan_text  # noqa: PLC0415
-    from vnav_cli.report.writers import render  # noqa: PLC0415
+    from vnav_cli.costing import cost_plan_text
+    from vnav_cli.report.writers import render
 
     results = []
     for spec in plans:

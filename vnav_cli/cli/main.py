@@ -34,13 +34,10 @@ def cli() -> None:
 
 
 def _register() -> None:
-    from vnav_cli.cli import pdb_cmd  # noqa: PLC0415
+    # Imported here, not at the top, so that the command modules stay independent of each other.
+    from vnav_cli.cli import cost_cmd, pdb_cmd
 
     cli.add_command(pdb_cmd.pdb)
-    try:
-        from vnav_cli.cli import cost_cmd  # noqa: PLC0415
-    except ImportError:  # pragma: no cover - during development only
-        return
     cli.add_command(cost_cmd.cost)
 
 

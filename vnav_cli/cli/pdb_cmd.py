@@ -27,8 +27,8 @@ def list_cmd() -> None:
 
     The search path is the PDBs shipped with vnav, then the folders in VNAV_PDB_PATH.
     """
-    from vnav_cli.pdb.format import read_aircraft_yaml  # noqa: PLC0415
-    from vnav_cli.pdb.search import list_pdbs  # noqa: PLC0415
+    from vnav_cli.pdb.format import read_aircraft_yaml
+    from vnav_cli.pdb.search import list_pdbs
 
     for name, path in list_pdbs():
         try:
@@ -47,9 +47,9 @@ def info_cmd(name: str) -> None:
     Example:
       vnav pdb info A333
     """
-    from tabulate import tabulate  # noqa: PLC0415
+    from tabulate import tabulate
 
-    from vnav_cli.pdb.search import load_pdb  # noqa: PLC0415
+    from vnav_cli.pdb.search import load_pdb
 
     p = load_pdb(name)
     ac = p.aircraft
@@ -58,8 +58,12 @@ def info_cmd(name: str) -> None:
     click.echo(f"source:  {ac.source}")
     click.echo(f"license: {ac.license}")
     limits = [
-        ("mtow_kg", ac.mtow_kg), ("oew_kg", ac.oew_kg), ("mlw_kg", ac.mlw_kg),
-        ("max_altitude_ft", ac.max_altitude_ft), ("vmo_kt", ac.vmo_kt), ("mmo", ac.mmo),
+        ("mtow_kg", ac.mtow_kg),
+        ("oew_kg", ac.oew_kg),
+        ("mlw_kg", ac.mlw_kg),
+        ("max_altitude_ft", ac.max_altitude_ft),
+        ("vmo_kt", ac.vmo_kt),
+        ("mmo", ac.mmo),
     ]
     click.echo("\nlimits:")
     click.echo(tabulate(limits, tablefmt="plain"))
@@ -75,9 +79,11 @@ def info_cmd(name: str) -> None:
             f"{axis} {_fmt(g[0])}..{_fmt(g[-1])} ({len(g)})"
             for axis, g in zip(table.axes, table.grids, strict=True)
         )
-        rows.append((tname, n_rows, ", ".join(table.outputs), grids))
+        csv_path = p.path / f"{tname}.csv"
+        size_kb = csv_path.stat().st_size / 1024 if csv_path.exists() else float("nan")
+        rows.append((tname, n_rows, f"{size_kb:.0f}", ", ".join(table.outputs), grids))
     click.echo("\ntables:")
-    click.echo(tabulate(rows, headers=["table", "rows", "outputs", "axes: range (points)"]))
+    click.echo(tabulate(rows, headers=["table", "rows", "size (KiB)", "outputs", "axes: range (points)"]))
 
 
 def _fmt(value: float) -> str:
@@ -93,7 +99,7 @@ def check_cmd(path: Path) -> None:
     Example:
       vnav pdb check pdb/A320
     """
-    from vnav_cli.pdb.format import check_pdb  # noqa: PLC0415
+    from vnav_cli.pdb.format import check_pdb
 
     problems = check_pdb(path)
     if problems:
@@ -105,11 +111,23 @@ def check_cmd(path: Path) -> None:
 
 
 @pdb.command("build")
-@click.option("--model", "model_name", type=click.Choice(["openap"]), default="openap",
-              show_default=True, help="Aircraft performance model to integrate.")
+@click.option(
+    "--model",
+    "model_name",
+    type=click.Choice(["openap"]),
+    default="openap",
+    show_default=True,
+    help="Aircraft performance model to integrate.",
+)
 @click.option("--aircraft", required=True, help="Aircraft type code, e.g. A320, B738, A333, E190.")
-@click.option("-o", "--output", "out_dir", type=click.Path(path_type=Path), required=True,
-              help="Folder to write the PDB into (created).")
+@click.option(
+    "-o",
+    "--output",
+    "out_dir",
+    type=click.Path(path_type=Path),
+    required=True,
+    help="Folder to write the PDB into (created).",
+)
 def build_cmd(model_name: str, aircraft: str, out_dir: Path) -> None:
     """Build a PDB by integrating an aircraft model band by band (needs vnav-cli[model]).
 
@@ -117,11 +135,19 @@ def build_cmd(model_name: str, aircraft: str, out_dir: Path) -> None:
     Example:
       vnav pdb build --model openap --aircraft A320 -o pdb/A320
     """
-    from vnav_cli.model.builder import build_pdb  # noqa: PLC0415
+    from vnav_cli.model.builder import build_pdb
 
     start = time.perf_counter()
-    names = ["climb_ias", "climb_accel", "climb_mach", "cruise_mach", "descent_mach",
-             "descent_decel", "descent_ias", "writing"]
+    names = [
+        "climb_ias",
+        "climb_accel",
+        "climb_mach",
+        "cruise_mach",
+        "descent_mach",
+        "descent_decel",
+        "descent_ias",
+        "writing",
+    ]
 
     def progress(step: str) -> None:
         i = names.index(step) + 1 if step in names else 0

@@ -19,31 +19,54 @@ START_ALTITUDE_FT = 2000.0
 SPEED_LIMIT_ALTITUDE_FT = 10000.0
 
 
-def climb(ctx: FlightContext, weight_kg: float, top_altitude_ft: float) -> tuple[list[Segment], State]:
-    """Climb from 2,000 ft at the origin to `top_altitude_ft`; returns segments and the TOC state."""
+def climb(
+    ctx: FlightContext, weight_kg: float, top_altitude_ft: float
+) -> tuple[list[Segment], State]:
+    """Climb from 2,000 ft at the origin to `top_altitude_ft`: the segments and the TOC state."""
     plan, pdb = ctx.plan, ctx.pdb
     segs: list[Segment] = []
     low_ias = min(plan.low_ias_kt, plan.climb_ias_kt)
     state = State(0.0, START_ALTITUDE_FT, weight_kg)
-    state = walk_bands(ctx, pdb.climb_ias, "climb_ias_250", "ias", low_ias, state,
-                       min(SPEED_LIMIT_ALTITUDE_FT, top_altitude_ft), segs)
+    state = walk_bands(
+        ctx,
+        pdb.climb_ias,
+        "climb_ias_250",
+        "ias",
+        low_ias,
+        state,
+        min(SPEED_LIMIT_ALTITUDE_FT, top_altitude_ft),
+        segs,
+    )
     if top_altitude_ft <= SPEED_LIMIT_ALTITUDE_FT:
         return segs, state
     if plan.climb_ias_kt > low_ias:
         state = _accelerate(ctx, state, low_ias, plan.climb_ias_kt, top_altitude_ft, segs)
     crossover_ft = atm.crossover_altitude_ft(plan.climb_ias_kt, plan.climb_mach)
     if state.altitude_ft < crossover_ft:
-        state = walk_bands(ctx, pdb.climb_ias, "climb_ias", "ias", plan.climb_ias_kt, state,
-                           min(crossover_ft, top_altitude_ft), segs)
+        state = walk_bands(
+            ctx,
+            pdb.climb_ias,
+            "climb_ias",
+            "ias",
+            plan.climb_ias_kt,
+            state,
+            min(crossover_ft, top_altitude_ft),
+            segs,
+        )
     if state.altitude_ft < top_altitude_ft:
-        state = walk_bands(ctx, pdb.climb_mach, "climb_mach", "mach", plan.climb_mach, state,
-                           top_altitude_ft, segs)
+        state = walk_bands(
+            ctx, pdb.climb_mach, "climb_mach", "mach", plan.climb_mach, state, top_altitude_ft, segs
+        )
     return segs, state
 
 
 def _accelerate(
-    ctx: FlightContext, state: State, from_ias_kt: float, to_ias_kt: float,
-    top_altitude_ft: float, segs: list[Segment],
+    ctx: FlightContext,
+    state: State,
+    from_ias_kt: float,
+    to_ias_kt: float,
+    top_altitude_ft: float,
+    segs: list[Segment],
 ) -> State:
     """Accelerate at 10,000 ft from `from_ias_kt` to `to_ias_kt` (Climb acceleration table).
 

@@ -109,8 +109,20 @@ def walk_bands(
                 )
         end_tas = to_tas(speed, end_alt, isa)
         out.append(
-            Segment(phase, d_nm, d_nm + dist_nm, alt, end_alt, start_tas, end_tas, label, w,
-                    fuel_kg, time_s, isa)
+            Segment(
+                phase,
+                d_nm,
+                d_nm + dist_nm,
+                alt,
+                end_alt,
+                start_tas,
+                end_tas,
+                label,
+                w,
+                fuel_kg,
+                time_s,
+                isa,
+            )
         )
         d_nm += dist_nm
         w -= fuel_kg
@@ -122,7 +134,11 @@ def walk_bands(
 
 
 def speed_change_lookup(
-    table: Table, weight_kg: float, ias_kt: float, altitude_ft: float, delta_ias_kt: float,
+    table: Table,
+    weight_kg: float,
+    ias_kt: float,
+    altitude_ft: float,
+    delta_ias_kt: float,
     isa_dev_c: float,
 ) -> tuple[float, ...]:
     """Look up an acceleration/deceleration row; the ISA axis is optional in the format."""

@@ -51,8 +51,9 @@ class Enroute:
             step = self._steps[self._next_step]
             segs: list[Segment] = []
             target = min(step.altitude_ft, ctx.pdb.aircraft.max_altitude_ft)
-            self._state = walk_bands(ctx, ctx.pdb.climb_mach, "step_climb", "mach",
-                                     plan.climb_mach, st, target, segs)
+            self._state = walk_bands(
+                ctx, ctx.pdb.climb_mach, "step_climb", "mach", plan.climb_mach, st, target, segs
+            )
             self._pieces.extend(_Piece(s, self._next_step) for s in segs)
             self._next_step += 1
             self._leg_start_nm = self._state.distance_nm
@@ -114,8 +115,9 @@ def cruise_segment(ctx: FlightContext, start: State, end_nm: float) -> Segment:
     plan = ctx.plan
     isa = plan.isa_dev_at(start.distance_nm)
     mach = plan.cruise_mach
-    ff_kg_h = ctx.pdb.cruise_mach.lookup("fuel_flow_kg_h", mach, start.weight_kg, isa,
-                                         start.altitude_ft)
+    ff_kg_h = ctx.pdb.cruise_mach.lookup(
+        "fuel_flow_kg_h", mach, start.weight_kg, isa, start.altitude_ft
+    )
     tas = atm.mach_to_tas_kt(mach, start.altitude_ft, isa)
     dist = end_nm - start.distance_nm
     time_s = dist / tas * 3600.0

@@ -27,15 +27,32 @@ def descend(ctx: FlightContext, tod: State) -> tuple[list[Segment], State]:
     if state.altitude_ft > SPEED_LIMIT_ALTITUDE_FT:
         crossover_ft = atm.crossover_altitude_ft(plan.descent_ias_kt, plan.descent_mach)
         if state.altitude_ft > crossover_ft:
-            state = walk_bands(ctx, pdb.descent_mach, "descent_mach", "mach", plan.descent_mach,
-                               state, max(crossover_ft, SPEED_LIMIT_ALTITUDE_FT), segs)
+            state = walk_bands(
+                ctx,
+                pdb.descent_mach,
+                "descent_mach",
+                "mach",
+                plan.descent_mach,
+                state,
+                max(crossover_ft, SPEED_LIMIT_ALTITUDE_FT),
+                segs,
+            )
         if plan.descent_ias_kt > low_ias:
             state = _descend_and_decelerate(ctx, state, plan.descent_ias_kt, low_ias, segs)
         else:
-            state = walk_bands(ctx, pdb.descent_ias, "descent_ias", "ias", plan.descent_ias_kt,
-                               state, SPEED_LIMIT_ALTITUDE_FT, segs)
-    state = walk_bands(ctx, pdb.descent_ias, "descent_ias_250", "ias", low_ias, state,
-                       END_ALTITUDE_FT, segs)
+            state = walk_bands(
+                ctx,
+                pdb.descent_ias,
+                "descent_ias",
+                "ias",
+                plan.descent_ias_kt,
+                state,
+                SPEED_LIMIT_ALTITUDE_FT,
+                segs,
+            )
+    state = walk_bands(
+        ctx, pdb.descent_ias, "descent_ias_250", "ias", low_ias, state, END_ALTITUDE_FT, segs
+    )
     return segs, state
 
 
@@ -56,8 +73,9 @@ def _descend_and_decelerate(
         pdb.descent_decel, state.weight_kg, from_ias_kt, SPEED_LIMIT_ALTITUDE_FT, delta, isa
     )
     start_alt = min(SPEED_LIMIT_ALTITUDE_FT + loss_ft, state.altitude_ft)
-    ias_state = walk_bands(ctx, pdb.descent_ias, "descent_ias", "ias", from_ias_kt, state,
-                           start_alt, segs)
+    ias_state = walk_bands(
+        ctx, pdb.descent_ias, "descent_ias", "ias", from_ias_kt, state, start_alt, segs
+    )
     weight_at_decel = ias_state.weight_kg
     isa = ctx.isa_at(ias_state.distance_nm)
     fuel_kg, dist_nm, _loss = speed_change_lookup(
@@ -82,5 +100,6 @@ def _descend_and_decelerate(
             isa_dev_c=isa,
         )
     )
-    return State(ias_state.distance_nm + dist_nm, SPEED_LIMIT_ALTITUDE_FT,
-                 weight_at_decel - fuel_kg)
+    return State(
+        ias_state.distance_nm + dist_nm, SPEED_LIMIT_ALTITUDE_FT, weight_at_decel - fuel_kg
+    )

@@ -6,6 +6,7 @@ reads no files and prints nothing.
 
 from __future__ import annotations
 
+import itertools
 from typing import Any
 
 from vnav_cli.engine.climb import climb
@@ -123,7 +124,7 @@ def _warn_skipped_steps(ctx: FlightContext, segments: list[Segment]) -> None:
     """Warn about planned step climbs the flight did not fly (beyond its top of descent)."""
     flown = sum(
         1
-        for a, b in zip(segments, segments[1:], strict=False)
+        for a, b in itertools.pairwise(segments)
         if b.phase == "step_climb" and a.phase != "step_climb"
     )
     planned = [s for s in ctx.plan.step_climbs if s.at_nm > segments[0].start_nm]
@@ -131,14 +132,15 @@ def _warn_skipped_steps(ctx: FlightContext, segments: list[Segment]) -> None:
     after_toc = [s for s in planned if s.at_nm > climb_end]
     for step in after_toc[flown:]:
         ctx.warn(
-            f"step climb at {step.at_nm:g} nm skipped: it would not end before the top of "
-            "descent"
+            f"step climb at {step.at_nm:g} nm skipped: it would not end before the top of descent"
         )
 
 
-def _positions(route: Any, segments: list[Segment], length_nm: float) -> tuple[list[float], list[float]]:
+def _positions(
+    route: Any, segments: list[Segment], length_nm: float
+) -> tuple[list[float], list[float]]:
     """Lat/lon of every segment boundary, from the route (clamped to the route's ends)."""
-    import numpy as np  # noqa: PLC0415
+    import numpy as np
 
     bounds = [segments[0].start_nm] + [s.end_nm for s in segments]
     d = np.clip(np.array(bounds), 0.0, length_nm)

@@ -156,9 +156,22 @@ def with_positions(
     """Attach lat/lon to segments from positions at [start_0, end_0, end_1, ...]."""
     return tuple(
         Segment(
-            s.phase, s.start_nm, s.end_nm, s.start_altitude_ft, s.end_altitude_ft,
-            s.start_tas_kt, s.end_tas_kt, s.speed, s.start_weight_kg, s.fuel_kg, s.time_s,
-            s.isa_dev_c, lats[i], lons[i], lats[i + 1], lons[i + 1],
+            s.phase,
+            s.start_nm,
+            s.end_nm,
+            s.start_altitude_ft,
+            s.end_altitude_ft,
+            s.start_tas_kt,
+            s.end_tas_kt,
+            s.speed,
+            s.start_weight_kg,
+            s.fuel_kg,
+            s.time_s,
+            s.isa_dev_c,
+            lats[i],
+            lons[i],
+            lats[i + 1],
+            lons[i + 1],
         )
         for i, s in enumerate(segments)
     )

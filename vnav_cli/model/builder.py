@@ -19,7 +19,7 @@ import numpy as np
 
 from vnav_cli import atmosphere as atm
 from vnav_cli.model import physics as phy
-import importlib
+from vnav_cli.pdb.format import write_pdb
 from vnav_cli.pdb.table import Table
 
 ProgressFn = Callable[[str], None]
@@ -46,7 +46,17 @@ class BuildGrid:
     isa_dev_c: tuple[float, ...]
     band_altitude_ft: tuple[float, ...]  # lower edges of the 1,000 ft bands
     cruise_altitude_ft: tuple[float, ...]
-    accel_ias_kt: tuple[float, ...] = (220.0, 230.0, 240.0, 250.0, 260.0, 270.0, 280.0, 290.0, 300.0)
+    accel_ias_kt: tuple[float, ...] = (
+        220.0,
+        230.0,
+        240.0,
+        250.0,
+        260.0,
+        270.0,
+        280.0,
+        290.0,
+        300.0,
+    )
     accel_altitude_ft: tuple[float, ...] = (8000.0, 10000.0, 12000.0)
     decel_ias_kt: tuple[float, ...] = tuple(float(v) for v in range(230, 360, 10))
     decel_altitude_ft: tuple[float, ...] = (8000.0, 10000.0, 12000.0)
@@ -64,7 +74,7 @@ class BuildReport:
 def default_grid(model: phy.AircraftModel) -> BuildGrid:
     """The grid vnav ships: IAS 220-340 kt, Mach 0.60-MMO, OEW-MTOW, ISA -20..+20 C, 2,000 ft up."""
     max_alt_ft = math.floor(model.ceiling_ft / 1000.0) * 1000.0
-    machs = [round(0.60 + 0.02 * i, 2) for i in range(int(round((model.mmo - 0.60) / 0.02)) + 1)]
+    machs = [round(0.60 + 0.02 * i, 2) for i in range(round((model.mmo - 0.60) / 0.02) + 1)]
     if machs[-1] < model.mmo - 1e-9:
         machs.append(round(model.mmo, 3))
     weights = np.linspace(model.oew_kg, model.mtow_kg, 8)
@@ -90,8 +100,11 @@ def _band_table(
 ) -> Table:
     """Integrate every 1,000 ft band of a climb or descent table at once (RK2 in altitude)."""
     spd, w0, isa, lower = np.meshgrid(
-        np.array(speeds), np.array(grid.weight_kg), np.array(grid.isa_dev_c),
-        np.array(grid.band_altitude_ft), indexing="ij",
+        np.array(speeds),
+        np.array(grid.weight_kg),
+        np.array(grid.isa_dev_c),
+        np.array(grid.band_altitude_ft),
+        indexing="ij",
     )
     thrust = "climb" if climbing else "idle"
     dh_ft = (1000.0 if climbing else -1000.0) / substeps
@@ -130,8 +143,12 @@ def _band_table(
     return Table(
         name=name,
         axes=(axis0, "weight_kg", "isa_dev_c", "altitude_ft"),
-        grids=(np.array(speeds), np.array(grid.weight_kg), np.array(grid.isa_dev_c),
-               np.array(grid.band_altitude_ft)),
+        grids=(
+            np.array(speeds),
+            np.array(grid.weight_kg),
+            np.array(grid.isa_dev_c),
+            np.array(grid.band_altitude_ft),
+        ),
         outputs=("fuel_kg", "distance_nm"),
         values={"fuel_kg": w0 - m, "distance_nm": x_m / atm.NM_M},
     )
@@ -175,7 +192,9 @@ def _speed_change(
         r0, dh0, _tas0, ff0 = rates(ias, m, h)
         dt0 = d_ias / r0
         # In backward time the altitude moves against dh/dt and the mass grows.
-        r1, dh1, tas1, ff1 = rates(ias + d_ias / 2, m - sign * ff0 * dt0 / 2, h + sign * dh0 * dt0 / 2)
+        r1, dh1, tas1, ff1 = rates(
+            ias + d_ias / 2, m - sign * ff0 * dt0 / 2, h + sign * dh0 * dt0 / 2
+        )
         dt = d_ias / r1
         h = h + sign * dh1 * dt
         m = m - sign * ff1 * dt
@@ -188,8 +207,13 @@ def _speed_change(
 
 def _accel_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> Table:
     """Climb acceleration: from (weight, IAS, altitude) by delta IAS, with climb thrust."""
-    axes_vals = (grid.weight_kg, grid.accel_ias_kt, grid.accel_altitude_ft, grid.delta_ias_kt,
-                 grid.isa_dev_c)
+    axes_vals = (
+        grid.weight_kg,
+        grid.accel_ias_kt,
+        grid.accel_altitude_ft,
+        grid.delta_ias_kt,
+        grid.isa_dev_c,
+    )
     w, ias0, alt, delta, isa = np.meshgrid(*[np.array(v) for v in axes_vals], indexing="ij")
     fuel, x_m, gain, _t, slow = _speed_change(model, ias0, delta, w, alt, isa, True, 40)
     report.cells["climb_accel"] = int(w.size)
@@ -205,15 +229,21 @@ def _accel_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport)
 
 def _decel_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> Table:
     """Descent deceleration from IAS by delta IAS that ENDS at the row's altitude, idle thrust."""
-    axes_vals = (grid.weight_kg, grid.decel_ias_kt, grid.decel_altitude_ft, grid.delta_ias_kt,
-                 grid.isa_dev_c)
+    axes_vals = (
+        grid.weight_kg,
+        grid.decel_ias_kt,
+        grid.decel_altitude_ft,
+        grid.delta_ias_kt,
+        grid.isa_dev_c,
+    )
     w, ias0, alt_end, delta, isa = np.meshgrid(*[np.array(v) for v in axes_vals], indexing="ij")
     ias_end = ias0 - delta
     # The row's weight is the weight at the START; integrate back from the end with the end
     # weight estimated from a first pass.
     fuel, *_ = _speed_change(model, ias_end, delta, w, alt_end, isa, False, 40)
-    fuel, x_m, loss, _t, slow = _speed_change(model, ias_end, delta, w - fuel, alt_end, isa,
-                                              False, 40)
+    fuel, x_m, loss, _t, slow = _speed_change(
+        model, ias_end, delta, w - fuel, alt_end, isa, False, 40
+    )
     report.cells["descent_decel"] = int(w.size)
     report.beyond_envelope["descent_decel"] = int(slow.sum())
     return Table(
@@ -250,17 +280,25 @@ def build_tables(
     """Integrate all seven sub-databases on `grid`."""
     report = BuildReport()
     steps: list[tuple[str, Callable[[], Table]]] = [
-        ("climb_ias", lambda: _band_table(model, "climb_ias", "ias", grid.ias_kt, grid, True,
-                                          report)),
+        (
+            "climb_ias",
+            lambda: _band_table(model, "climb_ias", "ias", grid.ias_kt, grid, True, report),
+        ),
         ("climb_accel", lambda: _accel_table(model, grid, report)),
-        ("climb_mach", lambda: _band_table(model, "climb_mach", "mach", grid.mach, grid, True,
-                                           report)),
+        (
+            "climb_mach",
+            lambda: _band_table(model, "climb_mach", "mach", grid.mach, grid, True, report),
+        ),
         ("cruise_mach", lambda: _cruise_table(model, grid, report)),
-        ("descent_mach", lambda: _band_table(model, "descent_mach", "mach", grid.mach, grid,
-                                             False, report)),
+        (
+            "descent_mach",
+            lambda: _band_table(model, "descent_mach", "mach", grid.mach, grid, False, report),
+        ),
         ("descent_decel", lambda: _decel_table(model, grid, report)),
-        ("descent_ias", lambda: _band_table(model, "descent_ias", "ias", grid.ias_kt, grid,
-                                            False, report)),
+        (
+            "descent_ias",
+            lambda: _band_table(model, "descent_ias", "ias", grid.ias_kt, grid, False, report),
+        ),
     ]
     tables: dict[str, Table] = {}
     for name, make in steps:
@@ -272,7 +310,7 @@ def build_tables(
 
 def aircraft_yaml(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> dict[str, Any]:
     """The aircraft.yaml mapping of a PDB built from OpenAP."""
-    from vnav_cli import __version__  # noqa: PLC0415
+    from vnav_cli import __version__
 
     openap_version = _openap_version()
     cruise_alt_ft = min(
@@ -318,19 +356,27 @@ def aircraft_yaml(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport
 
 
 #: Decimals kept when writing: far below the model's own accuracy, and it keeps the CSVs small.
-OUTPUT_DECIMALS = {"fuel_kg": 4, "distance_nm": 5, "altitude_gain_ft": 2, "altitude_loss_ft": 2,
-                   "fuel_flow_kg_h": 3}
+OUTPUT_DECIMALS = {
+    "fuel_kg": 4,
+    "distance_nm": 5,
+    "altitude_gain_ft": 2,
+    "altitude_loss_ft": 2,
+    "fuel_flow_kg_h": 3,
+}
 
 
 def _rounded(table: Table) -> Table:
     return Table(
-        name=table.name, axes=table.axes, grids=table.grids, outputs=table.outputs,
+        name=table.name,
+        axes=table.axes,
+        grids=table.grids,
+        outputs=table.outputs,
         values={k: np.round(v, OUTPUT_DECIMALS[k]) for k, v in table.values.items()},
     )
 
 
 def _openap_version() -> str:
-    from importlib.metadata import version  # noqa: PLC0415
+    from importlib.metadata import version
 
     return version("openap")
 
@@ -345,5 +391,5 @@ def build_pdb(
     if progress is not None:
         progress("writing")
     tables = {name: _rounded(t) for name, t in tables.items()}
-    importlib.import_module("vnav_cli.pdb.format").write_pdb(out_dir, aircraft_yaml(model, grid, report), tables)
+    write_pdb(out_dir, aircraft_yaml(model, grid, report), tables)
     return out_dir, report

@@ -7,7 +7,7 @@ two see exactly the same aircraft.
 Why we do not call OpenAP's own force functions directly (verified on OpenAP 2.6.2):
 - its ISA deviation holds sea-level density fixed instead of pressure, so its `cas2tas` at
   dT = +10 C returns a *lower* TAS; vnav's atmosphere uses the pressure-altitude convention;
-- `FuelFlow.enroute` does not cap thrust at the engine's maximum, and `FuelFlow.idle` does not exist.
+- `FuelFlow.enroute` does not cap thrust at the maximum, and `FuelFlow.idle` does not exist.
 So vnav takes OpenAP's *data* (drag polar, wing area, engine parameters, fuel-flow curve) and
 re-evaluates OpenAP's thrust model (Bartel & Young 2008, as coded in `openap/thrust.py`) with vnav's
 atmosphere. Only `FuelFlow.at_thrust`, which depends on thrust alone, is called as it is.
@@ -67,12 +67,10 @@ class AircraftModel:
 def load_openap_model(typecode: str) -> AircraftModel:
     """Load the OpenAP model of an aircraft type (needs the optional extra `vnav-cli[model]`)."""
     try:
-        import openap  # noqa: PLC0415 - heavy, optional; only the build/validate commands need it
-        from openap import prop  # noqa: PLC0415
+        import openap
+        from openap import prop
     except ImportError as exc:
-        raise ModelError(
-            "the aircraft model needs OpenAP: pip install 'vnav-cli[model]'"
-        ) from exc
+        raise ModelError("the aircraft model needs OpenAP: pip install 'vnav-cli[model]'") from exc
     try:
         ac = prop.aircraft(typecode)
         thrust = openap.Thrust(typecode)
@@ -176,7 +174,9 @@ def takeoff_thrust_n(
     return ratio * model.max_thrust_n * model.n_engines
 
 
-def idle_thrust_n(model: AircraftModel, tas_kt: Array, altitude_ft: Array, isa_dev_c: Array) -> Array:
+def idle_thrust_n(
+    model: AircraftModel, tas_kt: Array, altitude_ft: Array, isa_dev_c: Array
+) -> Array:
     """Idle thrust in descent: 7 % of take-off thrust (OpenAP's approximation)."""
     return IDLE_THRUST_FRACTION * takeoff_thrust_n(model, tas_kt, altitude_ft, isa_dev_c)
 
@@ -213,7 +213,7 @@ def climb_rates(
     isa_dev_c: Array,
     thrust: str,
 ) -> tuple[Array, Array, Array]:
-    """Rate of climb (ft/min, negative in descent), TAS (kt) and fuel flow (kg/s) at constant IAS/Mach.
+    """Rate of climb (ft/min, < 0 in descent), TAS (kt), fuel flow (kg/s) at constant IAS or Mach.
 
     Power balance (T - D) V = m g dh/dt + m V dV/dt with dV/dt = (dV/dh) dh/dt, so
     dh/dt = (T - D) V / (m g (1 + V/g dV/dh)). `thrust` is "climb" (maximum climb thrust,
@@ -279,9 +279,8 @@ def speed_change_rates(
     dh_dt_m_s = ENERGY_SHARE_ACCEL * power_w / (mass_kg * atm.G0_M_S2)
     dv_dt_m_s2 = (1.0 - ENERGY_SHARE_ACCEL) * power_w / (mass_kg * v)
     # TAS = f(IAS, h): dTAS/dt = f_ias dIAS/dt + f_h dh/dt, solved for dIAS/dt.
-    f_ias = (
-        atm.ias_to_tas_kt(ias_kt + 0.5, altitude_ft, isa_dev_c)
-        - atm.ias_to_tas_kt(ias_kt - 0.5, altitude_ft, isa_dev_c)
+    f_ias = atm.ias_to_tas_kt(ias_kt + 0.5, altitude_ft, isa_dev_c) - atm.ias_to_tas_kt(
+        ias_kt - 0.5, altitude_ft, isa_dev_c
     )
     f_h_kt_per_ft = dtas_dh_per_ft("ias", ias_kt, altitude_ft, isa_dev_c)
     dh_dt_ft_s = dh_dt_m_s / 0.3048

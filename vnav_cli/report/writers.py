@@ -141,7 +141,7 @@ TABLE_COLUMNS: tuple[tuple[str, str, str], ...] = (
 
 def to_table(results: Sequence[FlightResult], segments: bool = False) -> str:
     """Human-readable per-phase (or per-segment) tables with a totals line."""
-    from tabulate import tabulate  # noqa: PLC0415
+    from tabulate import tabulate
 
     blocks = []
     for r in results:
@@ -152,9 +152,17 @@ def to_table(results: Sequence[FlightResult], segments: bool = False) -> str:
             rows.append([_fmt(d[k], f) for k, _h, f in TABLE_COLUMNS])
         t = r.totals
         rows.append(
-            ["total", _fmt(r.segments[0].start_nm, ".1f"), _fmt(t.distance_nm, ".1f"),
-             "", "", "", _fmt(r.segments[0].start_weight_kg, ".0f"), _fmt(t.fuel_kg, ".1f"),
-             _fmt(t.time_min, ".2f")]
+            [
+                "total",
+                _fmt(r.segments[0].start_nm, ".1f"),
+                _fmt(t.distance_nm, ".1f"),
+                "",
+                "",
+                "",
+                _fmt(r.segments[0].start_weight_kg, ".0f"),
+                _fmt(t.fuel_kg, ".1f"),
+                _fmt(t.time_min, ".2f"),
+            ]
         )
         headers = [h for _k, h, _f in TABLE_COLUMNS]
         title = (
@@ -163,9 +171,17 @@ def to_table(results: Sequence[FlightResult], segments: bool = False) -> str:
             f"{t.distance_nm:.1f} nm, landing weight {t.landing_weight_kg:.0f} kg, "
             f"TOC {t.toc_nm:.1f} nm, TOD {t.tod_nm:.1f} nm"
         )
-        text = title + "\n" + tabulate(rows, headers=headers, tablefmt="simple",
-                                       disable_numparse=True, colalign=("left",) + ("right",) * 4
-                                       + ("left",) + ("right",) * 3)
+        text = (
+            title
+            + "\n"
+            + tabulate(
+                rows,
+                headers=headers,
+                tablefmt="simple",
+                disable_numparse=True,
+                colalign=("left",) + ("right",) * 4 + ("left",) + ("right",) * 3,
+            )
+        )
         for w in r.warnings:
             text += f"\nwarning: {w}"
         blocks.append(text)
@@ -183,10 +199,17 @@ def to_geojson(results: Sequence[FlightResult]) -> str:
     features = []
     for r in results:
         segs = r.segments
-        coords = [[_round(segs[0].start_lon, 6), _round(segs[0].start_lat, 6),
-                   _round(segs[0].start_altitude_ft * FT_M, 1)]]
-        coords += [[_round(s.end_lon, 6), _round(s.end_lat, 6),
-                    _round(s.end_altitude_ft * FT_M, 1)] for s in segs]
+        coords = [
+            [
+                _round(segs[0].start_lon, 6),
+                _round(segs[0].start_lat, 6),
+                _round(segs[0].start_altitude_ft * FT_M, 1),
+            ]
+        ]
+        coords += [
+            [_round(s.end_lon, 6), _round(s.end_lat, 6), _round(s.end_altitude_ft * FT_M, 1)]
+            for s in segs
+        ]
         features.append(
             {
                 "type": "Feature",
