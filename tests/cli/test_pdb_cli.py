@@ -78,8 +78,9 @@ def test_build_small(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
 
     monkeypatch.setattr(builder, "default_grid", small)
     out_dir = tmp_path / "B738"
-    code, out, err = run("pdb", "build", "--model", "openap", "--aircraft", "B738", "-o",
-                         str(out_dir))
+    code, out, err = run(
+        "pdb", "build", "--model", "openap", "--aircraft", "B738", "-o", str(out_dir)
+    )
     assert code == 0, err
     assert "[1/8] climb_ias" in err and "[8/8] writing" in err
     assert "wrote" in out

@@ -83,7 +83,9 @@ def info_cmd(name: str) -> None:
         size_kb = csv_path.stat().st_size / 1024 if csv_path.exists() else float("nan")
         rows.append((tname, n_rows, f"{size_kb:.0f}", ", ".join(table.outputs), grids))
     click.echo("\ntables:")
-    click.echo(tabulate(rows, headers=["table", "rows", "size (KiB)", "outputs", "axes: range (points)"]))
+    click.echo(
+        tabulate(rows, headers=["table", "rows", "size (KiB)", "outputs", "axes: range (points)"])
+    )
 
 
 def _fmt(value: float) -> str:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import itertools
 from typing import Any
 
+from vnav_cli import atmosphere as atm
 from vnav_cli.engine.climb import climb
 from vnav_cli.engine.context import BAND_FT, FlightContext, State
 from vnav_cli.engine.cruise import Enroute
@@ -28,7 +29,8 @@ def cost_flight(pdb: Any, plan: Any, route: Any) -> FlightResult:
     cruise_alt = float(plan.cruise_altitude_ft)
     while True:
         climb_segs, toc = climb(ctx, float(plan.weight_kg), cruise_alt)
-        descent_estimate, end = descend(ctx, State(0.0, toc.altitude_ft, toc.weight_kg))
+        tod_weight = _estimate_tod_weight_kg(ctx, toc, length_nm)
+        descent_estimate, end = descend(ctx, State(0.0, toc.altitude_ft, tod_weight))
         if toc.distance_nm + end.distance_nm <= length_nm:
             break
         lower = _next_lower_altitude(cruise_alt)
@@ -74,6 +76,31 @@ def cost_flight(pdb: Any, plan: Any, route: Any) -> FlightResult:
         totals=totals,
         warnings=tuple(ctx.warnings),
     )
+
+
+#: A rough descent gradient (nm per 1,000 ft) used only to guess the cruise length up front.
+_DESCENT_NM_PER_1000_FT = 3.2
+
+
+def _estimate_tod_weight_kg(ctx: FlightContext, toc: State, length_nm: float) -> float:
+    """A first guess of the weight at the TOD: the TOC weight less a cruise at the TOC fuel flow.
+
+    Placing the first TOD with a descent from this weight, rather than from the TOC weight,
+    usually closes on the destination at the first pass and saves one descent computation.
+    """
+    plan = ctx.plan
+    descent_guess_nm = (toc.altitude_ft - 2000.0) / BAND_FT * _DESCENT_NM_PER_1000_FT
+    cruise_nm = length_nm - toc.distance_nm - descent_guess_nm
+    if cruise_nm <= 0.0:
+        return toc.weight_kg
+    isa = plan.isa_dev_at(toc.distance_nm)
+    table, mach, alt = ctx.pdb.cruise_mach, plan.cruise_mach, toc.altitude_ft
+    hours = cruise_nm / atm.mach_to_tas_kt(mach, alt, isa)
+    floor_kg = max(ctx.pdb.aircraft.oew_kg, table.bounds("weight_kg")[0])
+    burn_kg = table.lookup("fuel_flow_kg_h", mach, toc.weight_kg, isa, alt) * hours
+    mid_kg = max(toc.weight_kg - 0.5 * burn_kg, floor_kg)  # the fuel flow at mid-cruise weight
+    burn_kg = table.lookup("fuel_flow_kg_h", mach, mid_kg, isa, alt) * hours
+    return max(toc.weight_kg - burn_kg, floor_kg)
 
 
 def _next_lower_altitude(altitude_ft: float) -> float:
