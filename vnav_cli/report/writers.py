@@ -133,7 +133,7 @@ TABLE_COLUMNS: tuple[tuple[str, str, str], ...] = (
     ("start_altitude_ft", "alt start\n(ft)", ".0f"),
     ("end_altitude_ft", "alt end\n(ft)", ".0f"),
     ("speed", "speed", ""),
-    ("start_weight_kg", "weight\n(kg)", ".0f"),
+    ("start_weight_kg", "weight at\nstart (kg)", ".0f"),
     ("fuel_kg", "fuel\n(kg)", ".1f"),
     ("time_min", "time\n(min)", ".2f"),
 )
