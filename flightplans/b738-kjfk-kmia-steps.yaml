@@ -21,4 +21,4 @@ step_climbs:
     altitude_ft: 35000
   - at_nm: 600
 waypoint_spacing_nm: 25
-tolerance_nm: 0.5
+tolerance_nm: 0.2

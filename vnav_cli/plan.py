@@ -39,7 +39,7 @@ AIRCRAFT_DEFAULT_KEYS = (
 )  # fmt: skip
 DEFAULT_LOW_IAS_KT = 250.0
 DEFAULT_SPACING_NM = 25.0
-DEFAULT_TOLERANCE_NM = 0.5
+DEFAULT_TOLERANCE_NM = 0.1
 STEP_CLIMB_FT = 2000.0
 ISA_LIMIT_C = 60.0
 _MIN_ALTITUDE_FT = 3000.0
@@ -646,20 +646,30 @@ def check_against_route(plan: FlightPlan, route_length_nm: float) -> None:
             raise plan.error(key, f"{_fmt(at_nm)} is outside the route {span}")
 
 
-def read_plan(path: Path, load_pdb: Callable[[str], Any] | None = None) -> tuple[FlightPlan, Any]:
-    """The validated plan in the file at path (at most 1 MiB of UTF-8) and the PDB it flies."""
+def decode_plan(data: bytes, source: str) -> str:
+    """The text of a plan's bytes: at most 1 MiB of UTF-8 (a byte order mark is dropped)."""
+    if len(data) > MAX_PLAN_BYTES:
+        raise FlightPlanError(f"{source}: larger than 1 MiB; is it a flight plan?")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise FlightPlanError(
+            f"{source}:{line}: not UTF-8 text (byte {exc.start}); is it a flight plan?"
+        ) from None
+
+
+def read_plan_text(path: Path) -> str:
+    """The text of the plan file at path, read no further than 1 MiB and decoded."""
     try:
         with path.open("rb") as stream:
             data = stream.read(MAX_PLAN_BYTES + 1)
-    except OSError as exc:
-        raise FlightPlanError(
-            f"{path}: cannot read the flight plan: {exc.strerror or exc}"
-        ) from None
-    if len(data) > MAX_PLAN_BYTES:
-        raise FlightPlanError(f"{path}: larger than 1 MiB; is it a flight plan?")
-    try:
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        raise FlightPlanError(f"{path}:{line}: not UTF-8 text") from None
-    return parse_plan(text, str(path), load_pdb)
+    except (OSError, ValueError) as exc:
+        reason = getattr(exc, "strerror", None) or exc
+        raise FlightPlanError(f"{path}: cannot read the flight plan: {reason}") from None
+    return decode_plan(data, str(path))
+
+
+def read_plan(path: Path, load_pdb: Callable[[str], Any] | None = None) -> tuple[FlightPlan, Any]:
+    """The validated plan in the file at path (at most 1 MiB of UTF-8) and the PDB it flies."""
+    return parse_plan(read_plan_text(path), str(path), load_pdb)

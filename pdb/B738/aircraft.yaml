@@ -1,10 +1,8 @@
 format: vnav-pdb/1
 name: B738
 description: Boeing 737-800, CFM56-7B26 engines
-source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow
-  model)
-license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap;
-  see pdb/LICENSE)
+source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow model)
+license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap; see pdb/LICENSE)
 limits:
   mtow_kg: 79000.0
   oew_kg: 41400.0
@@ -22,22 +20,22 @@ defaults:
 build:
   model: openap 2.6.2
   engine: CFM56-7B26
-  thrust: maximum climb thrust in climb and acceleration, idle (7 % of take-off) in
-    descent and deceleration, thrust = drag in cruise
+  thrust: maximum climb thrust in climb and acceleration, idle (7 % of take-off) in descent and deceleration,
+    thrust = drag in cruise
   energy_share_accel: 0.3
   min_rate_of_climb_fpm: 100.0
   cells:
-    climb_ias: 20280
+    climb_ias: 55770
     climb_accel: 14040
-    climb_mach: 18720
+    climb_mach: 51480
     cruise_mach: 19200
     descent_mach: 18720
     descent_decel: 20280
     descent_ias: 20280
   cells_beyond_envelope:
-    climb_ias: 761
+    climb_ias: 1882
     climb_accel: 401
-    climb_mach: 3558
+    climb_mach: 9601
     cruise_mach: 3295
     descent_mach: 0
     descent_decel: 0

@@ -1,10 +1,8 @@
 format: vnav-pdb/1
 name: E190
 description: Embraer E190 (LR), CF34-10E5 engines
-source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow
-  model)
-license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap;
-  see pdb/LICENSE)
+source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow model)
+license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap; see pdb/LICENSE)
 limits:
   mtow_kg: 50300.0
   oew_kg: 27753.0
@@ -22,22 +20,22 @@ defaults:
 build:
   model: openap 2.6.2
   engine: CF34-10E5
-  thrust: maximum climb thrust in climb and acceleration, idle (7 % of take-off) in
-    descent and deceleration, thrust = drag in cruise
+  thrust: maximum climb thrust in climb and acceleration, idle (7 % of take-off) in descent and deceleration,
+    thrust = drag in cruise
   energy_share_accel: 0.3
   min_rate_of_climb_fpm: 100.0
   cells:
-    climb_ias: 20280
+    climb_ias: 55770
     climb_accel: 14040
-    climb_mach: 18720
+    climb_mach: 51480
     cruise_mach: 19200
     descent_mach: 18720
     descent_decel: 20280
     descent_ias: 20280
   cells_beyond_envelope:
-    climb_ias: 677
+    climb_ias: 1746
     climb_accel: 685
-    climb_mach: 3949
+    climb_mach: 10734
     cruise_mach: 3725
     descent_mach: 0
     descent_decel: 0

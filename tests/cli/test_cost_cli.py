@@ -178,7 +178,7 @@ def test_missing_and_binary_files(tmp_path: Path) -> None:
     garbage = tmp_path / "garbage.yaml"
     garbage.write_bytes(bytes(range(256)) * 4)
     code, _, err = run("cost", str(garbage))
-    assert code == 1 and "not a text file" in err and "Traceback" not in err
+    assert code == 1 and "garbage.yaml:2: not UTF-8 text" in err and "Traceback" not in err
 
 
 def test_every_command_has_help() -> None:

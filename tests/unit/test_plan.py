@@ -151,7 +151,7 @@ def test_defaults_come_from_the_aircraft_then_from_vnav() -> None:
     assert plan.step_climbs == ()
     assert plan.waypoint_spacing_nm == 25.0
     assert plan.cost_index_kg_h == 0.0
-    assert plan.tolerance_nm == 0.5
+    assert plan.tolerance_nm == 0.1
 
 
 def test_a_plan_read_from_stdin_is_named_stdin() -> None:

@@ -40,7 +40,9 @@ def test_cruise_fuel_flow_positive_and_rising_with_weight(name: str) -> None:
 def test_descent_bands_burn_far_less_than_climb_bands(name: str) -> None:
     p = load_pdb(name)
     for climb, descent in ((p.climb_ias, p.descent_ias), (p.climb_mach, p.descent_mach)):
-        c, d = climb.values["fuel_kg"], descent.values["fuel_kg"]
+        # the climb tables have a denser weight grid: compare on the descent table's nodes
+        d = descent.values["fuel_kg"]
+        c = climb.lookup_array("fuel_kg", *np.meshgrid(*descent.grids, indexing="ij"))
         assert np.all(d > 0) and np.all(c > 0)
         assert np.median(d / c) < 0.25
         assert np.all(d < c)

@@ -2,13 +2,9 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import click
-
-#: Largest plan read from stdin (bytes); files are bounded by the plan reader.
-MAX_STDIN_BYTES = 1 << 20
 
 
 @click.command()
@@ -38,46 +34,25 @@ def cost(plans: tuple[str, ...], fmt: str, segments: bool, output: Path | None) 
 
     \b
     Examples:
-      vnav cost flightplans/cyul-cyvr-e190-4.yaml
+      vnav cost flightplans/e190-cyul-cyvr-4.yaml
       vnav cost flightplans/*.yaml --format csv -o results.csv
       vnav cost plan.yaml --format geojson > flight.geojson
     """
+    from vnav_cli.cli.plan_input import plan_text
     from vnav_cli.costing import cost_plan_text
     from vnav_cli.report.writers import render
 
-    results = []
-    for spec in plans:
-        if spec == "-":
-            data = sys.stdin.buffer.read(MAX_STDIN_BYTES + 1)
-            if len(data) > MAX_STDIN_BYTES:
-                raise click.ClickException(f"<stdin>: plan larger than {MAX_STDIN_BYTES} bytes")
-            text, source = _decode(data, "<stdin>"), "<stdin>"
-        else:
-            path = Path(spec)
-            if not path.is_file():
-                raise click.ClickException(f"{spec}: no such flight plan file")
-            if path.stat().st_size > MAX_STDIN_BYTES:
-                raise click.ClickException(
-                    f"{spec}: plan larger than {MAX_STDIN_BYTES} bytes; flight plans are small"
-                )
-            text, source = _decode(path.read_bytes(), spec), spec
-        result = cost_plan_text(text, source)
-        results.append(result)
+    results = [cost_plan_text(*plan_text(spec)) for spec in plans]
     out = render(results, fmt, segments)
     if output is None:
         click.echo(out, nl=False)
     else:
-        output.write_text(out, encoding="utf-8")
+        try:
+            output.write_text(out, encoding="utf-8")
+        except OSError as exc:
+            raise click.ClickException(f"{output}: cannot write: {exc.strerror or exc}") from None
     for r in results:
         for w in r.warnings:
             if fmt != "table" or output is not None:
                 click.echo(f"warning: {r.name}: {w}", err=True)
 
-
-def _decode(data: bytes, source: str) -> str:
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise click.ClickException(
-            f"{source}: not a text file (byte {exc.start} is not UTF-8)"
-        ) from None

@@ -28,17 +28,19 @@ def cli() -> None:
 
     \b
     Example:
-      vnav cost flightplans/cyul-cyvr-e190.yaml
+      vnav cost flightplans/e190-cyul-cyvr-4.yaml
       vnav pdb list
     """
 
 
 def _register() -> None:
     # Imported here, not at the top, so that the command modules stay independent of each other.
-    from vnav_cli.cli import cost_cmd, pdb_cmd
+    from vnav_cli.cli import check_cmd, cost_cmd, pdb_cmd, validate_cmd
 
     cli.add_command(pdb_cmd.pdb)
     cli.add_command(cost_cmd.cost)
+    cli.add_command(validate_cmd.validate)
+    cli.add_command(check_cmd.check)
 
 
 _register()

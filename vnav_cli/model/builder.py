@@ -36,6 +36,14 @@ MIN_ROD_FPM = 100.0
 MIN_SPEED_RATE_KT_S = 0.05
 
 
+#: Weights in the climb tables. Near the ceiling a band's fuel grows sharply as the weight
+#: rises (the rate of climb tends to zero), so linear interpolation between weights overestimates
+#: it; with 8 weights the A330-300's climbs came out up to 3 % high against the reference
+#: simulation (docs/validation.md); with 22 the worst phase is within 0.5 %. (Weights bunched
+#: towards MTOW were tried and did worse: the sample flights' weights are mid-range.)
+CLIMB_WEIGHT_POINTS = 22
+
+
 @dataclass(frozen=True)
 class BuildGrid:
     """The axis values of the tables to build."""
@@ -43,6 +51,7 @@ class BuildGrid:
     ias_kt: tuple[float, ...]
     mach: tuple[float, ...]
     weight_kg: tuple[float, ...]
+    climb_weight_kg: tuple[float, ...]  # denser: band fuel is convex in weight near the ceiling
     isa_dev_c: tuple[float, ...]
     band_altitude_ft: tuple[float, ...]  # lower edges of the 1,000 ft bands
     cruise_altitude_ft: tuple[float, ...]
@@ -78,10 +87,12 @@ def default_grid(model: phy.AircraftModel) -> BuildGrid:
     if machs[-1] < model.mmo - 1e-9:
         machs.append(round(model.mmo, 3))
     weights = np.linspace(model.oew_kg, model.mtow_kg, 8)
+    climb_weights = np.linspace(model.oew_kg, model.mtow_kg, CLIMB_WEIGHT_POINTS)
     return BuildGrid(
         ias_kt=tuple(float(v) for v in range(220, 350, 10)),
         mach=tuple(machs),
         weight_kg=tuple(float(round(w)) for w in weights),
+        climb_weight_kg=tuple(float(round(w)) for w in climb_weights),
         isa_dev_c=(-20.0, -10.0, 0.0, 10.0, 20.0),
         band_altitude_ft=tuple(float(a) for a in np.arange(2000.0, max_alt_ft, 1000.0)),
         cruise_altitude_ft=tuple(float(a) for a in np.arange(2000.0, max_alt_ft + 1.0, 1000.0)),
@@ -99,9 +110,10 @@ def _band_table(
     substeps: int = 20,
 ) -> Table:
     """Integrate every 1,000 ft band of a climb or descent table at once (RK2 in altitude)."""
+    weights = np.array(grid.climb_weight_kg if climbing else grid.weight_kg)
     spd, w0, isa, lower = np.meshgrid(
         np.array(speeds),
-        np.array(grid.weight_kg),
+        weights,
         np.array(grid.isa_dev_c),
         np.array(grid.band_altitude_ft),
         indexing="ij",
@@ -145,7 +157,7 @@ def _band_table(
         axes=(axis0, "weight_kg", "isa_dev_c", "altitude_ft"),
         grids=(
             np.array(speeds),
-            np.array(grid.weight_kg),
+            weights,
             np.array(grid.isa_dev_c),
             np.array(grid.band_altitude_ft),
         ),
@@ -198,7 +210,9 @@ def _speed_change(
         dt = d_ias / r1
         h = h + sign * dh1 * dt
         m = m - sign * ff1 * dt
-        x_m += tas1 * atm.KT_M_S * dt
+        v = tas1 * atm.KT_M_S
+        vs = dh1 * 0.3048
+        x_m += np.sqrt(np.maximum(v * v - vs * vs, 0.0)) * dt  # horizontal distance
         t_s += dt
         ias = ias + d_ias
     fuel = sign * (mass_start - m)

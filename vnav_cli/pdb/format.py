@@ -5,10 +5,13 @@ from __future__ import annotations
 import difflib
 import math
 import re
+import reprlib
+import stat
 from collections import Counter
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -24,6 +27,9 @@ _TOP_KEYS = ("format", *_TEXT_KEYS, "limits", "defaults", "build")
 _LIMIT_KEYS = ("mtow_kg", "oew_kg", "mlw_kg", "max_altitude_ft", "vmo_kt", "mmo")
 _OPTIONAL_LIMITS = ("mlw_kg",)
 _NONNEGATIVE = ("fuel_kg", "distance_nm", "fuel_flow_kg_h")
+#: Largest aircraft.yaml and table file read (bytes): a bound on memory for a hostile folder.
+MAX_AIRCRAFT_BYTES = 1 << 20
+MAX_TABLE_BYTES = 64 << 20
 # Past this many problems of a kind (bad cells, duplicate rows, holes) in one table, further
 # ones are counted, not listed: a systematic error should not bury the rest of the report.
 _MAX_LISTED = 20
@@ -124,20 +130,27 @@ def _scan(path: Path) -> tuple[list[str], Pdb | None]:
 
 def _read_aircraft(file: Path, problems: list[str]) -> AircraftInfo | None:
     """Parse and check aircraft.yaml, appending a message per problem."""
-    try:
-        text = file.read_text(encoding="utf-8-sig")
-    except FileNotFoundError:
-        problems.append(f"{file}: missing (every PDB folder needs an {AIRCRAFT_FILE})")
-        return None
-    except (OSError, UnicodeDecodeError) as e:
-        problems.append(f"{file}: cannot be read: {e}")
+    text = _read_text(
+        file, MAX_AIRCRAFT_BYTES, f"missing (every PDB folder needs an {AIRCRAFT_FILE})", problems
+    )
+    if text is None:
         return None
     try:
-        doc = yaml.safe_load(text)
+        doc = _safe_load(text)
+    except _AliasError as e:
+        problems.append(
+            f"{file}:{e.line}:{e.column}: YAML anchors and aliases (&name, *name) are not "
+            "allowed in aircraft.yaml; write each value out"
+        )
+        return None
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"{file}:{mark.line + 1}:{mark.column + 1}" if mark else str(file)
-        problems.append(f"{where}: not valid YAML: {getattr(e, 'problem', None) or e}")
+        what = " ".join(str(getattr(e, "problem", None) or e).split())
+        problems.append(f"{where}: not valid YAML: {what}")
+        return None
+    except RecursionError:
+        problems.append(f"{file}:1:1: not valid YAML: nested too deeply")
         return None
     if not isinstance(doc, dict):
         kind = "nothing" if doc is None else f"a {type(doc).__name__}"
@@ -153,10 +166,10 @@ def _read_aircraft(file: Path, problems: list[str]) -> AircraftInfo | None:
     if fmt is None:
         fail((), f"missing key 'format' (the first line should be 'format: {FORMAT}')")
     elif fmt != FORMAT:
-        fail(("format",), f"unsupported format {fmt!r}; this vnav reads {FORMAT}")
+        fail(("format",), f"unsupported format {_show(fmt)}; this vnav reads {FORMAT}")
     for key in doc:
         if key not in _TOP_KEYS:
-            fail((str(key),), f"unknown key {key!r}{_hint(key, _TOP_KEYS, 'keys')}", False)
+            fail((str(key),), f"unknown key {_show(key)}{_hint(key, _TOP_KEYS, 'keys')}", False)
     text_values = {}
     for key in _TEXT_KEYS:
         value = doc.get(key, "")
@@ -202,7 +215,7 @@ def _read_limits(doc: dict[str, object], fail: Callable[..., None]) -> dict[str,
     for key in limits:
         if key not in _LIMIT_KEYS:
             hint = _hint(key, _LIMIT_KEYS, "limits")
-            fail(("limits", str(key)), f"limits: unknown key {key!r}{hint}", False)
+            fail(("limits", str(key)), f"limits: unknown key {_show(key)}{hint}", False)
             ok = False
     out: dict[str, float] = {}
     for key in _LIMIT_KEYS:
@@ -212,7 +225,7 @@ def _read_limits(doc: dict[str, object], fail: Callable[..., None]) -> dict[str,
                 fail(("limits",), f"limits: missing key {key!r}", False)
                 ok = False
         elif not _is_number(value) or not math.isfinite(value):
-            fail(("limits", key), f"limits.{key}: {value!r} is not a number")
+            fail(("limits", key), f"limits.{key}: {_show(value)} is not a number")
             ok = False
         elif not value > 0:
             fail(("limits", key), f"limits.{key}: {_n(value)} must be positive")
@@ -246,7 +259,7 @@ def _read_section(
     out = {}
     for name, value in section.items():
         if not _is_number(value) or not math.isfinite(value):
-            fail((key, str(name)), f"{key}.{name}: {value!r} is not a number")
+            fail((key, str(name)), f"{key}.{_name(name)}: {_show(value)} is not a number")
         else:
             out[str(name)] = float(value)
     return out
@@ -259,8 +272,84 @@ def _is_number(value: object) -> bool:
 
 def _hint(key: object, known: tuple[str, ...], what: str) -> str:
     """A did-you-mean for a misspelt key or column, else the list of the known ones."""
-    close = difflib.get_close_matches(str(key), known, n=1)
+    close = difflib.get_close_matches(str(key)[:100], known, n=1)
     return f"; did you mean {close[0]!r}?" if close else f" (known {what}: {', '.join(known)})"
+
+
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = 60
+_REPR.maxlevel = 2
+
+
+def _show(value: object) -> str:
+    """A value as a message shows it: repr, cut short, on one line (a file may hold anything)."""
+    shown = _REPR.repr(value)
+    return shown if shown.isprintable() else repr(shown)[1:-1]
+
+
+def _name(key: object) -> str:
+    """A key as a message shows it: as written when short and printable, else like _show."""
+    text = str(key)
+    return text if len(text) <= 60 and text.isprintable() else _show(text)
+
+
+class _AliasError(Exception):
+    def __init__(self, mark: yaml.Mark) -> None:
+        super().__init__(mark)
+        self.line, self.column = mark.line + 1, mark.column + 1
+
+
+class _PlainLoader(yaml.SafeLoader):
+    """A safe loader that also refuses anchors and aliases, so an alias bomb stays small."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+            raise _AliasError(event.start_mark)
+        return super().compose_node(parent, index)
+
+
+def _safe_load(text: str) -> object:
+    loader = _PlainLoader(text)
+    try:
+        return loader.get_single_data()
+    finally:
+        loader.dispose()
+
+
+def _read_text(file: Path, limit_bytes: int, missing: str, problems: list[str]) -> str | None:
+    """The UTF-8 text of a regular file of at most limit_bytes; None, reported, otherwise."""
+    try:
+        info = file.stat()
+    except FileNotFoundError:
+        problems.append(f"{file}: {missing}")
+        return None
+    except (OSError, ValueError) as e:
+        problems.append(f"{file}: cannot be read: {getattr(e, 'strerror', None) or e}")
+        return None
+    if not stat.S_ISREG(info.st_mode):
+        problems.append(f"{file}: not a regular file")
+        return None
+    too_big = f"larger than {limit_bytes >> 20} MiB, the most vnav reads of this file"
+    if info.st_size > limit_bytes:
+        problems.append(f"{file}: {too_big}")
+        return None
+    try:
+        with file.open("rb") as stream:
+            data = stream.read(limit_bytes + 1)
+    except OSError as e:
+        problems.append(f"{file}: cannot be read: {e.strerror or e}")
+        return None
+    if len(data) > limit_bytes:  # it grew since stat()
+        problems.append(f"{file}: {too_big}")
+        return None
+    try:
+        # utf-8-sig: spreadsheets often start a CSV export with a byte order mark.
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        problems.append(f"{file}:{line}: not UTF-8 text (byte {e.start} cannot be decoded)")
+        return None
 
 
 class _Marks:
@@ -362,14 +451,8 @@ def _loadtxt(source: Path | list[str], skiprows: int = 0) -> np.ndarray:
 
 def _read_table(file: Path, name: str, spec: TableSpec, problems: list[str]) -> Table | None:
     """Parse and check one table file, appending a message per problem."""
-    try:
-        # utf-8-sig: spreadsheets often start a CSV export with a byte order mark.
-        text = file.read_text(encoding="utf-8-sig")
-    except FileNotFoundError:
-        problems.append(f"{file}: missing table file ({spec.description})")
-        return None
-    except (OSError, UnicodeDecodeError) as e:
-        problems.append(f"{file}: cannot be read: {e}")
+    text = _read_text(file, MAX_TABLE_BYTES, f"missing table file ({spec.description})", problems)
+    if text is None:
         return None
     found_header = _find_header(text)
     if found_header is None:
@@ -620,12 +703,24 @@ def write_pdb(path: Path, aircraft_yaml: dict, tables: Mapping[str, Table]) -> N
     doc["format"] = FORMAT
     if isinstance(doc.get("limits"), dict):
         doc["limits"] = _ordered(doc["limits"], _LIMIT_KEYS)
-    text = yaml.safe_dump(
-        doc, sort_keys=False, allow_unicode=True, default_flow_style=False, width=100
+    text = yaml.dump(
+        doc,
+        Dumper=_NoAliasDumper,
+        sort_keys=False,
+        allow_unicode=True,
+        default_flow_style=False,
+        width=100,
     )
     (path / AIRCRAFT_FILE).write_text(text, encoding="utf-8")
     for name in TABLE_SPECS:
         _write_table(path / f"{name}.csv", tables[name])
+
+
+class _NoAliasDumper(yaml.SafeDumper):
+    """A safe dumper that writes a value used twice out twice: the reader refuses aliases."""
+
+    def ignore_aliases(self, data: object) -> bool:
+        return True
 
 
 def _ordered(mapping: dict, first: tuple[str, ...]) -> dict:

@@ -1,0 +1,54 @@
+"""`vnav validate` through click's CliRunner."""
+
+from __future__ import annotations
+
+import csv
+import io
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from vnav_cli.cli.main import cli
+
+pytest.importorskip("openap")
+
+ROOT = Path(__file__).resolve().parents[2]
+PLAN = str(ROOT / "flightplans" / "a333-cyul-cyyz-1.yaml")
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    r = CliRunner().invoke(cli, list(args))
+    return r.exit_code, r.stdout, r.stderr
+
+
+def test_csv_contract() -> None:
+    code, out, err = run("validate", PLAN, "--format", "csv")
+    assert code == 0, err
+    lines = out.splitlines()
+    assert lines[0] == (
+        "plan,phase,fuel_pdb_kg,fuel_ref_kg,fuel_diff_pct,time_pdb_min,time_ref_min,time_diff_pct"
+    )
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert rows[-1]["phase"] == "total"
+    assert rows[0]["phase"] == "climb_ias_250"
+    for r in rows:
+        pdb, ref = float(r["fuel_pdb_kg"]), float(r["fuel_ref_kg"])
+        assert float(r["fuel_diff_pct"]) == pytest.approx((pdb - ref) / ref * 100, abs=2e-3)
+
+
+def test_table_spacing_and_report(tmp_path: Path) -> None:
+    report = tmp_path / "validation.md"
+    code, out, err = run("validate", PLAN, "--spacing", "10,25,50", "--report", str(report))
+    assert code == 0, err
+    assert "faster" in out and "waypoint spacing against accuracy" in out
+    assert "diff (%)" in out and "engine (ms)" in out
+    text = report.read_text()
+    assert text.startswith("# Validation") and "## Totals" in text
+    assert "Where the remaining error comes from" in text
+
+
+@pytest.mark.parametrize("bad", ["abc", "0,25", "10,,25", "1000"])
+def test_bad_spacing_is_a_usage_error(bad: str) -> None:
+    code, _, err = run("validate", PLAN, "--spacing", bad)
+    assert code == 2 and "spacing" in err and "Traceback" not in err

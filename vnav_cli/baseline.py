@@ -1,0 +1,368 @@
+"""Baselines of costed flights for `vnav check`: their figures, their file, and what moved.
+
+A baseline holds, per plan file name, the rounded figures of the flight and of each phase. It is
+meant to be committed beside the plans and read in a diff, so it is written with sorted keys,
+plans in name order, phases in flight order and one line per phase (YAML) or per figure (JSON).
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+import os
+import tempfile
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any
+
+from vnav_cli.errors import VnavError
+
+if TYPE_CHECKING:
+    from vnav_cli.engine.result import FlightResult
+
+FORMAT = "vnav-baseline/1"
+SUFFIXES = (".yaml", ".yml", ".json")
+MAX_BASELINE_BYTES = 16 << 20
+DEFAULT_RTOL_PCT = 0.1
+#: Decimals each figure is stored with (the same as vnav cost's JSON).
+DECIMALS: Mapping[str, int] = MappingProxyType(
+    {"fuel_kg": 2, "time_min": 3, "cost_kg": 2, "distance_nm": 2, "toc_nm": 2, "tod_nm": 2}
+)
+TOTAL_FIGURES = ("fuel_kg", "time_min", "cost_kg", "distance_nm", "toc_nm", "tod_nm")
+PHASE_FIGURES = ("fuel_kg", "time_min", "cost_kg", "distance_nm")
+#: A move no larger than this is never a failure, whatever --rtol says: what vnav cost's table
+#: shows is 0.1 kg, 0.01 min and 0.1 nm, so a figure near 0 cannot fail on rounding alone.
+ABS_FLOOR: Mapping[str, float] = MappingProxyType(
+    {"fuel_kg": 0.1, "time_min": 0.01, "cost_kg": 0.1, "distance_nm": 0.1, "toc_nm": 0.1,
+     "tod_nm": 0.1}
+)  # fmt: skip
+_HEADER = (
+    "# vnav check baseline: the figures of the flight plans beside it, keyed by file name.\n"
+    "# Rewrite it with `vnav check PLAN... --baseline FILE --update`, and review the diff.\n"
+)
+
+
+class BaselineError(VnavError):
+    """A baseline file that cannot be read, written or is not valid."""
+
+
+@dataclass(frozen=True)
+class Entry:
+    """One plan's figures: the aircraft, the totals, and (phase, figures) in flight order."""
+
+    aircraft: str
+    totals: Mapping[str, float]
+    phases: tuple[tuple[str, Mapping[str, float]], ...]
+
+    def labelled_phases(self) -> dict[str, Mapping[str, float]]:
+        """The phases by label: a phase flown again (cruise after a step climb) is 'cruise#2'."""
+        seen: dict[str, int] = {}
+        out: dict[str, Mapping[str, float]] = {}
+        for name, figures in self.phases:
+            seen[name] = seen.get(name, 0) + 1
+            out[name if seen[name] == 1 else f"{name}#{seen[name]}"] = figures
+        return out
+
+
+@dataclass(frozen=True)
+class Difference:
+    """A figure that moved, or a plan or phase that appeared or disappeared."""
+
+    plan: str
+    where: str  # "total", a phase label, or "" for the plan itself
+    figure: str  # a figure such as fuel_kg, "aircraft", or "" for a plan or phase
+    baseline: float | str | None
+    now: float | str | None
+    fails: bool
+    note: str
+
+    @property
+    def change(self) -> float | None:
+        """now - baseline, for a figure."""
+        if isinstance(self.baseline, float) and isinstance(self.now, float):
+            return self.now - self.baseline
+        return None
+
+    @property
+    def change_pct(self) -> float | None:
+        """The change in % of the baseline (None for a baseline of 0)."""
+        change = self.change
+        if change is None or not isinstance(self.baseline, float) or self.baseline == 0.0:
+            return None
+        return 100.0 * change / abs(self.baseline)
+
+
+def _round(value: float, figure: str) -> float:
+    return round(float(value), DECIMALS[figure]) + 0.0  # + 0.0 turns -0.0 into 0.0
+
+
+def entry_of(result: FlightResult) -> Entry:
+    """The baseline figures of a costed flight, rounded as they are stored."""
+    t = result.totals
+    totals = {f: _round(getattr(t, f), f) for f in TOTAL_FIGURES}
+    phases = []
+    for p in result.phases:
+        cost_kg = p.fuel_kg + result.cost_index_kg_h * p.time_s / 3600.0
+        raw = {"fuel_kg": p.fuel_kg, "time_min": p.time_min, "cost_kg": cost_kg}
+        raw["distance_nm"] = p.distance_nm
+        phases.append((p.phase, MappingProxyType({f: _round(raw[f], f) for f in PHASE_FIGURES})))
+    return Entry(result.aircraft, MappingProxyType(totals), tuple(phases))
+
+
+# --- comparison ----------------------------------------------------------------------------------
+
+
+def _figures(
+    plan: str, where: str, old: Mapping[str, float], new: Mapping[str, float], rtol_pct: float
+) -> list[Difference]:
+    out = []
+    for figure in old:
+        a, b = old[figure], new[figure]
+        if a == b:
+            continue
+        allowed = max(rtol_pct / 100.0 * abs(a), ABS_FLOOR[figure])
+        # The factor keeps a move of exactly the allowed amount (0.1 kg in binary) within it.
+        fails = abs(b - a) > allowed * (1.0 + 1e-9)
+        note = "beyond tolerance" if fails else "within tolerance"
+        out.append(Difference(plan, where, figure, a, b, fails, note))
+    return out
+
+
+def compare(
+    baseline: Mapping[str, Entry], current: Mapping[str, Entry], rtol_pct: float
+) -> list[Difference]:
+    """Every difference of the current figures from the baseline, plan by plan in name order."""
+    out: list[Difference] = []
+    for plan in sorted(set(baseline) | set(current)):
+        if plan not in baseline:
+            out.append(Difference(plan, "", "", None, None, True, "plan not in the baseline"))
+            continue
+        if plan not in current:
+            note = "plan in the baseline, not given"
+            out.append(Difference(plan, "", "", None, None, True, note))
+            continue
+        old, new = baseline[plan], current[plan]
+        if old.aircraft != new.aircraft:
+            out.append(
+                Difference(plan, "", "aircraft", old.aircraft, new.aircraft, True, "other aircraft")
+            )
+        out.extend(_figures(plan, "total", old.totals, new.totals, rtol_pct))
+        old_phases, new_phases = old.labelled_phases(), new.labelled_phases()
+        # Flight order: the current phases, then those no longer flown in the baseline's order.
+        for label in [*new_phases, *(p for p in old_phases if p not in new_phases)]:
+            if label not in old_phases:
+                note = "phase not in the baseline"
+                out.append(Difference(plan, label, "", None, None, True, note))
+            elif label not in new_phases:
+                note = "phase no longer flown"
+                out.append(Difference(plan, label, "", None, None, True, note))
+            else:
+                out.extend(_figures(plan, label, old_phases[label], new_phases[label], rtol_pct))
+    return out
+
+
+# --- the file ------------------------------------------------------------------------------------
+
+
+def _check_suffix(path: Path) -> str:
+    suffix = path.suffix.lower()
+    if suffix not in SUFFIXES:
+        raise BaselineError(f"{path}: a baseline file name ends in {', '.join(SUFFIXES)}")
+    return suffix
+
+
+def to_text(entries: Mapping[str, Entry], suffix: str) -> str:
+    """The baseline file's text (YAML for .yaml/.yml, JSON for .json), stable byte for byte."""
+    plans = {
+        name: {
+            "aircraft": e.aircraft,
+            "totals": dict(e.totals),
+            "phases": [_Flow({"phase": phase, **figures}) for phase, figures in e.phases],
+        }
+        for name, e in sorted(entries.items())
+    }
+    doc = {"format": FORMAT, "plans": plans}
+    if suffix == ".json":
+        return json.dumps(doc, indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+    import yaml
+
+    body = yaml.dump(
+        doc,
+        Dumper=_dumper(),
+        sort_keys=True,
+        allow_unicode=True,
+        default_flow_style=False,
+        width=200,
+    )
+    return _HEADER + body
+
+
+def write_baseline(path: Path, entries: Mapping[str, Entry]) -> None:
+    """Write the baseline file, replacing it at once so that a failure leaves the old one."""
+    text = to_text(entries, _check_suffix(path))
+    folder = path.parent if str(path.parent) else Path(".")
+    try:
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{path.name}.", suffix=".tmp")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as stream:
+                stream.write(text)
+            os.replace(tmp, path)
+        except BaseException:
+            os.unlink(tmp)
+            raise
+    except OSError as exc:
+        raise BaselineError(f"{path}: cannot write the baseline: {exc.strerror or exc}") from None
+
+
+def read_baseline(path: Path) -> dict[str, Entry]:
+    """The entries of a baseline file; BaselineError names the file and what is wrong."""
+    suffix = _check_suffix(path)
+    try:
+        with path.open("rb") as stream:
+            data = stream.read(MAX_BASELINE_BYTES + 1)
+    except FileNotFoundError:
+        raise BaselineError(
+            f"{path}: no such baseline; write it with --update and commit it"
+        ) from None
+    except OSError as exc:
+        raise BaselineError(f"{path}: cannot read the baseline: {exc.strerror or exc}") from None
+    if len(data) > MAX_BASELINE_BYTES:
+        raise BaselineError(f"{path}: larger than {MAX_BASELINE_BYTES >> 20} MiB; not a baseline")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise BaselineError(f"{path}:{line}: not UTF-8 text") from None
+    doc = _parse_json(text, path) if suffix == ".json" else _parse_yaml(text, path)
+    return _entries(doc, path)
+
+
+def _parse_json(text: str, path: Path) -> Any:
+    try:
+        return json.loads(text, parse_constant=_refuse_constant)
+    except json.JSONDecodeError as exc:
+        raise BaselineError(f"{path}:{exc.lineno}: not valid JSON: {exc.msg}") from None
+    except ValueError as exc:  # NaN or Infinity
+        raise BaselineError(f"{path}: not valid JSON: {exc}") from None
+    except RecursionError:
+        raise BaselineError(f"{path}: not valid JSON: nested too deeply") from None
+
+
+def _refuse_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a number a baseline holds")
+
+
+def _parse_yaml(text: str, path: Path) -> Any:
+    import yaml
+
+    loader = _loader()(text)
+    try:
+        return loader.get_single_data()
+    except _AliasError as exc:
+        raise BaselineError(
+            f"{path}:{exc.line}: YAML anchors and aliases are not allowed in a baseline"
+        ) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}" if mark is not None else str(path)
+        what = " ".join(str(getattr(exc, "problem", None) or exc).split())
+        raise BaselineError(f"{where}: not valid YAML: {what}") from None
+    except RecursionError:
+        raise BaselineError(f"{path}: not valid YAML: nested too deeply") from None
+    finally:
+        loader.dispose()
+
+
+def _entries(doc: Any, path: Path) -> dict[str, Entry]:
+    def fail(where: str, message: str) -> BaselineError:
+        shown = where if where.isprintable() and len(where) < 200 else repr(where[:200])
+        return BaselineError(f"{path}: {shown}: {message}; rewrite it with --update")
+
+    if not isinstance(doc, dict):
+        raise fail("(top)", f"expected a mapping with format: {FORMAT} and plans:")
+    if doc.get("format") != FORMAT:
+        raise fail("format", f"expected {FORMAT}")
+    if set(doc) != {"format", "plans"}:
+        raise fail(f"{sorted(map(str, set(doc) - {'format', 'plans'}))}", "unknown keys")
+    plans = doc["plans"]
+    if not isinstance(plans, dict):
+        raise fail("plans", "expected a mapping of plan file names to figures")
+    out: dict[str, Entry] = {}
+    for name, item in plans.items():
+        where = f"plans.{name}"
+        if not isinstance(item, dict) or set(item) != {"aircraft", "totals", "phases"}:
+            raise fail(where, "expected aircraft:, totals: and phases:")
+        if not isinstance(item["aircraft"], str):
+            raise fail(f"{where}.aircraft", "expected text")
+        totals = _numbers(item["totals"], TOTAL_FIGURES, f"{where}.totals", fail)
+        if not isinstance(item["phases"], list):
+            raise fail(f"{where}.phases", "expected a list")
+        phases = []
+        for i, phase in enumerate(item["phases"]):
+            at = f"{where}.phases[{i}]"
+            if not isinstance(phase, dict) or not isinstance(phase.get("phase"), str):
+                raise fail(at, "expected a mapping with phase: and its figures")
+            figures = {k: v for k, v in phase.items() if k != "phase"}
+            phases.append((phase["phase"], _numbers(figures, PHASE_FIGURES, at, fail)))
+        out[str(name)] = Entry(item["aircraft"], totals, tuple(phases))
+    return out
+
+
+def _numbers(
+    value: Any, figures: Sequence[str], where: str, fail: Any
+) -> MappingProxyType[str, float]:
+    if not isinstance(value, dict) or set(value) != set(figures):
+        raise fail(where, f"expected exactly {', '.join(figures)}")
+    for figure in figures:
+        x = value[figure]
+        if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x):
+            raise fail(f"{where}.{figure}", "expected a finite number")
+    return MappingProxyType({f: float(value[f]) for f in figures})
+
+
+# --- YAML ----------------------------------------------------------------------------------------
+# PyYAML is imported only when a baseline is read or written: `vnav --help` stays light.
+
+
+class _Flow(dict):
+    """A mapping written on one line: one phase per line reads as a table in a diff."""
+
+
+class _AliasError(Exception):
+    def __init__(self, line: int) -> None:
+        super().__init__(line)
+        self.line = line
+
+
+@functools.cache
+def _dumper() -> type:
+    """A safe dumper that writes phases on one line each and never writes an alias."""
+    import yaml
+
+    class Dumper(yaml.SafeDumper):
+        def ignore_aliases(self, data: Any) -> bool:
+            return True
+
+    def represent_flow(dumper: yaml.SafeDumper, data: _Flow) -> yaml.Node:
+        return dumper.represent_mapping("tag:yaml.org,2002:map", data, flow_style=True)
+
+    Dumper.add_representer(_Flow, represent_flow)
+    return Dumper
+
+
+@functools.cache
+def _loader() -> type:
+    """A safe loader that refuses anchors and aliases."""
+    import yaml
+
+    class Loader(yaml.SafeLoader):
+        def compose_node(self, parent: Any, index: Any) -> Any:
+            event = self.peek_event()
+            if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+                raise _AliasError(event.start_mark.line + 1)
+            return super().compose_node(parent, index)
+
+    return Loader

@@ -1,0 +1,160 @@
+"""`vnav check PLAN... --baseline FILE`: cost plans and compare their figures with a baseline."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from vnav_cli.baseline import ABS_FLOOR, DECIMALS, DEFAULT_RTOL_PCT, SUFFIXES, Difference
+
+
+def _baseline_path(_ctx: click.Context, _param: click.Parameter, value: Path) -> Path:
+    if value.suffix.lower() not in SUFFIXES:
+        raise click.BadParameter(f"{value}: the file name must end in {', '.join(SUFFIXES)}")
+    return value
+
+
+@click.command()
+@click.argument("plans", nargs=-1, required=True)
+@click.option(
+    "--baseline",
+    "baseline_path",
+    type=click.Path(dir_okay=False, path_type=Path),
+    required=True,
+    callback=_baseline_path,
+    help="The baseline file, YAML (.yaml, .yml) or JSON (.json), committed beside the plans.",
+)
+@click.option(
+    "--rtol",
+    type=click.FloatRange(min=0.0),
+    default=DEFAULT_RTOL_PCT,
+    show_default=True,
+    metavar="PCT",
+    help="Allowed move of each figure, in % of its baseline value "
+    f"(and never less than {ABS_FLOOR['fuel_kg']:g} kg, {ABS_FLOOR['time_min']:g} min or "
+    f"{ABS_FLOOR['distance_nm']:g} nm).",
+)
+@click.option("--update", is_flag=True, help="Rewrite the baseline from these plans (exit 0).")
+def check(plans: tuple[str, ...], baseline_path: Path, rtol: float, update: bool) -> None:
+    """Cost flight plans and compare their figures with a baseline, e.g. in CI.
+
+    Each plan's fuel, time, cost, distance, top of climb and top of descent, for the whole
+    flight and phase by phase, are compared with its entry in the baseline, keyed by the plan's
+    file name. A table shows what moved and by how much. Exit status 0 when every figure is
+    within tolerance; 1 when one is not, when a phase appears or disappears, or when a plan was
+    added or removed since the baseline was written. --update rewrites the baseline from the
+    plans given instead (exit 0): commit it, and review its diff.
+
+    \b
+    Examples:
+      vnav check flightplans/*.yaml --baseline flightplans/baseline.yaml --update
+      vnav check flightplans/*.yaml --baseline flightplans/baseline.yaml
+      vnav check flightplans/*.yaml --baseline flightplans/baseline.yaml --rtol 0.5
+    """
+    from vnav_cli.baseline import BaselineError, compare, entry_of, read_baseline, write_baseline
+    from vnav_cli.cli.plan_input import plan_text
+    from vnav_cli.costing import cost_plan_text
+
+    keys: dict[str, str] = {}
+    for spec in plans:
+        if _same_file(spec, baseline_path):
+            continue  # flightplans/*.y*ml may match the baseline itself
+        if spec == "-":
+            raise click.UsageError("check reads plan files: a baseline keys plans by file name")
+        key = Path(spec).name
+        if key in keys:
+            raise click.UsageError(
+                f"{keys[key]} and {spec} have the same file name; a baseline keys plans by it"
+            )
+        keys[key] = spec
+    current = {key: entry_of(cost_plan_text(*plan_text(spec))) for key, spec in keys.items()}
+    n = f"{len(current)} plan{'s' if len(current) != 1 else ''}"
+    if update:
+        try:
+            differences = compare(read_baseline(baseline_path), current, rtol)
+        except BaselineError:
+            differences = []  # absent or not valid: written afresh
+        write_baseline(baseline_path, current)
+        if differences:
+            click.echo(_table(differences, update=True))
+        click.echo(f"{baseline_path}: written, {n}")
+        return
+    differences = compare(read_baseline(baseline_path), current, rtol)
+    failures = [d for d in differences if d.fails]
+    if differences:
+        click.echo(_table(differences, update=False))
+    tolerance = f"--rtol {rtol:g} %"
+    if not differences:
+        click.echo(f"{baseline_path}: {n}, every figure as in the baseline")
+    elif not failures:
+        moved = len(differences)
+        click.echo(
+            f"{baseline_path}: {n}, {moved} figure{'s' if moved != 1 else ''} moved, "
+            f"all within tolerance ({tolerance})"
+        )
+    else:
+        bad_plans = len({d.plan for d in failures})
+        click.echo(
+            f"{baseline_path}: {len(failures)} difference{'s' if len(failures) != 1 else ''} "
+            f"beyond tolerance ({tolerance}) in {bad_plans} of "
+            f"{len(set(current) | {d.plan for d in differences})} plans; if intended, rewrite "
+            "the baseline with --update and commit it"
+        )
+        raise SystemExit(1)
+
+
+# How a difference reads once --update has written the new figures.
+_UPDATED = {
+    "beyond tolerance": "was beyond tolerance",
+    "plan not in the baseline": "plan added",
+    "plan in the baseline, not given": "plan removed",
+    "phase not in the baseline": "phase added",
+    "phase no longer flown": "phase removed",
+}
+
+
+def _table(differences: list[Difference], update: bool) -> str:
+    """What moved, one row per figure, plan or phase."""
+    from tabulate import tabulate
+
+    rows = []
+    for d in differences:
+        dec = DECIMALS.get(d.figure)
+        change, pct = d.change, d.change_pct
+        note = _UPDATED.get(d.note, d.note) if update else d.note
+        rows.append(
+            [
+                d.plan,
+                d.where or "-",
+                d.figure or "-",
+                _show(d.baseline, dec),
+                _show(d.now, dec),
+                "" if change is None or dec is None else f"{change:+.{dec}f}",
+                "" if pct is None else f"{pct:+.2f} %",
+                note,
+            ]
+        )
+    headers = ["plan", "phase", "figure", "baseline", "now", "change", "change %", "note"]
+    return tabulate(
+        rows,
+        headers=headers,
+        tablefmt="simple",
+        disable_numparse=True,
+        colalign=("left", "left", "left", "right", "right", "right", "right", "left"),
+    )
+
+
+def _same_file(spec: str, baseline_path: Path) -> bool:
+    try:
+        return spec != "-" and Path(spec).resolve() == baseline_path.resolve()
+    except (OSError, ValueError, RuntimeError):
+        return False
+
+
+def _show(value: float | str | None, decimals: int | None) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, float) and decimals is not None:
+        return f"{value:.{decimals}f}"
+    return str(value)

@@ -1,0 +1,116 @@
+"""`vnav validate PLAN...`: the PDB method against the point-mass reference simulation."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from vnav_cli.cli.plan_input import plan_text
+
+
+def _spacings(_ctx: click.Context, _param: click.Parameter, value: str | None) -> tuple[float, ...]:
+    if not value:
+        return ()
+    try:
+        out = tuple(float(v) for v in value.split(","))
+    except ValueError:
+        raise click.BadParameter(
+            f"{value!r}: give spacings in nm separated by commas, e.g. 5,10,25,50,100"
+        ) from None
+    if any(not (1.0 <= v <= 500.0) for v in out):
+        raise click.BadParameter(f"{value!r}: each spacing must be within 1..500 nm")
+    return out
+
+
+@click.command()
+@click.argument("plans", nargs=-1, required=True)
+@click.option(
+    "-f",
+    "--format",
+    "fmt",
+    type=click.Choice(["table", "csv"]),
+    default="table",
+    show_default=True,
+    help="Output format.",
+)
+@click.option(
+    "--spacing",
+    callback=_spacings,
+    metavar="NM,NM,...",
+    help="Also cost at these waypoint spacings and print accuracy against engine time.",
+)
+@click.option(
+    "--step",
+    "step_s",
+    type=click.FloatRange(0.1, 60.0),
+    default=4.0,
+    show_default=True,
+    help="Time step of the reference simulation (s).",
+)
+@click.option(
+    "--report",
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="Write the Markdown validation report (docs/validation.md) to this file.",
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="Write the table or CSV to this file instead of standard output.",
+)
+def validate(
+    plans: tuple[str, ...],
+    fmt: str,
+    spacing: tuple[float, ...],
+    step_s: float,
+    report: Path | None,
+    output: Path | None,
+) -> None:
+    """Cost plans with the PDB method and with vnav's point-mass reference simulation.
+
+    Prints, per phase and in total, fuel and time from both and their differences
+    (PDB - reference) / reference. Needs the aircraft model: pip install 'vnav-cli[model]'.
+
+    \b
+    Examples:
+      vnav validate flightplans/e190-cyul-cyvr-4.yaml
+      vnav validate flightplans/*.yaml --format csv -o validation.csv
+      vnav validate flightplans/e190-cyul-cyvr-4.yaml --spacing 5,10,25,50,100
+      vnav validate flightplans/*.yaml --spacing 5,10,25,50,100 --report docs/validation.md
+    """
+    from vnav_cli.reference.compare import validate_plan_text
+    from vnav_cli.report import validation as writers
+
+    results = []
+    show_progress = sys.stderr.isatty()
+    for i, spec in enumerate(plans, 1):
+        text, source = plan_text(spec)
+        if show_progress or len(plans) > 1:
+            click.echo(f"[{i}/{len(plans)}] {source}", err=True)
+        results.append(validate_plan_text(text, source, spacing, step_s))
+    out = writers.to_csv(results) if fmt == "csv" else writers.to_table(results)
+    if output is None:
+        click.echo(out, nl=False)
+    else:
+        output.write_text(out, encoding="utf-8")
+    if report is not None:
+        command = "vnav validate " + _shown_plans(plans)
+        if spacing:
+            command += " --spacing " + ",".join(f"{s:g}" for s in spacing)
+        command += f" --report {report}"
+        report.write_text(writers.to_markdown(results, command), encoding="utf-8")
+        click.echo(f"wrote {report}", err=True)
+
+
+def _shown_plans(plans: tuple[str, ...]) -> str:
+    """The plans as a user would type them: `folder/*.yaml` when they are all of a folder's."""
+    paths = [Path(p) for p in plans]
+    folders = {p.parent for p in paths}
+    if len(folders) == 1 and len(paths) > 1:
+        folder = folders.pop()
+        every = {q.name for q in folder.glob("*.yaml") if not q.name.startswith("baseline")}
+        if every == {p.name for p in paths}:
+            return f"{folder.as_posix()}/*.yaml"
+    return " ".join(plans)
