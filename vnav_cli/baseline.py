@@ -179,8 +179,11 @@ def to_text(entries: Mapping[str, Entry], suffix: str) -> str:
     plans = {
         name: {
             "aircraft": e.aircraft,
-            "totals": dict(e.totals),
-            "phases": [_Flow({"phase": phase, **figures}) for phase, figures in e.phases],
+            "totals": {k: v + 0.0 for k, v in e.totals.items()},  # + 0.0: no -0.0
+            "phases": [
+                _Flow({"phase": phase, **{k: v + 0.0 for k, v in figures.items()}})
+                for phase, figures in e.phases
+            ],
         }
         for name, e in sorted(entries.items())
     }
@@ -261,6 +264,8 @@ def _parse_yaml(text: str, path: Path) -> Any:
     loader = _loader()(text)
     try:
         return loader.get_single_data()
+    except _DepthError as exc:
+        raise BaselineError(f"{path}:{exc.line}: not valid YAML: nested too deeply") from None
     except _AliasError as exc:
         raise BaselineError(
             f"{path}:{exc.line}: YAML anchors and aliases are not allowed in a baseline"
@@ -337,6 +342,10 @@ class _AliasError(Exception):
         self.line = line
 
 
+class _DepthError(_AliasError):
+    pass
+
+
 @functools.cache
 def _dumper() -> type:
     """A safe dumper that writes phases on one line each and never writes an alias."""
@@ -359,10 +368,18 @@ def _loader() -> type:
     import yaml
 
     class Loader(yaml.SafeLoader):
+        depth = 0
+
         def compose_node(self, parent: Any, index: Any) -> Any:
             event = self.peek_event()
             if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
                 raise _AliasError(event.start_mark.line + 1)
-            return super().compose_node(parent, index)
+            if self.depth > 20:  # a baseline is 5 deep: stop a deep file before RecursionError
+                raise _DepthError(event.start_mark.line + 1)
+            self.depth += 1
+            try:
+                return super().compose_node(parent, index)
+            finally:
+                self.depth -= 1
 
     return Loader

@@ -131,14 +131,27 @@ class _AnchorError(Exception):
         self.line = line
 
 
+class _DepthError(_AnchorError):
+    pass
+
+
 class _PlanLoader(yaml.SafeLoader):
-    """A safe loader that refuses anchors and aliases: no shared nodes, no alias bombs."""
+    """A safe loader that refuses anchors and aliases (no alias bombs) and deep nesting."""
+
+    _depth = 0
 
     def compose_node(self, parent: Any, index: Any) -> Any:
         event = self.peek_event()
         if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
             raise _AnchorError(event.start_mark.line + 1)
-        return super().compose_node(parent, index)
+        # Stopped here, with its line, rather than by a slow RecursionError far deeper.
+        if self._depth > _MAX_DEPTH:
+            raise _DepthError(event.start_mark.line + 1)
+        self._depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 _TAG = "tag:yaml.org,2002:"
@@ -153,6 +166,8 @@ def _compose(text: str, source: str) -> _Node | None:
         loader = _PlanLoader(text)
         root = loader.get_single_node()
         return None if root is None else _build(root, loader, source, None, 0)
+    except _DepthError as exc:
+        raise FlightPlanError(f"{source}:{exc.line}: malformed YAML: nested too deeply") from None
     except _AnchorError as exc:
         raise FlightPlanError(
             f"{source}:{exc.line}: YAML anchors and aliases (&name, *name) are not allowed in a "
@@ -429,6 +444,13 @@ def parse_plan(
     if len(text) > MAX_PLAN_BYTES:
         raise FlightPlanError(f"{source}:1: larger than 1 MiB; is it a flight plan?")
     root = _compose(text, source)
+    return _plan_of_root(root, source, load_pdb)
+
+
+def _plan_of_root(
+    root: _Node | None, source: str, load_pdb: Callable[[str], Any] | None
+) -> tuple[FlightPlan, Any]:
+    """The validated plan of a composed YAML document (parse_plan and plan_from_mapping)."""
     if root is None:
         raise FlightPlanError(
             f"{source}:1: empty flight plan; required: {', '.join(REQUIRED_KEYS)}"
@@ -532,7 +554,60 @@ def parse_plan(
         ),
         lines=MappingProxyType(lines),
     )
+    _check_grids(check, plan, pdb, given, aircraft_line)
     return plan, pdb
+
+
+#: (plan field, PDB tables whose grid must hold it, the tables' axis)
+_GRID_CHECKS = (
+    ("climb_ias_kt", ("climb_ias",), "ias_kt"),
+    ("low_ias_kt", ("climb_ias", "descent_ias"), "ias_kt"),
+    ("descent_ias_kt", ("descent_ias",), "ias_kt"),
+    ("climb_mach", ("climb_mach",), "mach"),
+    ("cruise_mach", ("cruise_mach",), "mach"),
+    ("descent_mach", ("descent_mach",), "mach"),
+)
+
+
+def _check_grids(
+    check: _Checker, plan: FlightPlan, pdb: Any, given: dict[str, _Node], aircraft_line: int
+) -> None:
+    """Speeds and ISA deviations inside the PDB's grids: an error at the plan's line, not later.
+
+    The aircraft's limits (VMO, MMO) can be wider than what its tables cover; the engine would
+    stop at the first lookup outside a table, naming the table but not the plan's line.
+    """
+    tables = getattr(pdb, "tables", None)
+    if not callable(tables):
+        return  # a stand-in PDB without tables (tests of the plan format alone)
+    found = tables()
+
+    def within(key: str, value: float, names: tuple[str, ...], axis: str, line: int) -> None:
+        for name in names:
+            table = found.get(name)
+            if table is None or not table.has_axis(axis):
+                continue
+            lo, hi = table.bounds(axis)
+            if not lo - 1e-9 <= value <= hi + 1e-9:
+                check.fail(
+                    line,
+                    key,
+                    f"{_fmt(value)} is outside the PDB's {name} grid of {axis} "
+                    f"{_fmt(lo)}..{_fmt(hi)}",
+                )
+
+    for key, names, axis in _GRID_CHECKS:
+        line = given[key].line if key in given else aircraft_line
+        within(key, float(getattr(plan, key)), names, axis, line)
+    isa_tables = ("climb_ias", "cruise_mach", "descent_ias")
+    node = given.get("isa_dev_c")
+    if plan.isa_profile and node is not None and isinstance(node.value, list):
+        for index, (_at, isa) in enumerate(plan.isa_profile):
+            item = node.value[index]
+            line = item.value["isa_dev_c"].line if isinstance(item.value, dict) else item.line
+            within(f"isa_dev_c[{index}].isa_dev_c", isa, isa_tables, "isa_dev_c", line)
+    elif node is not None:
+        within("isa_dev_c", plan.isa_dev_c, isa_tables, "isa_dev_c", node.line)
 
 
 def _limits(info: Any) -> tuple[_Range, _Range, _Range, _Range]:
@@ -673,3 +748,32 @@ def read_plan_text(path: Path) -> str:
 def read_plan(path: Path, load_pdb: Callable[[str], Any] | None = None) -> tuple[FlightPlan, Any]:
     """The validated plan in the file at path (at most 1 MiB of UTF-8) and the PDB it flies."""
     return parse_plan(read_plan_text(path), str(path), load_pdb)
+
+
+def compose_plan_yaml(text: str, source: str) -> Any:
+    """YAML text read by the flight-plan rules as nodes (`.value`, `.line`), or None if empty."""
+    return _compose(text, source)
+
+
+def plan_from_mapping(
+    mapping: Mapping[str, Any],
+    source: str,
+    line: int = 1,
+    load_pdb: Callable[[str], Any] | None = None,
+) -> tuple[FlightPlan, Any]:
+    """The plan of a mapping of keys to values, validated as parse_plan validates a file.
+
+    A value is a plain value (as YAML gives it: number, text, list, mapping), reported at
+    `line` of `source`, or a node of compose_plan_yaml, reported at its own line.
+    """
+    return _plan_of_root(_as_node(dict(mapping), line), source, load_pdb)
+
+
+def _as_node(value: Any, line: int) -> _Node:
+    if isinstance(value, _Node):
+        return value
+    if isinstance(value, dict):
+        return _Node({str(k): _as_node(v, line) for k, v in value.items()}, line)
+    if isinstance(value, list | tuple):
+        return _Node([_as_node(v, line) for v in value], line)
+    return _Node(value, line)

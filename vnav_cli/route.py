@@ -110,6 +110,8 @@ def _scan_airport(key: str) -> dict[str, Any] | None:
     return {"icao": row["icao"], "name": row["name"], "lat": row["lat"], "lon": row["lon"]}
 
 
+# Scanning airports.csv costs milliseconds: a batch of flights asks for the same few airports.
+@functools.lru_cache(maxsize=4096)
 def find_airport(code: str) -> Place:
     """The airport of an ICAO (4 letters) or IATA (3 letters) code, case-insensitive."""
     key = code.strip().upper()

@@ -509,3 +509,19 @@ def test_unprintable_text_is_escaped_so_that_the_message_stays_one_line() -> Non
     assert message.startswith(f"{SOURCE}:5: bad\\nkey: unknown key 'bad\\nkey'; ")
     message = error_of(BASE.replace("origin: CYUL", 'origin: "CY\\nUL"'))
     assert message.startswith(f"{SOURCE}:2: origin: unknown airport 'CY\\nUL' (not an ICAO")
+
+
+def test_speeds_and_isa_outside_the_pdb_grids_name_the_line() -> None:
+    """The real E190 PDB: limits allow ISA +-60 C and IAS up to VMO, its tables less."""
+    from vnav_cli.errors import FlightPlanError as Error
+
+    base = "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+    cases = {
+        "isa_dev_c: 45\n": "plan.yaml:5: isa_dev_c: 45 is outside the PDB's climb_ias grid",
+        "low_ias_kt: 210\nclimb_ias_kt: 290\n": "plan.yaml:5: low_ias_kt: 210 is outside",
+        "isa_dev_c:\n  - {at_nm: 0, isa_dev_c: 5}\n  - {at_nm: 100, isa_dev_c: -35}\n": "plan.yaml:7: isa_dev_c[1].isa_dev_c: -35 is outside the PDB's climb_ias grid",
+    }
+    for extra, message in cases.items():
+        with pytest.raises(Error) as info:
+            parse_plan(base + extra, "plan.yaml")
+        assert str(info.value).startswith(message), str(info.value)

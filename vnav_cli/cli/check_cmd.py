@@ -44,13 +44,13 @@ def check(plans: tuple[str, ...], baseline_path: Path, rtol: float, update: bool
     file name. A table shows what moved and by how much. Exit status 0 when every figure is
     within tolerance; 1 when one is not, when a phase appears or disappears, or when a plan was
     added or removed since the baseline was written. --update rewrites the baseline from the
-    plans given instead (exit 0): commit it, and review its diff.
+    plans given instead (exit 0): review its diff, and commit it.
 
     \b
     Examples:
-      vnav check flightplans/*.yaml --baseline flightplans/baseline.yaml --update
-      vnav check flightplans/*.yaml --baseline flightplans/baseline.yaml
-      vnav check flightplans/*.yaml --baseline flightplans/baseline.yaml --rtol 0.5
+      vnav check flightplans/*.yaml --baseline flightplans/baseline.yml --update
+      vnav check flightplans/*.yaml --baseline flightplans/baseline.yml
+      vnav check flightplans/*.yaml --baseline flightplans/baseline.yml --rtol 0.5
     """
     from vnav_cli.baseline import BaselineError, compare, entry_of, read_baseline, write_baseline
     from vnav_cli.cli.plan_input import plan_text

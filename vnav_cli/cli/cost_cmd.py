@@ -55,4 +55,3 @@ def cost(plans: tuple[str, ...], fmt: str, segments: bool, output: Path | None) 
         for w in r.warnings:
             if fmt != "table" or output is not None:
                 click.echo(f"warning: {r.name}: {w}", err=True)
-

@@ -35,12 +35,13 @@ def cli() -> None:
 
 def _register() -> None:
     # Imported here, not at the top, so that the command modules stay independent of each other.
-    from vnav_cli.cli import check_cmd, cost_cmd, pdb_cmd, validate_cmd
+    from vnav_cli.cli import batch_cmd, check_cmd, cost_cmd, pdb_cmd, validate_cmd
 
     cli.add_command(pdb_cmd.pdb)
     cli.add_command(cost_cmd.cost)
     cli.add_command(validate_cmd.validate)
     cli.add_command(check_cmd.check)
+    cli.add_command(batch_cmd.batch)
 
 
 _register()

@@ -30,6 +30,7 @@ _NONNEGATIVE = ("fuel_kg", "distance_nm", "fuel_flow_kg_h")
 #: Largest aircraft.yaml and table file read (bytes): a bound on memory for a hostile folder.
 MAX_AIRCRAFT_BYTES = 1 << 20
 MAX_TABLE_BYTES = 64 << 20
+_MAX_YAML_DEPTH = 50
 # Past this many problems of a kind (bad cells, duplicate rows, holes) in one table, further
 # ones are counted, not listed: a systematic error should not bury the rest of the report.
 _MAX_LISTED = 20
@@ -137,6 +138,9 @@ def _read_aircraft(file: Path, problems: list[str]) -> AircraftInfo | None:
         return None
     try:
         doc = _safe_load(text)
+    except _DepthError as e:
+        problems.append(f"{file}:{e.line}:{e.column}: not valid YAML: nested too deeply")
+        return None
     except _AliasError as e:
         problems.append(
             f"{file}:{e.line}:{e.column}: YAML anchors and aliases (&name, *name) are not "
@@ -299,14 +303,27 @@ class _AliasError(Exception):
         self.line, self.column = mark.line + 1, mark.column + 1
 
 
+class _DepthError(_AliasError):
+    pass
+
+
 class _PlainLoader(yaml.SafeLoader):
-    """A safe loader that also refuses anchors and aliases, so an alias bomb stays small."""
+    """A safe loader that also refuses anchors and aliases (an alias bomb) and deep nesting."""
+
+    _depth = 0
 
     def compose_node(self, parent: Any, index: Any) -> Any:
         event = self.peek_event()
         if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
             raise _AliasError(event.start_mark)
-        return super().compose_node(parent, index)
+        # Stopped here, with its line, rather than by a slow RecursionError far deeper.
+        if self._depth > _MAX_YAML_DEPTH:
+            raise _DepthError(event.start_mark)
+        self._depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 def _safe_load(text: str) -> object:

@@ -1,0 +1,117 @@
+"""Batch speed and memory: `vnav batch` end to end on generated route files of growing size.
+
+Target (issue 5): at least 2,000 flights/s end to end for 10,000 routes on the 2-core machine,
+with memory flat in the number of routes. Each size runs `vnav batch --quiet` in a fresh process
+and reports flights per second (wall, start-up included) and the peak resident memory of the
+largest process of the run (ru_maxrss of RUSAGE_CHILDREN, the main process or one worker).
+
+    python benchmarks/bench_batch.py                   # 1,000, 10,000 and 100,000 routes
+    python benchmarks/bench_batch.py --sizes 1000,10000 --jobs 2
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import itertools
+import random
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+# About sixty airports of North America, Europe and the Middle East (ICAO codes in airportsdata).
+AIRPORTS = (
+    "KATL", "KBOS", "KORD", "KDFW", "KDEN", "KDTW", "KEWR", "KIAH", "KJFK", "KLAS", "KLAX", "KMCO",
+    "KMIA", "KMSP", "KPHL", "KPHX", "KSAN", "KSEA", "KSFO", "KSLC", "KSTL", "KBNA", "KAUS", "KMCI",
+    "KCLT", "KPIT", "KIND", "CYUL", "CYYZ", "CYVR", "CYYC", "CYWG", "CYEG", "CYOW", "CYHZ", "MMMX",
+    "MMUN", "EGLL", "EGKK", "EGCC", "EIDW", "LFPG", "LFMN", "EDDF", "EDDM", "EHAM", "EBBR", "LSZH",
+    "LOWW", "LEMD", "LEBL", "LPPT", "LIRF", "LIMC", "EKCH", "ESSA", "ENGM", "EFHK", "EPWA", "LKPR",
+    "LHBP", "LGAV", "LTFM", "OMDB",
+)  # fmt: skip
+AIRCRAFT = ("A320", "B738", "A333", "E190")
+MIN_NM, MAX_NM = 200.0, 2500.0
+
+
+def _pairs() -> list[tuple[str, str, float]]:
+    """Every ordered airport pair 200-2,500 nm apart (great circle), with its distance."""
+    from vnav_cli.route import find_airport, inverse_nm
+
+    places = {code: find_airport(code) for code in AIRPORTS}
+    pairs = []
+    for a, b in itertools.permutations(AIRPORTS, 2):
+        distance_nm, _ = inverse_nm(places[a], places[b])
+        if MIN_NM <= distance_nm <= MAX_NM:
+            pairs.append((a, b, distance_nm))
+    return pairs
+
+
+def write_routes(path: Path, n: int, seed: int = 5) -> None:
+    """n routes between the airports, mixed aircraft, weights, altitudes and Mach numbers."""
+    from vnav_cli.pdb import load_pdb
+
+    limits = {name: load_pdb(name).aircraft for name in AIRCRAFT}
+    pairs = _pairs()
+    rng = random.Random(seed)
+    with path.open("w", encoding="utf-8", newline="") as stream:
+        out = csv.writer(stream, lineterminator="\n")
+        out.writerow(
+            [
+                "origin", "destination", "aircraft", "weight_kg", "cruise_altitude_ft",
+                "cruise_mach", "waypoint_spacing_nm",
+            ]
+        )  # fmt: skip
+        for _ in range(n):
+            origin, destination, _distance = rng.choice(pairs)
+            name = rng.choice(AIRCRAFT)
+            ac = limits[name]
+            span = ac.mtow_kg - ac.oew_kg
+            weight_kg = round(rng.uniform(ac.oew_kg + 0.35 * span, ac.mtow_kg - 0.05 * span))
+            top_ft = min(float(ac.max_altitude_ft), 39000.0)
+            altitude_ft = rng.randrange(28000, int(top_ft) + 1, 1000)
+            mach = round(rng.uniform(0.72, min(float(ac.mmo) - 0.02, 0.80)), 2)
+            out.writerow([origin, destination, name, weight_kg, altitude_ft, mach, 25])
+
+
+# Runs one batch in a child of a fresh interpreter, so that RUSAGE_CHILDREN sees only that run.
+_MEASURE = """
+import resource, subprocess, sys
+subprocess.run(sys.argv[1:], check=False, stdout=subprocess.DEVNULL)
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+"""
+
+
+def run_batch(routes: Path, results: Path, jobs: int | None) -> tuple[float, float, int]:
+    """Wall time (s) of `vnav batch`, the peak RSS of its largest process (MiB), error rows."""
+    command = [sys.executable, "-m", "vnav_cli", "batch", str(routes), "-o", str(results)]
+    command += ["--quiet"] + (["--jobs", str(jobs)] if jobs else [])
+    t0 = time.perf_counter()
+    done = subprocess.run(
+        [sys.executable, "-c", _MEASURE, *command], check=True, capture_output=True, text=True
+    )
+    wall_s = time.perf_counter() - t0
+    peak_mib = int(done.stdout.split()[-1]) / 1024.0  # ru_maxrss is in KiB on Linux
+    with results.open(encoding="utf-8", newline="") as stream:
+        errors = sum(row["status"] != "ok" for row in csv.DictReader(stream))
+    return wall_s, peak_mib, errors
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", default="1000,10000,100000", help="route counts, e.g. 1000")
+    parser.add_argument("--jobs", type=int, default=None, help="vnav batch --jobs (default: CPUs)")
+    args = parser.parse_args()
+    sizes = [int(s) for s in args.sizes.split(",") if s]
+    print(f"{'routes':>8}  {'wall (s)':>9}  {'flights/s':>9}  {'peak RSS (MiB)':>14}  errors")
+    with tempfile.TemporaryDirectory(prefix="vnav-bench-") as tmp:
+        for n in sizes:
+            routes = Path(tmp) / f"routes-{n}.csv"
+            write_routes(routes, n)
+            wall_s, peak_mib, errors = run_batch(routes, Path(tmp) / f"results-{n}.csv", args.jobs)
+            print(f"{n:>8}  {wall_s:>9.2f}  {n / wall_s:>9.0f}  {peak_mib:>14.1f}  {errors}")
+    print("target: >= 2,000 flights/s for 10,000 routes, peak memory flat in the route count")
+
+
+if __name__ == "__main__":
+    main()

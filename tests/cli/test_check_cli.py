@@ -1,0 +1,218 @@
+"""`vnav check` through CliRunner: the committed baseline, moves, added and removed plans."""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+from click.testing import CliRunner
+
+from vnav_cli.cli.main import cli
+
+ROOT = Path(__file__).resolve().parents[2]
+FLIGHTPLANS = ROOT / "flightplans"
+BASELINE = FLIGHTPLANS / "baseline.yml"
+E190 = FLIGHTPLANS / "e190-cyul-cyvr-4.yaml"
+A320 = FLIGHTPLANS / "a320-lfpg-lemd-steps.yaml"
+
+
+def run(*args: object) -> tuple[int, str, str]:
+    result = CliRunner().invoke(cli, [str(a) for a in args])
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_the_committed_baseline_is_what_update_writes(tmp_path: Path, update_golden: bool) -> None:
+    target = BASELINE if update_golden else tmp_path / "baseline.yml"
+    plans = sorted(FLIGHTPLANS.glob("*.yaml"))
+    code, out, _ = run("check", *plans, "--baseline", target, "--update")
+    assert code == 0 and out.endswith(f"{target}: written, {len(plans)} plans\n")
+    assert target.read_bytes() == BASELINE.read_bytes(), (
+        "the sample flights no longer cost what flightplans/baseline.yml says; if the change is "
+        "intended, run `python -m pytest --update-golden` (or vnav check --update) and commit it"
+    )
+
+
+def test_the_sample_flights_match_the_committed_baseline() -> None:
+    plans = sorted(FLIGHTPLANS.glob("*.yaml"))
+    code, out, err = run("check", *plans, "--baseline", BASELINE)
+    assert code == 0, out + err
+    assert out == f"{BASELINE}: {len(plans)} plans, every figure as in the baseline\n"
+    # A glob that also matches the baseline itself: the baseline is not taken for a plan.
+    code, out, _ = run("check", *sorted(FLIGHTPLANS.glob("*.y*ml")), "--baseline", BASELINE)
+    assert code == 0, out
+
+
+@pytest.fixture
+def folder(tmp_path: Path) -> Path:
+    """Two plans and their baseline (.yml, so that a glob of the plans, *.yaml, leaves it out)."""
+    for plan in (E190, A320):
+        shutil.copy(plan, tmp_path / plan.name)
+    code, _, err = run("check", tmp_path / E190.name, tmp_path / A320.name, "--baseline",
+                       tmp_path / "baseline.yml", "--update")  # fmt: skip
+    assert code == 0, err
+    return tmp_path
+
+
+def check(folder: Path, *extra: object, baseline: str = "baseline.yml") -> tuple[int, str, str]:
+    return run("check", *sorted(folder.glob("*.yaml")), "--baseline", folder / baseline, *extra)
+
+
+def edit_baseline(folder: Path, edit: object) -> None:
+    path = folder / "baseline.yml"
+    doc = yaml.safe_load(path.read_text())
+    edit(doc)  # type: ignore[operator]
+    path.write_text(yaml.safe_dump(doc))
+
+
+def test_update_is_stable_sorted_and_readable(folder: Path) -> None:
+    text = (folder / "baseline.yml").read_text()
+    code, _, _ = check(folder, "--update")
+    assert code == 0 and (folder / "baseline.yml").read_text() == text
+    doc = yaml.safe_load(text)
+    assert doc["format"] == "vnav-baseline/1"
+    assert list(doc["plans"]) == sorted([E190.name, A320.name])
+    entry = doc["plans"][A320.name]
+    assert list(entry) == ["aircraft", "phases", "totals"]
+    assert list(entry["totals"]) == sorted(entry["totals"])
+    assert set(entry["totals"]) == {"fuel_kg", "time_min", "cost_kg", "distance_nm", "toc_nm",
+                                    "tod_nm"}  # fmt: skip
+    names = [p["phase"] for p in entry["phases"]]
+    assert names[names.index("step_climb") - 1 : names.index("step_climb") + 2] == [
+        "cruise", "step_climb", "cruise"
+    ]  # fmt: skip
+    # One line per phase: a moved phase is one line of the diff.
+    assert re.search(r"^    - \{cost_kg: [\d.]+, distance_nm: [\d.]+, fuel_kg: [\d.]+, "
+                     r"phase: climb_ias_250, time_min: [\d.]+\}$", text, re.M)  # fmt: skip
+
+
+def test_json_baseline(folder: Path) -> None:
+    code, _, _ = check(folder, "--update", baseline="baseline.json")
+    assert code == 0
+    text = (folder / "baseline.json").read_text()
+    doc = json.loads(text)
+    assert doc["plans"][E190.name]["aircraft"] == "E190"
+    assert text == json.dumps(doc, indent=2, sort_keys=True) + "\n"
+    assert check(folder, baseline="baseline.json")[0] == 0
+
+
+def test_a_figure_moved_beyond_tolerance_fails_with_a_table(folder: Path) -> None:
+    def move(doc: dict) -> None:
+        totals = doc["plans"][E190.name]["totals"]
+        totals["fuel_kg"] = round(totals["fuel_kg"] * 0.99, 2)  # now 1 % above it
+
+    edit_baseline(folder, move)
+    code, out, err = check(folder)
+    assert code == 1 and err == ""
+    row = next(line for line in out.splitlines() if line.startswith(E190.name))
+    assert re.search(r"total\s+fuel_kg\s+[\d.]+\s+[\d.]+\s+\+[\d.]+\s+\+1\.01 %\s+beyond tolerance",
+                     row), row  # fmt: skip
+    assert out.splitlines()[-1].startswith(
+        f"{folder / 'baseline.yml'}: 1 difference beyond tolerance (--rtol 0.1 %) in 1 of 2"
+    )
+    assert check(folder, "--rtol", "2")[0] == 0
+    code, out, _ = check(folder, "--update")
+    assert code == 0 and "was beyond tolerance" in out
+    assert check(folder)[0] == 0
+
+
+def test_moves_within_tolerance_and_the_absolute_floor_pass(folder: Path) -> None:
+    def move(doc: dict) -> None:
+        entry = doc["plans"][E190.name]
+        entry["totals"]["fuel_kg"] = round(entry["totals"]["fuel_kg"] * 0.9995, 2)  # 0.05 %
+        entry["phases"][0]["fuel_kg"] = 0.0  # was a few hundred kg: beyond
+        entry["phases"][1]["time_min"] += 0.01  # at the 0.01 min floor of a short phase
+
+    edit_baseline(folder, move)
+    code, out, _ = check(folder)
+    assert code == 1
+    lines = out.splitlines()
+    assert any("total" in line and "within tolerance" in line for line in lines)
+    assert any("climb_ias_250" in line and "beyond tolerance" in line for line in lines)
+    assert any("acceleration" in line and "within tolerance" in line for line in lines)
+
+
+def test_a_plan_added_or_removed_is_a_difference(folder: Path) -> None:
+    shutil.copy(FLIGHTPLANS / "e190-klax-kmsp-1.yaml", folder / "e190-klax-kmsp-1.yaml")
+    code, out, _ = check(folder)
+    assert code == 1 and re.search(r"e190-klax-kmsp-1\.yaml .* plan not in the baseline", out)
+    code, out, _ = check(folder, "--update")
+    assert code == 0 and "plan added" in out
+    (folder / A320.name).unlink()
+    code, out, _ = check(folder)
+    assert code == 1 and re.search(
+        rf"{re.escape(A320.name)} .* plan in the baseline, not given", out
+    )
+    code, out, _ = check(folder, "--update")
+    assert code == 0 and "plan removed" in out
+    assert A320.name not in (folder / "baseline.yml").read_text()
+    assert check(folder)[0] == 0
+
+
+def test_a_phase_that_appears_or_disappears_is_a_difference(folder: Path) -> None:
+    def drop_step(doc: dict) -> None:
+        phases = doc["plans"][A320.name]["phases"]
+        doc["plans"][A320.name]["phases"] = [p for p in phases if p["phase"] != "step_climb"]
+        doc["plans"][E190.name]["phases"].append({**phases[0], "phase": "step_climb"})
+
+    edit_baseline(folder, drop_step)
+    code, out, _ = check(folder)
+    assert code == 1
+    assert re.search(rf"{re.escape(A320.name)}\s+step_climb\s+.*phase not in the baseline", out)
+    assert re.search(rf"{re.escape(E190.name)}\s+step_climb\s+.*phase no longer flown", out)
+
+
+def test_other_aircraft_is_a_difference(folder: Path) -> None:
+    edit_baseline(folder, lambda doc: doc["plans"][E190.name].update(aircraft="B738"))
+    code, out, _ = check(folder)
+    assert code == 1 and re.search(r"aircraft\s+B738\s+E190\s+.*other aircraft", out)
+
+
+def test_a_missing_or_broken_baseline(folder: Path) -> None:
+    code, out, err = check(folder, baseline="none.yml")
+    assert code == 1 and out == ""
+    assert (
+        err
+        == f"Error: {folder / 'none.yml'}: no such baseline; write it with --update and commit it\n"
+    )
+    for text, reason in [
+        ("plans: [1\n", "none.yml:2: not valid YAML"),
+        ("format: vnav-baseline/1\nplans: []\n", "plans: expected a mapping"),
+        ("format: vnav-baseline/9\nplans: {}\n", "format: expected vnav-baseline/1"),
+        ("a: &a 1\nb: *a\n", "none.yml:1: YAML anchors and aliases are not allowed"),
+        ("x: " + "[" * 100 + "]" * 100, "nested too deeply"),
+        ("format: vnav-baseline/1\nplans:\n  p.yaml: {aircraft: E190, totals: {}, phases: []}\n",
+         "plans.p.yaml.totals: expected exactly fuel_kg"),
+    ]:  # fmt: skip
+        (folder / "none.yml").write_text(text)
+        code, out, err = check(folder, baseline="none.yml")
+        assert code == 1 and out == "" and len(err.splitlines()) == 1, err
+        assert reason in err and "Traceback" not in err, err
+    (folder / "none.json").write_text('{"format": "vnav-baseline/1", "plans": NaN}')
+    code, _, err = check(folder, baseline="none.json")
+    assert code == 1 and "NaN is not a number a baseline holds" in err
+    # --update writes a broken baseline afresh.
+    code, _, _ = check(folder, "--update", baseline="none.yml")
+    assert code == 0 and check(folder, baseline="none.yml")[0] == 0
+
+
+def test_bad_invocations_exit_2(folder: Path) -> None:
+    code, _, err = run("check", E190, "--baseline", folder / "baseline.txt")
+    assert code == 2 and "must end in .yaml, .yml, .json" in err
+    assert run("check", "-", "--baseline", folder / "b.yaml")[0] == 2
+    (folder / "sub").mkdir()
+    shutil.copy(E190, folder / "sub" / E190.name)
+    code, _, err = run("check", E190, folder / "sub" / E190.name, "--baseline", folder / "b.yaml")
+    assert code == 2 and "have the same file name" in err
+    assert run("check", E190, "--baseline", folder / "b.yaml", "--rtol", "-1")[0] == 2
+    assert run("check", E190)[0] == 2
+
+
+def test_help_has_an_example() -> None:
+    code, out, _ = run("check", "--help")
+    assert code == 0 and "Examples:" in out
+    assert "vnav check flightplans/*.yaml --baseline flightplans/baseline.yml" in out
+    assert "--rtol PCT" in out and "--update" in out

@@ -1,0 +1,98 @@
+"""Safe reading: safe YAML loaders, bounded reads, and PDBs by name only from the search path."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from tests.pdbfactory import write_tiny_pdb
+from vnav_cli.cli.main import cli
+from vnav_cli.pdb import search
+from vnav_cli.pdb.format import MAX_AIRCRAFT_BYTES, MAX_TABLE_BYTES
+from vnav_cli.plan import MAX_PLAN_BYTES, parse_plan
+
+ROOT = Path(__file__).resolve().parents[2]
+PLAN = "aircraft: {}\norigin: CYUL\ndestination: CYYZ\nweight_kg: 45000\n"
+# Every way PyYAML can build arbitrary objects, or read without the safe constructor.
+UNSAFE_YAML = re.compile(
+    r"yaml\.(load|load_all|full_load|full_load_all|unsafe_load|unsafe_load_all)\s*\("
+    r"|\b(Full|Unsafe|C)?Loader\s*=\s*yaml\.(?!Safe)"
+    r"|yaml\.(FullLoader|UnsafeLoader|Loader|CLoader|CFullLoader|CUnsafeLoader|Constructor)\b"
+)
+
+
+def test_yaml_is_only_read_with_safe_loaders() -> None:
+    offenders = [
+        f"{path.relative_to(ROOT)}:{number}: {line.strip()}"
+        for path in sorted((ROOT / "vnav_cli").rglob("*.py"))
+        for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+        if UNSAFE_YAML.search(line)
+    ]
+    assert offenders == []
+    # The pattern does catch what it is meant to.
+    assert UNSAFE_YAML.search("doc = yaml.load(text, Loader=yaml.FullLoader)")
+    assert not UNSAFE_YAML.search("doc = yaml.safe_load(text)")
+
+
+def test_the_reading_bounds() -> None:
+    assert MAX_PLAN_BYTES == 1 << 20
+    assert MAX_AIRCRAFT_BYTES == 1 << 20
+    assert MAX_TABLE_BYTES == 64 << 20
+
+
+@pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
+def test_an_endless_file_is_read_no_further_than_the_bound(tmp_path: Path) -> None:
+    result = CliRunner().invoke(cli, ["cost", "/dev/zero"])
+    assert result.exit_code == 1 and result.stderr == (
+        "Error: /dev/zero: larger than 1 MiB; is it a flight plan?\n"
+    )
+    folder = write_tiny_pdb(tmp_path, "ZERO")
+    (folder / "climb_ias.csv").unlink()
+    (folder / "climb_ias.csv").symlink_to("/dev/zero")
+    result = CliRunner().invoke(cli, ["pdb", "check", str(folder)])
+    assert result.exit_code == 1
+    assert f"{folder / 'climb_ias.csv'}: not a regular file" in result.stderr
+
+
+@pytest.fixture
+def here(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """A working folder holding PDB folders named like aircraft: one new, one like a shipped one."""
+    write_tiny_pdb(tmp_path, "ZZ99")
+    write_tiny_pdb(tmp_path, "E190")
+    (tmp_path / "plans").mkdir()
+    write_tiny_pdb(tmp_path / "plans", "ZZ98")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("VNAV_PDB_PATH", raising=False)
+    search._read_cached.cache_clear()
+    return tmp_path
+
+
+@pytest.mark.parametrize(
+    ("plan", "aircraft"),
+    [("plan.yaml", "ZZ99"), ("plan.yaml", "zz99"), ("plans/plan.yaml", "ZZ98")],
+)
+def test_a_folder_named_like_the_aircraft_is_not_picked_up(
+    here: Path, plan: str, aircraft: str
+) -> None:
+    (here / plan).write_text(PLAN.format(aircraft))
+    result = CliRunner().invoke(cli, ["cost", plan])
+    assert result.exit_code == 1 and result.stdout == ""
+    assert result.stderr.startswith(f"Error: {plan}:1: aircraft: unknown aircraft '{aircraft}'")
+    result = CliRunner().invoke(cli, ["pdb", "info", aircraft])
+    assert result.exit_code == 1 and "unknown aircraft" in result.stderr
+
+
+def test_a_shipped_name_is_the_shipped_pdb_even_beside_a_folder_of_that_name(here: Path) -> None:
+    _, pdb = parse_plan(PLAN.format("E190"), "plan.yaml")
+    assert pdb.path == (ROOT / "pdb" / "E190").resolve()
+    assert pdb.aircraft.mtow_kg != 78000.0  # the tiny PDB's
+
+
+@pytest.mark.parametrize("aircraft", ["./ZZ99", str(Path("plans") / "ZZ98")])
+def test_an_explicit_path_opens_that_folder(here: Path, aircraft: str) -> None:
+    _, pdb = parse_plan(PLAN.format(aircraft) + "cruise_altitude_ft: 5000\n", "plan.yaml")
+    assert pdb.path == (here / aircraft).resolve()
+    assert pdb.aircraft.mtow_kg == 78000.0

@@ -1,0 +1,4 @@
+aircraft: E190
+origin: CYUL
+destination: YUL
+weight_kg: 45000

@@ -1,0 +1,4 @@
+aircraft: ""
+origin: CYUL
+destination: CYVR
+weight_kg: 45000

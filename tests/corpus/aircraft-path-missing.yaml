@@ -1,0 +1,4 @@
+aircraft: ./no-such-pdb
+origin: CYUL
+destination: CYVR
+weight_kg: 45000

@@ -1,0 +1,6 @@
+aircraft: E190
+origin: CYUL
+destination: CYVR
+weight_kg: 45000
+cruise_mach: 0.78
+cruise_mach: 0.80

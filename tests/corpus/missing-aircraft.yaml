@@ -1,0 +1,3 @@
+origin: CYUL
+destination: CYVR
+weight_kg: 45000

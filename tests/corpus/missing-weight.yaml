@@ -1,0 +1,3 @@
+aircraft: E190
+origin: CYUL
+destination: CYVR

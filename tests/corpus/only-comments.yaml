@@ -1,0 +1,3 @@
+# a plan with nothing in it
+
+# still nothing

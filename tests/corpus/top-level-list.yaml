@@ -1,0 +1,2 @@
+- aircraft: E190
+- origin: CYUL

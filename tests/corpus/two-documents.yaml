@@ -1,0 +1,9 @@
+aircraft: E190
+origin: CYUL
+destination: CYVR
+weight_kg: 45000
+---
+aircraft: E190
+origin: CYUL
+destination: CYVR
+weight_kg: 45000

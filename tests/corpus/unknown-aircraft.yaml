@@ -1,0 +1,4 @@
+aircraft: B999
+origin: CYUL
+destination: CYVR
+weight_kg: 45000

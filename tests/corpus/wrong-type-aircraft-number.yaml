@@ -1,0 +1,4 @@
+aircraft: 190
+origin: CYUL
+destination: CYVR
+weight_kg: 45000

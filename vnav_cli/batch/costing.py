@@ -1,0 +1,247 @@
+"""Cost one chunk of routes: each row validated into (plan, PDB, route), costed, made output rows.
+
+`cost_chunk` is what a worker (a local process or a Dask worker) runs; it never raises for one
+route's problem: the route gets an error row and the chunk goes on.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import re
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from vnav_cli.batch.routes import RouteRow, Template
+from vnav_cli.errors import VnavError
+
+#: Plan keys whose CSV cells are numbers (the others are text, or `via`).
+NUMBER_KEYS = frozenset(
+    {
+        "weight_kg", "cruise_altitude_ft", "cruise_mach", "climb_ias_kt", "climb_mach",
+        "descent_mach", "descent_ias_kt", "low_ias_kt", "isa_dev_c", "waypoint_spacing_nm",
+        "cost_index", "tolerance_nm",
+    }
+)  # fmt: skip
+# The flight-plan rule for a number written without quotes (so 4.5e4 is one, `nan` is text).
+_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+_LINE = re.compile(r"\d+: ")
+_TOP_KEY = re.compile(r"[^.\[:]*")
+ROUTE_CACHE_SIZE = 4096
+
+
+@dataclass(frozen=True)
+class BatchJob:
+    """What every chunk of one batch shares: the route file's name and kind, template, options."""
+
+    source: str
+    kind: str  # "csv" or "yaml"
+    columns: tuple[str, ...]
+    template: Template = field(default_factory=Template)
+    phases: bool = False
+
+
+@functools.lru_cache(maxsize=32)
+def _pdb(name_or_path: str) -> Any:
+    """The PDB of an aircraft name or path, found and read once per process."""
+    from vnav_cli.pdb.search import find_pdb, load_pdb
+
+    explicit = "/" in name_or_path or "\\" in name_or_path or name_or_path.startswith((".", "~"))
+    # A bare name must come from the search path, never from a folder of that name here.
+    return load_pdb(str(find_pdb(name_or_path, allow_path=explicit)))
+
+
+@functools.lru_cache(maxsize=ROUTE_CACHE_SIZE)
+def _route(places: tuple[Any, ...]) -> Any:
+    from vnav_cli.route import build_route
+
+    return build_route(places)
+
+
+def warm(job: BatchJob) -> None:
+    """Load once, in a fresh worker, what its first chunk would: the engine and the template PDB."""
+    import vnav_cli.engine.flight  # noqa: F401
+
+    aircraft = job.template.values.get("aircraft")
+    if isinstance(aircraft, str):
+        with contextlib.suppress(VnavError):  # reported in every row that flies it
+            _pdb(aircraft)
+
+
+def _csv_value(key: str, text: str) -> Any:
+    if key in NUMBER_KEYS and _NUMBER.fullmatch(text):
+        return float(text)
+    if key == "via":
+        return text.replace(";", " ").split()
+    return text
+
+
+def _default_name(row: RouteRow, merged: Mapping[str, Any]) -> str:
+    ends = [
+        _plain_label(row.shown.get(key) or merged.get(key)) for key in ("origin", "destination")
+    ]
+    return "-".join(ends) if all(ends) else f"row {row.row}"
+
+
+def _plain_label(value: Any) -> str:
+    if hasattr(value, "value"):  # a plan node
+        value = value.value
+    if isinstance(value, str):
+        return value.strip()
+    if isinstance(value, dict) and "lat" in value and "lon" in value:
+        return "{},{}".format(*(getattr(value[k], "value", value[k]) for k in ("lat", "lon")))
+    return ""
+
+
+def _name(row: RouteRow, job: BatchJob) -> str:
+    given = row.given.get("name", job.template.values.get("name"))
+    label = _plain_label(given) if given is not None else ""
+    return label or _default_name(row, job.template.values)
+
+
+def _validate(row: RouteRow, job: BatchJob, name: str) -> tuple[Any, Any, Any]:
+    """(plan, PDB, route) of one route, checked as a flight-plan file is."""
+    from vnav_cli.errors import FlightPlanError
+    from vnav_cli.plan import check_against_route, plan_from_mapping
+
+    if row.problem is not None:
+        raise FlightPlanError(row.problem)
+    mapping = dict(job.template.values)
+    if job.kind == "csv":
+        mapping.update((key, _csv_value(key, text)) for key, text in row.given.items())
+    else:
+        mapping.update(row.given)
+    mapping.setdefault("name", name)
+    plan, pdb = plan_from_mapping(mapping, job.source, row.line, _pdb)
+    route = _route(plan.places())
+    check_against_route(plan, route.length_nm)
+    return plan, pdb, route
+
+
+def _located(message: str, row: RouteRow, job: BatchJob) -> str:
+    """The message as `FILE:LINE: ...`, naming the template's line for a value taken from it."""
+    head = f"{job.source}:"
+    prefix = f"{head}{row.line}: "
+    if message.startswith(f"{head} "):  # the engine names the file, not the line
+        message = prefix + message[len(head) + 1 :]
+    elif not (message.startswith(head) and _LINE.match(message, len(head))):
+        message = prefix + message
+    if message.startswith(prefix):
+        key = _TOP_KEY.match(message[len(prefix) :])
+        top = key.group(0) if key else ""
+        template = job.template
+        if top in template.lines and top not in row.given:
+            message += f" (the template's value, {template.source}:{template.lines[top]})"
+    return message
+
+
+def _one_line(message: str) -> str:
+    if message.isprintable():
+        return message
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in message)
+
+
+def _cost_plans(items: Sequence[tuple[Any, Any, Any]]) -> list[Any]:
+    """Cost (plan, PDB, route) items: each gives a FlightResult or the VnavError it raised."""
+    cost_many: Callable[..., list[Any]] | None
+    try:
+        from vnav_cli.engine.vector import cost_many
+    except ImportError:  # the vectorised engine is not there (yet): one flight at a time
+        cost_many = None
+    if cost_many is None:
+        return [_cost_one(*item) for item in items]
+    out: list[Any] = [None] * len(items)
+    groups: dict[int, list[int]] = {}
+    for index, (_plan, pdb, _route) in enumerate(items):
+        groups.setdefault(id(pdb), []).append(index)
+    for indices in groups.values():
+        pdb = items[indices[0]][1]
+        plans = [items[i][0] for i in indices]
+        routes = [items[i][2] for i in indices]
+        for i, result in zip(indices, cost_many(pdb, plans, routes), strict=True):
+            out[i] = result
+    return out
+
+
+def _cost_one(plan: Any, pdb: Any, route: Any) -> Any:
+    from vnav_cli.engine.flight import cost_flight
+
+    try:
+        return cost_flight(pdb, plan, route)
+    except VnavError as exc:
+        return exc
+
+
+def _inputs(row: RouteRow, job: BatchJob, name: str) -> dict[str, Any]:
+    shown = row.shown
+    out: dict[str, Any] = {"row": row.row, "name": name}
+    for key in ("origin", "destination", *job.columns):
+        value = shown.get(key)
+        out[key] = None if value == "" else value
+    return out
+
+
+def _error_row(inputs: dict[str, Any], job: BatchJob, message: str) -> dict[str, Any]:
+    from vnav_cli.report.writers import ROW_FIELDS, TOTAL_FIELDS
+
+    fields = ROW_FIELDS if job.phases else TOTAL_FIELDS
+    return {
+        **inputs,
+        **dict.fromkeys(k for k, _ in fields),
+        "status": "error",
+        "error": _one_line(message),
+        "warnings": None,
+    }
+
+
+def _result_rows(inputs: dict[str, Any], job: BatchJob, result: Any) -> list[dict[str, Any]]:
+    from vnav_cli.report.writers import row_dict, totals_dict
+
+    tail = {"status": "ok", "error": None, "warnings": "; ".join(result.warnings) or None}
+    if job.phases:
+        return [{**inputs, **row_dict(phase), **tail} for phase in result.phases]
+    totals = totals_dict(result)
+    totals.pop("cost_index_kg_h", None)
+    return [{**inputs, **totals, **tail}]
+
+
+def cost_chunk(rows: Sequence[RouteRow], job: BatchJob) -> list[dict[str, Any]]:
+    """The output rows of a chunk of routes, in order: one per route (or per phase), errors too."""
+    names = [_name(row, job) for row in rows]
+    outcomes: list[Any] = [None] * len(rows)
+    items: list[tuple[Any, Any, Any]] = []
+    where: list[int] = []
+    for index, row in enumerate(rows):
+        try:
+            items.append(_validate(row, job, names[index]))
+            where.append(index)
+        except VnavError as exc:
+            outcomes[index] = exc
+        except Exception as exc:  # a bug must not sink the batch: it shows in its row
+            outcomes[index] = _internal(exc)
+    try:
+        costed = _cost_plans(items)
+    except Exception:  # one flight broke the group: cost them one by one to find it
+        costed = [_guarded(item) for item in items]
+    for index, outcome in zip(where, costed, strict=True):
+        outcomes[index] = outcome
+    out: list[dict[str, Any]] = []
+    for row, name, outcome in zip(rows, names, outcomes, strict=True):
+        inputs = _inputs(row, job, name)
+        if isinstance(outcome, BaseException):
+            out.append(_error_row(inputs, job, _located(str(outcome), row, job)))
+        else:
+            out.extend(_result_rows(inputs, job, outcome))
+    return out
+
+
+def _guarded(item: tuple[Any, Any, Any]) -> Any:
+    try:
+        return _cost_plans([item])[0]
+    except Exception as exc:
+        return _internal(exc)
+
+
+def _internal(exc: Exception) -> VnavError:
+    return VnavError(f"internal error ({type(exc).__name__}: {exc}); please report it")

@@ -1,0 +1,250 @@
+"""Route files of a batch (CSV streamed row by row, or a YAML list of plans) and the template.
+
+A CSV file has one flight a row, with the flight-plan keys as column headers; a YAML file is a list
+of flight-plan mappings. Each route keeps the values it gives (an empty CSV cell gives none, so the
+template's value applies), its position `row` among the routes and its line in the file, which
+error messages name.
+"""
+
+from __future__ import annotations
+
+import csv
+import difflib
+import os
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from vnav_cli.errors import FlightPlanError, VnavError
+
+#: Keys that name a route rather than override the template; always shown in the results.
+ROUTE_KEYS = ("name", "origin", "destination")
+#: Plan keys that a CSV cell cannot hold (they are lists of mappings): a YAML route file can.
+NOT_IN_CSV = ("step_climbs",)
+#: A YAML route file is read whole; beyond this size, a CSV file (streamed) is the way.
+MAX_YAML_BYTES = 64 << 20
+
+
+class BatchError(VnavError):
+    """A route file or template that cannot be used at all (the batch does not start)."""
+
+
+@dataclass(frozen=True, slots=True)
+class RouteRow:
+    """One route of a route file: its values by key, its position and line, or why it is unread.
+
+    `given` holds text cells (CSV, empty cells left out) or plan nodes (YAML); `shown` holds the
+    values to repeat in the results, as given.
+    """
+
+    row: int
+    line: int
+    given: dict[str, Any]
+    shown: dict[str, Any]
+    problem: str | None = None
+
+
+@dataclass(frozen=True)
+class Template:
+    """The template plan: plain values by key and the line of each key in its file."""
+
+    source: str | None = None
+    values: dict[str, Any] = field(default_factory=dict)
+    lines: dict[str, int] = field(default_factory=dict)
+
+
+def _keys() -> tuple[str, ...]:
+    from vnav_cli.plan import KEYS
+
+    return KEYS
+
+
+def unknown_key_hint(key: str) -> str:
+    """`unknown key 'x'; did you mean 'y'?`, as flight-plan messages say it."""
+    keys = _keys()
+    close = difflib.get_close_matches(key, keys, n=1)
+    hint = f"did you mean '{close[0]}'?" if close else f"the keys are {', '.join(keys)}"
+    return f"unknown key {key!r}; {hint}"
+
+
+def _plain(node: Any) -> Any:
+    """The Python value of a plan node tree (its lines dropped)."""
+    value = node.value
+    if isinstance(value, dict):
+        return {key: _plain(child) for key, child in value.items()}
+    if isinstance(value, list):
+        return [_plain(child) for child in value]
+    return value
+
+
+def _read_text(path: Path, limit: int, what: str) -> str:
+    try:
+        with path.open("rb") as stream:
+            data = stream.read(limit + 1)
+    except FileNotFoundError:
+        raise BatchError(f"{path}: no such {what}") from None
+    except (OSError, ValueError) as exc:
+        reason = getattr(exc, "strerror", None) or exc
+        raise BatchError(f"{path}: cannot read the {what}: {reason}") from None
+    if len(data) > limit:
+        raise BatchError(f"{path}: larger than {limit >> 20} MiB; use a CSV route file")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise BatchError(f"{path}:{line}: not UTF-8 text (byte {exc.start})") from None
+
+
+def read_template(path: Path) -> Template:
+    """The template plan at path: any plan keys (none required), checked for unknown keys."""
+    from vnav_cli.plan import compose_plan_yaml, read_plan_text
+
+    source = str(path)
+    root = compose_plan_yaml(read_plan_text(path), source)
+    if root is None:
+        return Template(source=source)
+    if not isinstance(root.value, dict):
+        raise FlightPlanError(f"{source}:{root.line}: a template is a flight-plan mapping")
+    keys = _keys()
+    for key, node in root.value.items():
+        if key not in keys:
+            raise FlightPlanError(f"{source}:{node.line}: {key}: {unknown_key_hint(key)}")
+    # The template's name names the template, not the routes: each route has its own.
+    values = {key: _plain(node) for key, node in root.value.items() if key != "name"}
+    aircraft = values.get("aircraft")
+    if isinstance(aircraft, str):
+        values["aircraft"] = _relative_to(aircraft.strip(), path.parent)
+    return Template(source, values, {key: node.line for key, node in root.value.items()})
+
+
+def _relative_to(aircraft: str, folder: Path) -> str:
+    """A PDB path of the template, made absolute from the template's folder; a name as it is."""
+    if not ("/" in aircraft or "\\" in aircraft or aircraft.startswith((".", "~"))):
+        return aircraft
+    expanded = os.path.expanduser(aircraft)
+    return expanded if os.path.isabs(expanded) else os.path.abspath(folder / expanded)
+
+
+class RouteFile:
+    """A route file opened for reading: its kind, the override columns, and its routes."""
+
+    def __init__(self, path: Path, template: Template) -> None:
+        self.path = path
+        self.source = str(path)
+        self.kind = "yaml" if path.suffix.lower() in (".yaml", ".yml") else "csv"
+        self._yaml_rows: list[RouteRow] | None = None
+        self._header: tuple[str, ...] = ()
+        if self.kind == "csv":
+            self.columns = self._csv_header()
+        else:
+            self._yaml_rows = self._read_yaml()
+            seen = dict.fromkeys(k for r in self._yaml_rows for k in r.shown)
+            self.columns = tuple(k for k in _keys() if k in seen and k not in ROUTE_KEYS)
+        given = set(self.columns) | set(template.values)
+        if self.kind == "csv":
+            for key in ("aircraft", "weight_kg"):
+                if key not in given:
+                    raise BatchError(
+                        f"{self.source}: no {key} column and no template giving it; add the "
+                        f"column or --template PLAN.yaml"
+                    )
+
+    def _open(self) -> Any:
+        try:
+            # surrogateescape: a stray byte spoils its own row (an error row), not the batch.
+            return self.path.open(encoding="utf-8-sig", errors="surrogateescape", newline="")
+        except FileNotFoundError:
+            raise BatchError(f"{self.source}: no such route file") from None
+        except OSError as exc:
+            raise BatchError(f"{self.source}: cannot read the route file: {exc.strerror}") from None
+
+    def _csv_header(self) -> tuple[str, ...]:
+        with self._open() as stream:
+            try:
+                header = next(csv.reader(stream), None)
+            except csv.Error as exc:
+                raise BatchError(f"{self.source}:1: cannot read the CSV header: {exc}") from None
+        if not header or not any(cell.strip() for cell in header):
+            raise BatchError(f"{self.source}:1: no header; the first line names the columns")
+        names = [cell.strip() for cell in header]
+        known = _keys()
+        for index, name in enumerate(names):
+            if not name:
+                raise BatchError(f"{self.source}:1: column {index + 1} has no name")
+            if name not in known:
+                raise BatchError(f"{self.source}:1: {name}: {unknown_key_hint(name)}")
+            if name in NOT_IN_CSV:
+                raise BatchError(
+                    f"{self.source}:1: {name}: a list, which a CSV cell cannot hold; give it in "
+                    "the template or use a YAML route file"
+                )
+            if names.index(name) != index:
+                raise BatchError(f"{self.source}:1: {name}: the column appears twice")
+        for key in ("origin", "destination"):
+            if key not in names:
+                raise BatchError(f"{self.source}:1: no {key} column; the header must name one")
+        self._header = tuple(names)
+        return tuple(n for n in names if n not in ROUTE_KEYS)
+
+    def _read_yaml(self) -> list[RouteRow]:
+        from vnav_cli.plan import compose_plan_yaml
+
+        root = compose_plan_yaml(_read_text(self.path, MAX_YAML_BYTES, "route file"), self.source)
+        if root is None or not isinstance(root.value, list):
+            line = 1 if root is None else root.line
+            raise BatchError(f"{self.source}:{line}: a YAML route file is a list of flight plans")
+        rows = []
+        for index, item in enumerate(root.value, start=1):
+            if isinstance(item.value, dict):
+                shown = {key: _plain(node) for key, node in item.value.items()}
+                rows.append(RouteRow(index, item.line, dict(item.value), shown))
+            else:
+                problem = f"{self.source}:{item.line}: expected a flight-plan mapping"
+                rows.append(RouteRow(index, item.line, {}, {}, problem))
+        return rows
+
+    def count(self) -> int:
+        """About how many routes the file holds (lines less the header), for a progress bar."""
+        if self._yaml_rows is not None:
+            return len(self._yaml_rows)
+        with self.path.open("rb") as stream:
+            lines = sum(block.count(b"\n") for block in iter(lambda: stream.read(1 << 20), b""))
+        return max(0, lines - 1)
+
+    def rows(self) -> Iterator[RouteRow]:
+        """The routes in file order, read lazily."""
+        if self._yaml_rows is not None:
+            yield from self._yaml_rows
+            return
+        header = self._header
+        with self._open() as stream:
+            reader = csv.reader(stream)
+            row = 0
+            previous_line = 0
+            try:
+                next(reader)
+                previous_line = reader.line_num
+                for cells in reader:
+                    line, previous_line = previous_line + 1, reader.line_num
+                    if not cells or (len(cells) == 1 and not cells[0].strip()):
+                        continue  # a blank line is no route
+                    row += 1
+                    yield _csv_row(self.source, header, cells, row, line)
+            except csv.Error as exc:
+                raise BatchError(
+                    f"{self.source}:{previous_line + 1}: cannot read the CSV file: {exc}"
+                ) from None
+
+
+def _csv_row(
+    source: str, header: tuple[str, ...], cells: list[str], row: int, line: int
+) -> RouteRow:
+    shown = {key: cell.strip() for key, cell in zip(header, cells, strict=False)}
+    if len(cells) != len(header):
+        problem = (
+            f"{source}:{line}: {len(cells)} cells, the header has {len(header)}; "
+            "give one cell per column (empty for the template's value)"
+        )
+        return RouteRow(row, line, {}, shown, problem)
+    return RouteRow(row, line, {k: v for k, v in shown.items() if v}, shown)

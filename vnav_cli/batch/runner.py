@@ -1,0 +1,171 @@
+"""Schedule a batch: routes read lazily in chunks, costed in process, in a process pool or on a
+Dask cluster with a bounded number of chunks in flight, results handed on in input order.
+
+Memory stays flat in the number of routes: at most `in_flight` chunks and their results exist at
+once, whatever the length of the route file.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+from vnav_cli.batch.costing import BatchJob, cost_chunk, warm
+from vnav_cli.batch.output import Tally, format_rows
+from vnav_cli.batch.routes import BatchError, RouteRow
+
+CHUNK_ROWS = 500
+#: Chunks in flight per worker: one being costed, one waiting, so that no worker idles.
+IN_FLIGHT_PER_WORKER = 2
+#: How long to try to reach a Dask scheduler before giving up (s).
+DASK_CONNECT_TIMEOUT_S = 10.0
+
+
+class _Future(Protocol):
+    def result(self) -> Any: ...
+
+    def cancel(self) -> Any: ...
+
+
+Submit = Callable[[list[RouteRow]], _Future]
+
+
+@dataclass(frozen=True)
+class Plan:
+    """How to run a batch: in process (jobs 1), a local pool of `jobs` processes, or Dask."""
+
+    jobs: int = 1
+    scheduler: str | None = None
+    chunk_rows: int = CHUNK_ROWS
+
+
+def chunks(rows: Iterable[RouteRow], size: int, skip: int = 0) -> Iterator[list[RouteRow]]:
+    """The rows in lists of `size`, after the first `skip` (routes a resumed run already has)."""
+    it = itertools.islice(iter(rows), skip, None)
+    while chunk := list(itertools.islice(it, size)):
+        yield chunk
+
+
+def _ordered(submit: Submit, work: Iterable[list[RouteRow]], in_flight: int) -> Iterator[Any]:
+    """(chunk, result) in submission order, with at most in_flight chunks submitted and pending."""
+    pending: deque[tuple[list[RouteRow], _Future]] = deque()
+    try:
+        for chunk in work:
+            pending.append((chunk, submit(chunk)))
+            if len(pending) >= in_flight:
+                done, future = pending.popleft()
+                yield done, _result(future)
+        while pending:
+            done, future = pending.popleft()
+            yield done, _result(future)
+    finally:
+        for _, future in pending:
+            future.cancel()
+
+
+def _result(future: _Future) -> Any:
+    try:
+        return future.result()
+    except BatchError:
+        raise
+    except Exception as exc:  # a worker died, or the cluster lost it: no row to put it in
+        raise BatchError(f"a worker failed: {type(exc).__name__}: {exc}") from exc
+
+
+class _Inline:
+    """Costs each chunk when its result is asked for, in this process."""
+
+    def __init__(self, job: BatchJob) -> None:
+        self.job = job
+
+    def submit(self, chunk: list[RouteRow]) -> _Future:
+        return _Deferred(lambda: cost_chunk(chunk, self.job))
+
+
+class _Deferred:
+    def __init__(self, call: Callable[[], Any]) -> None:
+        self.call = call
+
+    def result(self) -> Any:
+        return self.call()
+
+    def cancel(self) -> bool:
+        return True
+
+
+def _dask_client(address: str) -> Any:
+    try:
+        from distributed import Client
+    except ImportError:
+        raise BatchError(
+            "--scheduler needs Dask: pip install 'vnav-cli[dask]' (dask[distributed])"
+        ) from None
+    try:
+        return Client(address, timeout=DASK_CONNECT_TIMEOUT_S, set_as_default=False)
+    except (OSError, TimeoutError, ValueError) as exc:
+        raise BatchError(f"cannot reach the Dask scheduler at {address}: {exc}") from None
+
+
+def run(
+    rows: Iterable[RouteRow],
+    job: BatchJob,
+    fmt: str,
+    write: Callable[[str], None],
+    plan: Plan = Plan(),
+    skip: int = 0,
+    tally: Tally | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> Tally:
+    """Cost every route after the first `skip` and write their rows in input order.
+
+    `progress` is called with the number of routes written so far after each chunk.
+    """
+    tally = tally or Tally()
+    work = chunks(rows, plan.chunk_rows, skip)
+    done = skip
+    with _executor(job, plan) as (submit, in_flight):
+        for chunk, out_rows in _ordered(submit, work, in_flight):
+            write(format_rows(out_rows, fmt))
+            tally.add(out_rows)
+            done += len(chunk)
+            if progress is not None:
+                progress(done)
+    return tally
+
+
+@contextmanager
+def _executor(job: BatchJob, plan: Plan) -> Iterator[tuple[Submit, int]]:
+    """(submit, chunks in flight) for the plan's way of costing, cleaned up on leaving."""
+    if plan.scheduler is not None:
+        client = _dask_client(plan.scheduler)
+        try:
+            workers = max(1, sum(client.nthreads().values()))
+
+            def submit_dask(chunk: list[RouteRow]) -> _Future:
+                future: _Future = client.submit(cost_chunk, chunk, job, pure=False)
+                return future
+
+            yield submit_dask, IN_FLIGHT_PER_WORKER * workers
+        finally:
+            client.close()  # the cluster stays up: only this client goes
+        return
+    if plan.jobs <= 1:
+        yield _Inline(job).submit, 1
+        return
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(max_workers=plan.jobs, initializer=warm, initargs=(job,))
+
+    def submit_local(chunk: list[RouteRow]) -> _Future:
+        return pool.submit(cost_chunk, chunk, job)
+
+    try:
+        yield submit_local, IN_FLIGHT_PER_WORKER * plan.jobs
+    except BaseException:
+        pool.shutdown(wait=False, cancel_futures=True)  # interrupted: finish no chunk
+        raise
+    pool.shutdown(wait=True)

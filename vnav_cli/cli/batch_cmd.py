@@ -1,0 +1,219 @@
+"""`vnav batch ROUTES`: cost a file of routes into one results file, errors in their row."""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING, TextIO
+
+import click
+
+# Light imports (no numpy, no tables): `vnav --help` loads this module.
+from vnav_cli.batch.output import FORMATS
+from vnav_cli.batch.runner import CHUNK_ROWS
+
+if TYPE_CHECKING:
+    from vnav_cli.batch.output import PartialFile, Tally
+
+
+@click.command()
+@click.argument("routes", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.option(
+    "-t",
+    "--template",
+    "template_path",
+    type=click.Path(exists=True, dir_okay=False, path_type=Path),
+    help="A flight plan (YAML) whose values every route takes unless it gives its own.",
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False, path_type=Path),
+    help="Write the results here (through OUTPUT.partial, renamed when complete); "
+    "default: standard output.",
+)
+@click.option(
+    "-f",
+    "--format",
+    "fmt",
+    type=click.Choice(FORMATS),
+    default="csv",
+    show_default=True,
+    help="CSV, or JSON Lines (one object per line, the CSV's columns as keys).",
+)
+@click.option(
+    "-j",
+    "--jobs",
+    type=click.IntRange(min=1),
+    help="Processes costing routes; 1 costs in this process.  [default: the number of CPUs]",
+)
+@click.option(
+    "--scheduler",
+    metavar="ADDRESS",
+    help="Cost on a Dask cluster instead, e.g. tcp://10.0.0.5:8786 (needs the dask extra).",
+)
+@click.option("--phases", is_flag=True, help="One row per phase of each flight, not per flight.")
+@click.option(
+    "--resume",
+    is_flag=True,
+    help="Continue the interrupted run that left OUTPUT.partial, without costing its routes again.",
+)
+@click.option(
+    "-q", "--quiet", is_flag=True, help="No progress bar, and no summary when every route costed."
+)
+@click.option(
+    "--chunk-rows", type=click.IntRange(min=1), default=CHUNK_ROWS, hidden=True,
+    help="Routes per chunk handed to a worker.",
+)  # fmt: skip
+def batch(
+    routes: Path,
+    template_path: Path | None,
+    output: Path | None,
+    fmt: str,
+    jobs: int | None,
+    scheduler: str | None,
+    phases: bool,
+    resume: bool,
+    quiet: bool,
+    chunk_rows: int,
+) -> None:
+    """Cost every route of a route file: one results row per flight, in the file's order.
+
+    ROUTES is a CSV file with one flight a row, an `origin` and a `destination` column and any
+    flight-plan key as a further column (an empty cell takes the template's value), or a YAML
+    file holding a list of flight plans. See docs/batch.md. A route that cannot be costed gets
+    an error row and the batch goes on; exit status 0 when every route was costed, else 1.
+
+    \b
+    Examples:
+      vnav batch routes.csv --template flightplans/a320-lfpg-lemd-steps.yaml -o results.csv
+      vnav batch routes.csv -o results.csv --resume          # after an interruption
+      vnav batch routes.yaml --phases --format json -o phases.jsonl
+      vnav batch routes.csv -o results.csv --scheduler tcp://10.0.0.5:8786
+    """
+    from vnav_cli.batch.costing import BatchJob
+    from vnav_cli.batch.output import PartialFile, Tally, header, header_text
+    from vnav_cli.batch.routes import BatchError, RouteFile, Template, read_template
+    from vnav_cli.batch.runner import Plan, run
+
+    if resume and output is None:
+        raise click.UsageError("--resume continues a results file: give it with -o")
+    if output is not None and _same_file(output, routes):
+        raise click.UsageError(f"{output} is the route file; write the results elsewhere")
+    template = read_template(template_path) if template_path is not None else Template()
+    route_file = RouteFile(routes, template)
+    job = BatchJob(str(routes), route_file.kind, route_file.columns, template, phases)
+    names = header(route_file.columns, phases)
+    plan = Plan(jobs=jobs or os.cpu_count() or 1, scheduler=scheduler, chunk_rows=chunk_rows)
+
+    sink: PartialFile | None = None
+    skip, tally = 0, Tally()
+    if output is not None:
+        sink = PartialFile(output, names, fmt, resume)
+        skip, tally = sink.done, sink.tally
+    else:
+        _echo(header_text(names, fmt))
+    write = sink.write if sink is not None else _echo
+
+    stderr = click.get_text_stream("stderr")
+    bar = _Bar(route_file.count(), skip, stderr) if not quiet and stderr.isatty() else None
+    started = time.monotonic()
+    try:
+        run(route_file.rows(), job, fmt, write, plan, skip, tally, bar)
+    except KeyboardInterrupt:
+        _stop(sink, bar)
+        where = f"; continue with --resume (kept in {sink.partial})" if sink else ""
+        click.echo(f"interrupted{where}", err=True)
+        sys.exit(130)
+    except BatchError as exc:
+        _stop(sink, bar)
+        kept = f"; the results so far are in {sink.partial} (--resume)" if sink else ""
+        raise BatchError(f"{exc}{kept}") from None
+    except BaseException:
+        _stop(sink, bar)
+        raise
+    if bar is not None:
+        bar.close()
+    if sink is not None:
+        sink.finish()
+    elapsed = time.monotonic() - started
+    if tally.errors or not quiet:
+        _summary(tally, skip, elapsed, output)
+    if tally.errors:
+        sys.exit(1)
+
+
+def _echo(text: str) -> None:
+    click.echo(text, nl=False)
+
+
+def _stop(sink: PartialFile | None, bar: _Bar | None) -> None:
+    if bar is not None:
+        bar.close()
+    if sink is not None:
+        sink.close()
+
+
+def _summary(tally: Tally, skip: int, elapsed_s: float, output: Path | None) -> None:
+    total = tally.ok + tally.errors
+    costed = total - skip
+    errors = f"{tally.errors} error{'s' if tally.errors != 1 else ''}"
+    rate = f", {costed / elapsed_s:,.0f} flights/s" if elapsed_s > 0 and costed else ""
+    line = f"{total} routes: {tally.ok} ok, {errors} ({costed} costed in {elapsed_s:.1f} s{rate})"
+    if skip:
+        line += f"; {skip} kept from the interrupted run"
+    if output is not None:
+        line += f"; results in {output}"
+    click.echo(line, err=True)
+    for row, message in tally.first_errors:
+        click.echo(f"  row {row}: {message}", err=True)
+    more = tally.errors - len(tally.first_errors)
+    if more > 0:
+        click.echo(f"  ... and {more} more (see the error column)", err=True)
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.resolve() == b.resolve()
+    except (OSError, RuntimeError):
+        return False
+
+
+class _Bar:
+    """A one-line progress bar on a terminal: routes done, rate (flights/s) and ETA."""
+
+    WIDTH = 24
+    EVERY_S = 0.25
+
+    def __init__(self, total: int, start: int, stream: TextIO) -> None:
+        self.total, self.start, self.stream = max(total, 1), start, stream
+        self.t0 = time.monotonic()
+        self.shown_at = 0.0
+        self(start)
+
+    def __call__(self, done: int) -> None:
+        now = time.monotonic()
+        if now - self.shown_at < self.EVERY_S and done < self.total:
+            return
+        self.shown_at = now
+        fraction = min(done / self.total, 1.0)
+        filled = int(fraction * self.WIDTH)
+        rate = (done - self.start) / (now - self.t0) if now > self.t0 else 0.0
+        eta = f"{_clock((self.total - done) / rate)}" if rate > 0 and done < self.total else "-"
+        self.stream.write(
+            f"\r[{'#' * filled}{'.' * (self.WIDTH - filled)}] {done}/{self.total} routes "
+            f"{fraction:4.0%}  {rate:,.0f} flights/s  ETA {eta}  "
+        )
+        self.stream.flush()
+
+    def close(self) -> None:
+        self.stream.write("\n")
+        self.stream.flush()
+
+
+def _clock(seconds: float) -> str:
+    minutes, secs = divmod(int(seconds + 0.5), 60)
+    hours, minutes = divmod(minutes, 60)
+    return f"{hours}:{minutes:02d}:{secs:02d}" if hours else f"{minutes}:{secs:02d}"
