@@ -68,7 +68,7 @@ def test_template_route_costs_as_vnav_cost(tmp_path: Path) -> None:
     for key in TOTALS:
         assert float(row[key]) == golden[key], key
     assert (row["row"], row["name"], row["status"], row["error"]) == ("1", "CYUL-CYVR", "ok", "")
-    assert "1 routes: 1 ok, 0 errors" in err
+    assert "1 route: 1 ok, 0 errors (1 costed in " in err
 
 
 def test_template_overrides_and_empty_cells(tmp_path: Path) -> None:
@@ -265,9 +265,10 @@ def _many_routes(tmp_path: Path, copies: int = 4) -> Path:
 def test_jobs_1_and_2_give_the_same_bytes(tmp_path: Path, phases: bool) -> None:
     routes = _many_routes(tmp_path)
     outputs = []
-    for jobs in ("1", "2"):
+    # different chunks too: a flight's figures must not depend on the flights costed with it
+    for jobs, chunk in (("1", "5"), ("2", "3")):
         target = tmp_path / f"out-{jobs}.csv"
-        args = ["batch", str(routes), "-o", str(target), "--jobs", jobs, "--chunk-rows", "3"]
+        args = ["batch", str(routes), "-o", str(target), "--jobs", jobs, "--chunk-rows", chunk]
         code, out, err = run(*args, *(["--phases"] if phases else []))
         assert code == 1 and out == ""
         assert f"{4 * MIXED_ROUTES} routes: 16 ok, 12 errors" in err

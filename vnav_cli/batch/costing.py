@@ -45,11 +45,11 @@ class BatchJob:
 @functools.lru_cache(maxsize=32)
 def _pdb(name_or_path: str) -> Any:
     """The PDB of an aircraft name or path, found and read once per process."""
-    from vnav_cli.pdb.search import find_pdb, load_pdb
+    # The flight plan's own loader, so that a name or path means what it means in a plan file;
+    # finding a PDB lists the search path's folders, which a batch should do once per aircraft.
+    from vnav_cli.plan import _load_by_default
 
-    explicit = "/" in name_or_path or "\\" in name_or_path or name_or_path.startswith((".", "~"))
-    # A bare name must come from the search path, never from a folder of that name here.
-    return load_pdb(str(find_pdb(name_or_path, allow_path=explicit)))
+    return _load_by_default(name_or_path)
 
 
 @functools.lru_cache(maxsize=ROUTE_CACHE_SIZE)

@@ -18,7 +18,12 @@ from vnav_cli.batch.costing import BatchJob, cost_chunk, warm
 from vnav_cli.batch.output import Tally, format_rows
 from vnav_cli.batch.routes import BatchError, RouteRow
 
-CHUNK_ROWS = 500
+#: Routes per chunk. The vectorised engine costs a large chunk much faster per flight than a
+#: small one (groups of 25 flights of one aircraft cost 3 times as much per flight as groups of
+#: 500), so a chunk holds at least MIN_CHUNK_ROWS unless each worker's share is smaller; and
+#: up to MAX_CHUNK_ROWS, so that each worker has CHUNKS_PER_WORKER chunks to keep it busy.
+MIN_CHUNK_ROWS, MAX_CHUNK_ROWS = 500, 2000
+CHUNKS_PER_WORKER = 3
 #: Chunks in flight per worker: one being costed, one waiting, so that no worker idles.
 IN_FLIGHT_PER_WORKER = 2
 #: How long to try to reach a Dask scheduler before giving up (s).
@@ -40,7 +45,14 @@ class Plan:
 
     jobs: int = 1
     scheduler: str | None = None
-    chunk_rows: int = CHUNK_ROWS
+    chunk_rows: int | None = None  # None: from the route count and the workers
+
+
+def chunk_rows_for(routes: int, workers: int) -> int:
+    """Routes per chunk for a batch of about `routes` on `workers` (a few chunks each)."""
+    per_worker = -(-max(routes, 1) // max(1, workers))
+    share = -(-per_worker // CHUNKS_PER_WORKER)
+    return min(MAX_CHUNK_ROWS, max(min(MIN_CHUNK_ROWS, per_worker), share))
 
 
 def chunks(rows: Iterable[RouteRow], size: int, skip: int = 0) -> Iterator[list[RouteRow]]:
@@ -119,15 +131,23 @@ def run(
     skip: int = 0,
     tally: Tally | None = None,
     progress: Callable[[int], None] | None = None,
+    total: int | None = None,
 ) -> Tally:
     """Cost every route after the first `skip` and write their rows in input order.
 
-    `progress` is called with the number of routes written so far after each chunk.
+    `progress` is called with the number of routes written so far after each chunk; `total`, about
+    how many routes there are, sizes the chunks when the plan does not.
     """
-    tally = tally or Tally()
-    work = chunks(rows, plan.chunk_rows, skip)
+    tally = tally if tally is not None else Tally()
     done = skip
-    with _executor(job, plan) as (submit, in_flight):
+    with _executor(job, plan) as (submit, workers):
+        if plan.chunk_rows:
+            size = plan.chunk_rows
+        else:
+            size = MAX_CHUNK_ROWS if total is None else chunk_rows_for(total - skip, workers)
+        inline = plan.scheduler is None and plan.jobs <= 1
+        in_flight = 1 if inline else IN_FLIGHT_PER_WORKER * workers
+        work = chunks(rows, size, skip)
         for chunk, out_rows in _ordered(submit, work, in_flight):
             write(format_rows(out_rows, fmt))
             tally.add(out_rows)
@@ -137,9 +157,17 @@ def run(
     return tally
 
 
+def _pool_worker(job: BatchJob) -> None:
+    """Start a local worker: Ctrl-C is the main process's to handle, then load what it needs."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    warm(job)
+
+
 @contextmanager
 def _executor(job: BatchJob, plan: Plan) -> Iterator[tuple[Submit, int]]:
-    """(submit, chunks in flight) for the plan's way of costing, cleaned up on leaving."""
+    """(submit, workers) for the plan's way of costing, cleaned up on leaving."""
     if plan.scheduler is not None:
         client = _dask_client(plan.scheduler)
         try:
@@ -149,7 +177,7 @@ def _executor(job: BatchJob, plan: Plan) -> Iterator[tuple[Submit, int]]:
                 future: _Future = client.submit(cost_chunk, chunk, job, pure=False)
                 return future
 
-            yield submit_dask, IN_FLIGHT_PER_WORKER * workers
+            yield submit_dask, workers
         finally:
             client.close()  # the cluster stays up: only this client goes
         return
@@ -158,13 +186,13 @@ def _executor(job: BatchJob, plan: Plan) -> Iterator[tuple[Submit, int]]:
         return
     from concurrent.futures import ProcessPoolExecutor
 
-    pool = ProcessPoolExecutor(max_workers=plan.jobs, initializer=warm, initargs=(job,))
+    pool = ProcessPoolExecutor(max_workers=plan.jobs, initializer=_pool_worker, initargs=(job,))
 
     def submit_local(chunk: list[RouteRow]) -> _Future:
         return pool.submit(cost_chunk, chunk, job)
 
     try:
-        yield submit_local, IN_FLIGHT_PER_WORKER * plan.jobs
+        yield submit_local, plan.jobs
     except BaseException:
         pool.shutdown(wait=False, cancel_futures=True)  # interrupted: finish no chunk
         raise

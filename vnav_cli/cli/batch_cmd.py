@@ -10,9 +10,8 @@ from typing import TYPE_CHECKING, TextIO
 
 import click
 
-# Light imports (no numpy, no tables): `vnav --help` loads this module.
+# A light import (no numpy, no tables): `vnav --help` loads this module.
 from vnav_cli.batch.output import FORMATS
-from vnav_cli.batch.runner import CHUNK_ROWS
 
 if TYPE_CHECKING:
     from vnav_cli.batch.output import PartialFile, Tally
@@ -64,8 +63,8 @@ if TYPE_CHECKING:
     "-q", "--quiet", is_flag=True, help="No progress bar, and no summary when every route costed."
 )
 @click.option(
-    "--chunk-rows", type=click.IntRange(min=1), default=CHUNK_ROWS, hidden=True,
-    help="Routes per chunk handed to a worker.",
+    "--chunk-rows", type=click.IntRange(min=1), hidden=True,
+    help="Routes per chunk handed to a worker (default: from the route count and the workers).",
 )  # fmt: skip
 def batch(
     routes: Path,
@@ -77,7 +76,7 @@ def batch(
     phases: bool,
     resume: bool,
     quiet: bool,
-    chunk_rows: int,
+    chunk_rows: int | None,
 ) -> None:
     """Cost every route of a route file: one results row per flight, in the file's order.
 
@@ -107,6 +106,7 @@ def batch(
     job = BatchJob(str(routes), route_file.kind, route_file.columns, template, phases)
     names = header(route_file.columns, phases)
     plan = Plan(jobs=jobs or os.cpu_count() or 1, scheduler=scheduler, chunk_rows=chunk_rows)
+    total = route_file.count()
 
     sink: PartialFile | None = None
     skip, tally = 0, Tally()
@@ -118,10 +118,10 @@ def batch(
     write = sink.write if sink is not None else _echo
 
     stderr = click.get_text_stream("stderr")
-    bar = _Bar(route_file.count(), skip, stderr) if not quiet and stderr.isatty() else None
+    bar = _Bar(total, skip, stderr) if not quiet and stderr.isatty() else None
     started = time.monotonic()
     try:
-        run(route_file.rows(), job, fmt, write, plan, skip, tally, bar)
+        run(route_file.rows(), job, fmt, write, plan, skip, tally, bar, total)
     except KeyboardInterrupt:
         _stop(sink, bar)
         where = f"; continue with --resume (kept in {sink.partial})" if sink else ""
@@ -161,7 +161,8 @@ def _summary(tally: Tally, skip: int, elapsed_s: float, output: Path | None) -> 
     costed = total - skip
     errors = f"{tally.errors} error{'s' if tally.errors != 1 else ''}"
     rate = f", {costed / elapsed_s:,.0f} flights/s" if elapsed_s > 0 and costed else ""
-    line = f"{total} routes: {tally.ok} ok, {errors} ({costed} costed in {elapsed_s:.1f} s{rate})"
+    routes = f"{total} route{'s' if total != 1 else ''}"
+    line = f"{routes}: {tally.ok} ok, {errors} ({costed} costed in {elapsed_s:.1f} s{rate})"
     if skip:
         line += f"; {skip} kept from the interrupted run"
     if output is not None:
