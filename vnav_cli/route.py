@@ -89,8 +89,41 @@ def _airports_csv() -> str | None:
     return text if text.startswith(_AIRPORTS_HEADER) else None
 
 
+#: After this many scans of airports.csv, index it whole: a batch looks up many airports.
+_SCANS_BEFORE_INDEX = 16
+_scans = [0]
+
+
+@functools.cache
+def _airport_index() -> dict[str, dict[str, Any]]:
+    """Every airport by ICAO and by IATA code (the first row wins, as a scan finds it)."""
+    import csv
+
+    text = _airports_csv()
+    index: dict[str, dict[str, Any]] = {}
+    if text is None:
+        return index
+    reader = csv.reader(text.splitlines())
+    header = next(reader)
+    col = {name: k for k, name in enumerate(header)}
+    for row in reader:
+        entry = {
+            "icao": row[col["icao"]],
+            "name": row[col["name"]],
+            "lat": row[col["lat"]],
+            "lon": row[col["lon"]],
+        }
+        index.setdefault(row[col["icao"]], entry)
+        if row[col["iata"]]:
+            index.setdefault("iata:" + row[col["iata"]], entry)
+    return index
+
+
 def _scan_airport(key: str) -> dict[str, Any] | None:
     """Find one airport's row in airports.csv by ICAO (first column) or IATA (second) code."""
+    _scans[0] += 1
+    if _scans[0] > _SCANS_BEFORE_INDEX and _airports_csv() is not None:
+        return _airport_index().get(key if len(key) == 4 else "iata:" + key)
     import csv
     import re
 

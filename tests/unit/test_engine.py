@@ -246,3 +246,12 @@ def test_closes_within_tolerance(length: float) -> None:
     r = cost_flight(synthetic_pdb(), synthetic_plan(tolerance_nm=0.1), FlatRoute(length))
     assert length - 0.1 <= r.totals.distance_nm <= length + 1e-6
     assert math.isclose(r.totals.distance_nm, sum(p.distance_nm for p in r.phases))
+
+
+def test_weight_below_oew_is_a_clear_error() -> None:
+    from vnav_cli.errors import VnavError
+
+    pdb = synthetic_pdb()
+    pdb.aircraft.oew_kg = 69000.0  # the climb alone burns more than the 1,000 kg margin
+    with pytest.raises(VnavError, match="below the aircraft's OEW 69000 kg"):
+        cost_flight(pdb, synthetic_plan(), FlatRoute(800.0))

@@ -519,7 +519,9 @@ def test_speeds_and_isa_outside_the_pdb_grids_name_the_line() -> None:
     cases = {
         "isa_dev_c: 45\n": "plan.yaml:5: isa_dev_c: 45 is outside the PDB's climb_ias grid",
         "low_ias_kt: 210\nclimb_ias_kt: 290\n": "plan.yaml:5: low_ias_kt: 210 is outside",
-        "isa_dev_c:\n  - {at_nm: 0, isa_dev_c: 5}\n  - {at_nm: 100, isa_dev_c: -35}\n": "plan.yaml:7: isa_dev_c[1].isa_dev_c: -35 is outside the PDB's climb_ias grid",
+        "isa_dev_c:\n  - {at_nm: 0, isa_dev_c: 5}\n  - {at_nm: 100, isa_dev_c: -35}\n": (
+            "plan.yaml:7: isa_dev_c[1].isa_dev_c: -35 is outside the PDB's climb_ias grid"
+        ),
     }
     for extra, message in cases.items():
         with pytest.raises(Error) as info:

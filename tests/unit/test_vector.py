@@ -79,6 +79,13 @@ def test_same_results_as_the_scalar_engine(plan_file: str, seed: int) -> None:
     routes[1] = short
     vector = cost_many(pdb, plans, routes)
     assert len(vector) == len(plans)
+    lowered = [
+        r
+        for r in vector
+        if not isinstance(r, VnavError)
+        and r.cruise_altitude_ft < plans[vector.index(r)].cruise_altitude_ft
+    ]
+    assert lowered, "the sample should hold a flight too short for its cruise altitude"
     for plan, route, got in zip(plans, routes, vector, strict=True):
         try:
             want = cost_flight(pdb, plan, route)

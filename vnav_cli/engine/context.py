@@ -14,6 +14,7 @@ from typing import Any
 
 from vnav_cli import atmosphere as atm
 from vnav_cli.engine.result import Segment
+from vnav_cli.errors import VnavError
 from vnav_cli.pdb.table import Table
 
 #: Altitudes closer than this are the same altitude (ft): float round-off, not a band.
@@ -84,6 +85,7 @@ def walk_bands(
     isa_at = ctx.plan.isa_dev_at
     to_tas = atm.ias_to_tas_kt if schedule == "ias" else atm.mach_to_tas_kt
     d_nm, alt, w = state.distance_nm, state.altitude_ft, state.weight_kg
+    oew_kg = float(ctx.pdb.aircraft.oew_kg)
     isa = isa_at(d_nm)
     start_tas = to_tas(speed, alt, isa)
     while (to_altitude_ft - alt > ALT_EPS_FT) if climbing else (alt - to_altitude_ft > ALT_EPS_FT):
@@ -94,6 +96,8 @@ def walk_bands(
             lower = math.ceil(alt / BAND_FT - 1e-9) * BAND_FT - BAND_FT
             end_alt = max(lower, to_altitude_ft)
         fraction = abs(end_alt - alt) / BAND_FT
+        if w < oew_kg:
+            check_weight(ctx, w)
         fuel_kg, dist_nm = lookup(speed, w, isa, lower)
         fuel_kg *= fraction
         dist_nm *= fraction
@@ -131,6 +135,17 @@ def walk_bands(
         start_tas = end_tas if next_isa == isa else to_tas(speed, alt, next_isa)
         isa = next_isa
     return State(d_nm, to_altitude_ft, w)
+
+
+def check_weight(ctx: FlightContext, weight_kg: float) -> None:
+    """A weight below the OEW means the plan's weight cannot carry the fuel the route burns."""
+    oew_kg = float(ctx.pdb.aircraft.oew_kg)
+    if weight_kg < oew_kg:
+        raise VnavError(
+            f"{ctx.plan.source}: the weight falls to {weight_kg:.0f} kg, below the aircraft's "
+            f"OEW {oew_kg:.0f} kg, before the flight ends: weight_kg {ctx.plan.weight_kg:g} "
+            "cannot carry the fuel this route burns"
+        )
 
 
 def speed_change_lookup(

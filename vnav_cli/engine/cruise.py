@@ -9,7 +9,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from vnav_cli import atmosphere as atm
-from vnav_cli.engine.context import FlightContext, State, speed_label, walk_bands
+from vnav_cli.engine.context import (
+    FlightContext,
+    State,
+    check_weight,
+    speed_label,
+    walk_bands,
+)
 from vnav_cli.engine.result import Segment
 
 
@@ -113,6 +119,8 @@ class Enroute:
 def cruise_segment(ctx: FlightContext, start: State, end_nm: float) -> Segment:
     """One cruise leg: fuel = fuel flow (Cruise Mach table, start weight) x distance / TAS."""
     plan = ctx.plan
+    if start.weight_kg < ctx.pdb.aircraft.oew_kg:
+        check_weight(ctx, start.weight_kg)
     isa = plan.isa_dev_at(start.distance_nm)
     mach = plan.cruise_mach
     ff_kg_h = ctx.pdb.cruise_mach.lookup(

@@ -30,9 +30,21 @@ def cost_flight(pdb: Any, plan: Any, route: Any) -> FlightResult:
     while True:
         climb_segs, toc = climb(ctx, float(plan.weight_kg), cruise_alt)
         tod_weight = _estimate_tod_weight_kg(ctx, toc, length_nm)
-        descent_estimate, end = descend(ctx, State(0.0, toc.altitude_ft, tod_weight))
+        _estimate, end = descend(ctx, State(0.0, toc.altitude_ft, tod_weight))
         if toc.distance_nm + end.distance_nm <= length_nm:
-            break
+            short_warning = (
+                f"the route of {length_nm:.1f} nm is too short for the planned cruise altitude "
+                f"{plan.cruise_altitude_ft:.0f} ft: the flight climbs only to {cruise_alt:.0f} ft"
+            )
+            if cruise_alt < plan.cruise_altitude_ft:
+                ctx.warn(short_warning)
+            try:
+                segments = _close_on_destination(ctx, climb_segs, toc, end.distance_nm, length_nm)
+                break
+            except _NoRoomToCruiseError:
+                # the estimate fitted, the descent from the real TOC weight does not: lower
+                if short_warning in ctx.warnings:
+                    ctx.warnings.remove(short_warning)
         lower = _next_lower_altitude(cruise_alt)
         if lower < LOWEST_CRUISE_ALTITUDE_FT:
             raise VnavError(
@@ -41,13 +53,6 @@ def cost_flight(pdb: Any, plan: Any, route: Any) -> FlightResult:
                 f"{toc.distance_nm + end.distance_nm:.1f} nm needed at {cruise_alt:.0f} ft)"
             )
         cruise_alt = lower
-    if cruise_alt < plan.cruise_altitude_ft:
-        ctx.warn(
-            f"the route of {length_nm:.1f} nm is too short for the planned cruise altitude "
-            f"{plan.cruise_altitude_ft:.0f} ft: the flight climbs only to {cruise_alt:.0f} ft"
-        )
-    del descent_estimate
-    segments = _close_on_destination(ctx, climb_segs, toc, end.distance_nm, length_nm)
     lats, lons = _positions(route, segments, length_nm)
     segs = with_positions(segments, lats, lons)
     fuel_kg = sum(s.fuel_kg for s in segs)
@@ -109,6 +114,10 @@ def _next_lower_altitude(altitude_ft: float) -> float:
     return below - BAND_FT if below >= altitude_ft else below
 
 
+class _NoRoomToCruiseError(Exception):
+    """Even a descent that starts at the TOC ends past the destination: climb lower."""
+
+
 def _close_on_destination(
     ctx: FlightContext,
     climb_segs: list[Segment],
@@ -137,6 +146,9 @@ def _close_on_destination(
         if -tol <= error_nm <= 1e-6:
             best = climb_segs + cruise_segs + descent_segs
             break
+        if error_nm > 1e-6 and tod_state.distance_nm <= toc.distance_nm + 1e-9:
+            ctx.warnings[:] = warnings_before
+            raise _NoRoomToCruiseError
         tod_nm = max(tod_state.distance_nm - error_nm - 0.5 * tol, toc.distance_nm)
     if best is None:
         raise VnavError(

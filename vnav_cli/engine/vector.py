@@ -2,10 +2,12 @@
 
 `cost_many` gives the same results as calling `cost_flight` on each plan (to rounding: the
 table lookups and speed conversions run through numpy instead of Python floats), 10-20 times
-faster per flight, for batch runs. It vectorises the common case: a constant ISA deviation, no
-step climbs, a route long enough for the planned cruise altitude. Any other flight, and any
+faster per flight, for batch runs. It vectorises the common case: a constant ISA deviation and
+no step climbs. Any other flight, and any
 flight that leaves a table's grid or does not close on its destination, is handed to the scalar
-engine, which costs it or raises the error a user would get from `vnav cost`.
+engine, which costs it or raises the error a user would get from `vnav cost`. A flight too short
+for its planned cruise altitude is costed again 1,000 ft lower, all such flights at once, as the
+scalar engine does one by one.
 
 Results carry phases and totals but no per-segment trajectory (`segments` is empty): batch
 output does not need it, and building it would cost more than the costing.
@@ -13,6 +15,7 @@ output does not need it, and building it would cost more than the costing.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -21,22 +24,39 @@ import numpy as np
 from vnav_cli import atmosphere as atm
 from vnav_cli.engine.climb import SPEED_LIMIT_ALTITUDE_FT, START_ALTITUDE_FT
 from vnav_cli.engine.context import ALT_EPS_FT, BAND_FT, MIN_USEFUL_ROC_FPM, speed_label
-from vnav_cli.engine.flight import MAX_TOD_ITERATIONS, cost_flight
+from vnav_cli.engine.flight import (
+    LOWEST_CRUISE_ALTITUDE_FT,
+    _next_lower_altitude,
+    cost_flight,
+)
 from vnav_cli.engine.result import FlightResult, Phase, Totals
 from vnav_cli.errors import VnavError
 from vnav_cli.pdb.table import Table
 
 _DESCENT_NM_PER_1000_FT = 3.2  # as in engine.flight: only places the first TOD guess
+#: TOD passes done on arrays; the rare flight still open after them is finished by the scalar
+#: engine (which goes on to MAX_TOD_ITERATIONS), so that one flight never holds up a batch.
+VECTOR_TOD_ITERATIONS = 8
 
 
 def cost_many(pdb: Any, plans: list[Any], routes: list[Any]) -> list[FlightResult | VnavError]:
     """Cost many plans of one PDB; an error is returned in its flight's place, not raised."""
     results: list[FlightResult | VnavError | None] = [None] * len(plans)
-    vector = [i for i, p in enumerate(plans) if not p.step_climbs and not p.isa_profile]
-    if vector:
-        batch = _Batch(pdb, [plans[i] for i in vector], [routes[i] for i in vector])
-        for i, got in zip(vector, batch.run(), strict=True):
-            results[i] = got
+    todo = [i for i, p in enumerate(plans) if not p.step_climbs and not p.isa_profile]
+    flown = {i: plans[i] for i in todo}  # the plan as flown: its cruise altitude may be lowered
+    carried: dict[int, list[str]] = {i: [] for i in todo}  # warnings of climbs tried higher up
+    for attempt in range(2):
+        if not todo:
+            break
+        batch = _Batch(pdb, [flown[i] for i in todo], [routes[i] for i in todo])
+        short = []
+        for k, (i, got) in enumerate(zip(todo, batch.run(), strict=True)):
+            if got is not None:
+                results[i] = _with_earlier_warnings(got, plans[i], flown[i], routes[i], carried[i])
+            elif attempt == 0 and batch.short[k] and not batch.bad_other[k]:
+                carried[i] = _merge(carried[i], batch.warnings[k])
+                short.append(i)
+        todo = _lower_cruise(pdb, short, flown, routes, carried) if attempt == 0 else []
     for i, r in enumerate(results):
         if r is None:
             try:
@@ -44,6 +64,72 @@ def cost_many(pdb: Any, plans: list[Any], routes: list[Any]) -> list[FlightResul
             except VnavError as exc:
                 results[i] = exc
     return [r for r in results if r is not None]
+
+
+def _lower_cruise(
+    pdb: Any,
+    short: list[int],
+    flown: dict[int, Any],
+    routes: list[Any],
+    carried: dict[int, list[str]],
+) -> list[int]:
+    """The highest cruise altitude that fits each short route, all candidates climbed at once.
+
+    engine.flight.cost_flight tries 1,000 ft lower until the climb and the descent fit in the
+    route, keeping the warnings of every climb it tried; so does this, in one vectorised pass
+    over every (flight, candidate altitude) pair. Returns the flights to cost at their new
+    altitude (`flown` and `carried` are updated); the others go to the scalar engine.
+    """
+    pairs: list[tuple[int, Any]] = []
+    for i in short:
+        alt = _next_lower_altitude(flown[i].cruise_altitude_ft)
+        while alt >= LOWEST_CRUISE_ALTITUDE_FT:
+            pairs.append((i, dataclasses.replace(flown[i], cruise_altitude_ft=alt)))
+            alt = _next_lower_altitude(alt)
+    if not pairs:
+        return []
+    probe = _Batch(pdb, [p for _, p in pairs], [routes[i] for i, _ in pairs])
+    probe.climb_and_estimate()
+    chosen: dict[int, Any] = {}
+    given_up: set[int] = set()
+    for k, (i, plan) in enumerate(pairs):
+        if i in chosen or i in given_up:
+            continue
+        if probe.bad_other[k]:
+            given_up.add(i)  # the scalar engine will say what is wrong
+            continue
+        carried[i] = _merge(carried[i], probe.warnings[k])
+        if not probe.short[k]:
+            chosen[i] = plan
+    for i, plan in chosen.items():
+        flown[i] = plan
+    return [i for i in short if i in chosen]
+
+
+def _merge(first: list[str], then: list[str]) -> list[str]:
+    """Warnings in order, each once (as FlightContext.warn keeps them)."""
+    out = list(first)
+    out.extend(w for w in then if w not in out)
+    return out
+
+
+def _with_earlier_warnings(
+    result: FlightResult, plan: Any, flown: Any, route: Any, carried: list[str]
+) -> FlightResult:
+    """A lowered flight's warnings as the scalar engine gives them: every climb tried, in order,
+    then the short-route warning."""
+    if flown.cruise_altitude_ft >= plan.cruise_altitude_ft:
+        return result
+    warnings = _merge(carried, list(result.warnings))
+    warnings = _merge(
+        warnings,
+        [
+            f"the route of {float(route.length_nm):.1f} nm is too short for the planned cruise "
+            f"altitude {plan.cruise_altitude_ft:.0f} ft: the flight climbs only to "
+            f"{flown.cruise_altitude_ft:.0f} ft"
+        ],
+    )
+    return dataclasses.replace(result, warnings=tuple(warnings))
 
 
 @dataclass
@@ -114,21 +200,18 @@ class _Batch:
         self.ci = arr("cost_index_kg_h")
         self.length = np.array([float(r.length_nm) for r in routes])
         self.bad = np.zeros(m, dtype=bool)  # flights handed to the scalar engine
+        self.short = np.zeros(m, dtype=bool)
+        self.bad_other = np.zeros(m, dtype=bool)
         self.warnings: list[list[str]] = [[] for _ in range(m)]
 
     # --- lookups that flag instead of raising ---------------------------------------------
 
     def lookup(self, table: Table, coords: list[np.ndarray], mask: np.ndarray) -> tuple[Any, ...]:
-        """lookup_all_array on every flight; a flight in `mask` outside the grid becomes bad."""
-        clipped = []
-        for axis, x in zip(table.axes, coords, strict=True):
-            lo, hi = table.bounds(axis)
-            tol = 1e-9 * (hi - lo)
-            x = np.broadcast_to(np.asarray(x, dtype=float), (self.m,))
-            outside = ~((x >= lo - tol) & (x <= hi + tol))
-            self.bad |= mask & outside
-            clipped.append(np.clip(np.where(np.isnan(x), lo, x), lo, hi))
-        return table.lookup_all_array(*clipped)
+        """Every output for every flight; a flight in `mask` outside the grid becomes bad."""
+        full = [np.broadcast_to(np.asarray(x, dtype=float), (self.m,)) for x in coords]
+        values, outside = table.lookup_all_masked(*full)
+        self.bad |= mask & outside
+        return values
 
     def speed_change(
         self,
@@ -446,7 +529,7 @@ class _Batch:
         d[0], w[0], cf[0], ct[0], tf[0], tt[0] = toc["d"], toc["w"], 0.0, 0.0, run0, run0_t
         for k in range(n_wp):
             going = d[k] < self.length - 1e-9
-            (ff,) = self.lookup(table, [mach, w[k], isa, alt], going)
+            (ff,) = self.lookup(table, [mach, w[k], isa, alt], going & ~self.bad)
             ff_at[k] = ff
             end = np.minimum(toc["d"] + (k + 1) * self.spacing, self.length)
             end = np.where(going, end, d[k])
@@ -462,8 +545,10 @@ class _Batch:
 
     # --- the whole flight ----------------------------------------------------------------
 
-    def run(self) -> list[FlightResult | None]:
-        """Cost every flight; None where the scalar engine must take over."""
+    def climb_and_estimate(
+        self,
+    ) -> tuple[dict[str, _PhaseAcc], dict[str, np.ndarray], dict[str, np.ndarray], np.ndarray]:
+        """The climb, and the first descent estimate that says whether the route is too short."""
         m = self.m
         climb_phases = {
             name: _PhaseAcc(m)
@@ -474,12 +559,22 @@ class _Batch:
         everyone = np.ones(m, dtype=bool)
         tod_w = self._estimate_tod_weight(toc)
         _p, est_end, _r = self.descend({"d": np.zeros(m), "alt": toc["alt"], "w": tod_w}, everyone)
-        self.bad |= toc["d"] + est_end["d"] > self.length  # too short: scalar lowers the climb
+        # too short for its cruise altitude: cost_many tries again lower, as the scalar engine does
+        self.bad_other = self.bad.copy()
+        self.short = toc["d"] + est_end["d"] > self.length
+        self.bad |= self.short
+        return climb_phases, run, toc, est_end["d"]
+
+    def run(self) -> list[FlightResult | None]:
+        """Cost every flight; None where the scalar engine must take over."""
+        m = self.m
+        climb_phases, run, toc, est_end_d = self.climb_and_estimate()
+        est_end = {"d": est_end_d}
         wp = self.cruise_table(toc, run["fuel"], run["time"])
         tod = np.maximum(self.length - est_end["d"] - 0.5 * self.tol, toc["d"])
         done = np.zeros(m, dtype=bool)
         final: dict[int, Any] = {}
-        for _ in range(MAX_TOD_ITERATIONS):
+        for _ in range(VECTOR_TOD_ITERATIONS):
             todo = ~done & ~self.bad
             if not todo.any():
                 break
@@ -490,6 +585,8 @@ class _Batch:
             if ok.any():
                 self._keep(final, ok, state, cruise, phases, end, drun)
             done |= ok
+            # no room to cruise even with the TOD at the TOC: the scalar engine climbs lower
+            self.bad |= todo & ~ok & (error > 1e-6) & (state["d"] <= toc["d"] + 1e-9)
             tod = np.where(
                 todo & ~ok, np.maximum(state["d"] - error - 0.5 * self.tol, toc["d"]), tod
             )

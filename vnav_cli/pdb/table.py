@@ -166,6 +166,14 @@ class _Kernel:
         return (a0 * u1 + a1 * t1) * (1.0 - t0) + (a2 * u1 + a3 * t1) * t0
 
 
+@dataclass(frozen=True)
+class _FastArray:
+    """Precomputed for Table.lookup_all_masked."""
+
+    flat: list[np.ndarray]  # each output's values, flattened in C order
+    offsets: np.ndarray  # flat offset of each of the 2^n corners of a cell
+
+
 @dataclass(frozen=True, eq=False)
 class Table:
     """One PDB table: outputs on a dense grid of axis values, interpolated multilinearly."""
@@ -306,6 +314,52 @@ class Table:
             raise self._no_output(output)
         shape, base, ts = self._bracket_array(coords)
         return self._combine_array(self.values[output].ravel(), shape, base, ts)
+
+    def lookup_all_masked(self, *coords: np.ndarray) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
+        """Every output at many points (1-D arrays of one length), and which points were outside.
+
+        Points outside the grid (or NaN) are not an error here: they are clamped onto the grid
+        and flagged, so that a caller costing many flights at once can set those flights aside
+        and report them one by one. For the engine's batch path: one gather of all 2^n corners
+        of all outputs, weighted in one product, instead of a recursion per output.
+        """
+        kn = self._kernel
+        fast = self._fast_array()
+        n_pts = np.asarray(coords[0]).shape[0]
+        base = np.zeros(n_pts, dtype=np.intp)
+        weights = np.ones((n_pts, 1))
+        outside = np.zeros(n_pts, dtype=bool)
+        for k, x in enumerate(coords):
+            g = self.grids[k]
+            lo, hi, tol = g[0], g[-1], kn.tol[k]
+            x = np.asarray(x, dtype=np.float64)
+            bad = ~((x >= lo - tol) & (x <= hi + tol))
+            outside |= bad
+            x = np.clip(np.where(bad, lo, x), lo, hi)
+            i = np.searchsorted(g, x, side="right") - 1
+            np.clip(i, 0, g.size - 2, out=i)
+            lo_i = g[i]
+            t = (x - lo_i) / (g[i + 1] - lo_i)
+            base += i * kn.strides[k]
+            # corner weights as an outer product, axis 0 the most significant bit of the corner
+            weights = (weights[:, :, None] * np.stack((1.0 - t, t), axis=1)[:, None, :]).reshape(
+                n_pts, -1
+            )
+        idx = (base[:, None] + fast.offsets).ravel()
+        out = tuple(
+            np.einsum("pc,pc->p", weights, flat[idx].reshape(weights.shape)) for flat in fast.flat
+        )
+        return out, outside
+
+    def _fast_array(self) -> _FastArray:
+        """The stacked values and corner masks of lookup_all_masked, made on first use."""
+        fast = self.__dict__.get("_fast")
+        if fast is None:
+            kn = self._kernel
+            flat = [self.values[o].ravel() for o in self.outputs]
+            fast = _FastArray(flat, np.array(kn.offsets, dtype=np.intp))
+            object.__setattr__(self, "_fast", fast)
+        return fast
 
     def lookup_all_array(self, *coords: object) -> tuple[np.ndarray, ...]:
         """Every output (in `outputs` order) at many points, sharing the cell search."""
