@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import bisect
 import difflib
+import functools
 import math
 import operator
 import os
@@ -323,6 +324,7 @@ class _Range:
         return f"a number from {_fmt(self.low)} to {_fmt(self.high)}{unit}"
 
 
+@functools.lru_cache(maxsize=64)
 def _fixed(low: float, high: float | None, unit: str) -> _Range:
     unit_text = f" {unit}" if unit else ""
     high_name = "" if high is None else f"the maximum {_fmt(high)}{unit_text}"
@@ -504,7 +506,7 @@ def _plan_of_root(
         check, [given["origin"], *via_nodes, given["destination"]], (origin, *via, destination)
     )
 
-    weight, altitude, mach, ias = _limits(info)
+    weight, altitude, mach, ias = _limits_of(info)
     weight_kg = check.number(given["weight_kg"], "weight_kg", weight)
     if weight_kg <= 0.0:
         check.fail(given["weight_kg"].line, "weight_kg", f"{_fmt(weight_kg)} is not above 0 kg")
@@ -569,6 +571,28 @@ _GRID_CHECKS = (
 )
 
 
+_GRID_CACHE: dict[int, tuple[Any, dict[tuple[str, str], tuple[float, float]] | None]] = {}
+
+
+def _grid_bounds_of(pdb: Any) -> dict[tuple[str, str], tuple[float, float]] | None:
+    """(table, axis) -> grid bounds of a PDB, computed once per PDB; None without tables."""
+    hit = _GRID_CACHE.get(id(pdb))
+    if hit is None or hit[0] is not pdb:
+        tables = getattr(pdb, "tables", None)
+        found: dict[tuple[str, str], tuple[float, float]] | None = None
+        if callable(tables):
+            found = {
+                (name, axis): table.bounds(axis)
+                for name, table in tables().items()
+                for axis in table.axes
+            }
+        if len(_GRID_CACHE) > 64:
+            _GRID_CACHE.clear()
+        hit = (pdb, found)
+        _GRID_CACHE[id(pdb)] = hit
+    return hit[1]
+
+
 def _check_grids(
     check: _Checker, plan: FlightPlan, pdb: Any, given: dict[str, _Node], aircraft_line: int
 ) -> None:
@@ -577,17 +601,16 @@ def _check_grids(
     The aircraft's limits (VMO, MMO) can be wider than what its tables cover; the engine would
     stop at the first lookup outside a table, naming the table but not the plan's line.
     """
-    tables = getattr(pdb, "tables", None)
-    if not callable(tables):
+    bounds = _grid_bounds_of(pdb)
+    if bounds is None:
         return  # a stand-in PDB without tables (tests of the plan format alone)
-    found = tables()
 
     def within(key: str, value: float, names: tuple[str, ...], axis: str, line: int) -> None:
         for name in names:
-            table = found.get(name)
-            if table is None or not table.has_axis(axis):
+            span = bounds.get((name, axis))
+            if span is None:
                 continue
-            lo, hi = table.bounds(axis)
+            lo, hi = span
             if not lo - 1e-9 <= value <= hi + 1e-9:
                 check.fail(
                     line,
@@ -608,6 +631,20 @@ def _check_grids(
             within(f"isa_dev_c[{index}].isa_dev_c", isa, isa_tables, "isa_dev_c", line)
     elif node is not None:
         within("isa_dev_c", plan.isa_dev_c, isa_tables, "isa_dev_c", node.line)
+
+
+_LIMITS_CACHE: dict[int, tuple[Any, tuple[_Range, _Range, _Range, _Range]]] = {}
+
+
+def _limits_of(info: Any) -> tuple[_Range, _Range, _Range, _Range]:
+    """_limits, computed once per aircraft (a batch validates thousands of plans of each)."""
+    hit = _LIMITS_CACHE.get(id(info))
+    if hit is None or hit[0] is not info:
+        if len(_LIMITS_CACHE) > 64:
+            _LIMITS_CACHE.clear()
+        hit = (info, _limits(info))
+        _LIMITS_CACHE[id(info)] = hit
+    return hit[1]
 
 
 def _limits(info: Any) -> tuple[_Range, _Range, _Range, _Range]:

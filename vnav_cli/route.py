@@ -292,3 +292,47 @@ def build_route(places: Sequence[Place]) -> Route:
         leg_azimuths_deg=tuple(azimuths_deg),
         length_nm=starts_nm[-1] + lengths_nm[-1],
     )
+
+
+def positions_many(
+    routes: Sequence[Route], distances_nm: Sequence[npt.ArrayLike]
+) -> list[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
+    """Route.positions for many routes at once: one geodesic call for all of them.
+
+    The same numbers as calling each route's positions (the same forward problem, point by
+    point, and the same exact end points); for batch runs, where one call per flight would cost
+    more than the flight's costing.
+    """
+    lon0, lat0, azimuth, along_m, spans = [], [], [], [], []
+    flats = []
+    for route, distances in zip(routes, distances_nm, strict=True):
+        flat = route._checked(np.asarray(distances, dtype=np.float64).ravel())
+        flats.append(flat)
+        leg_of = np.searchsorted(np.asarray(route.leg_start_nm), flat, side="right") - 1
+        leg_of = np.clip(leg_of, 0, len(route.places) - 2)
+        starts = route.places[:-1]
+        lon0.append(np.array([starts[k].lon for k in leg_of]))
+        lat0.append(np.array([starts[k].lat for k in leg_of]))
+        azimuth.append(np.asarray(route.leg_azimuths_deg)[leg_of])
+        along_m.append((flat - np.asarray(route.leg_start_nm)[leg_of]) * NM_M)
+        spans.append(flat.size)
+    if not spans:
+        return []
+    lon_all, lat_all, _ = _geod().fwd(
+        np.concatenate(lon0),
+        np.concatenate(lat0),
+        np.concatenate(azimuth),
+        np.concatenate(along_m),
+    )
+    out = []
+    start = 0
+    for route, flat, n, lo, la, al in zip(routes, flats, spans, lon0, lat0, along_m, strict=True):
+        lat = np.array(lat_all[start : start + n])
+        lon = np.array(lon_all[start : start + n])
+        at_start = al == 0.0  # a leg's start point exactly, as Route.positions gives it
+        lat[at_start], lon[at_start] = la[at_start], lo[at_start]
+        at_end = flat >= route.length_nm
+        lat[at_end], lon[at_end] = route.places[-1].lat, route.places[-1].lon
+        out.append((lat, lon))
+        start += n
+    return out

@@ -37,6 +37,8 @@ _DESCENT_NM_PER_1000_FT = 3.2  # as in engine.flight: only places the first TOD 
 #: TOD passes done on arrays; the rare flight still open after them is finished by the scalar
 #: engine (which goes on to MAX_TOD_ITERATIONS), so that one flight never holds up a batch.
 VECTOR_TOD_ITERATIONS = 8
+#: Lower cruise altitudes tried at once for each flight too short for its planned one.
+_CANDIDATES_PER_PASS = 5
 
 
 def cost_many(pdb: Any, plans: list[Any], routes: list[Any]) -> list[FlightResult | VnavError]:
@@ -73,34 +75,46 @@ def _lower_cruise(
     routes: list[Any],
     carried: dict[int, list[str]],
 ) -> list[int]:
-    """The highest cruise altitude that fits each short route, all candidates climbed at once.
+    """The highest cruise altitude that fits each short route, candidates climbed on arrays.
 
     engine.flight.cost_flight tries 1,000 ft lower until the climb and the descent fit in the
-    route, keeping the warnings of every climb it tried; so does this, in one vectorised pass
-    over every (flight, candidate altitude) pair. Returns the flights to cost at their new
-    altitude (`flown` and `carried` are updated); the others go to the scalar engine.
+    route, keeping the warnings of every climb it tried; so does this, in vectorised passes over
+    (flight, candidate altitude) pairs, a few candidates per flight per pass. Returns the
+    flights to cost at their new altitude (`flown` and `carried` are updated); the others go
+    to the scalar engine.
     """
-    pairs: list[tuple[int, Any]] = []
-    for i in short:
-        alt = _next_lower_altitude(flown[i].cruise_altitude_ft)
-        while alt >= LOWEST_CRUISE_ALTITUDE_FT:
-            pairs.append((i, dataclasses.replace(flown[i], cruise_altitude_ft=alt)))
-            alt = _next_lower_altitude(alt)
-    if not pairs:
-        return []
-    probe = _Batch(pdb, [p for _, p in pairs], [routes[i] for i, _ in pairs])
-    probe.climb_and_estimate()
     chosen: dict[int, Any] = {}
     given_up: set[int] = set()
-    for k, (i, plan) in enumerate(pairs):
-        if i in chosen or i in given_up:
-            continue
-        if probe.bad_other[k]:
-            given_up.add(i)  # the scalar engine will say what is wrong
-            continue
-        carried[i] = _merge(carried[i], probe.warnings[k])
-        if not probe.short[k]:
-            chosen[i] = plan
+    next_alt = {i: _next_lower_altitude(flown[i].cruise_altitude_ft) for i in short}
+    while True:
+        # a few candidates per flight at a time: most short routes fit a few thousand feet lower
+        pairs: list[tuple[int, Any]] = []
+        for i in short:
+            if i in chosen or i in given_up:
+                continue
+            alt = next_alt[i]
+            for _ in range(_CANDIDATES_PER_PASS):
+                if alt < LOWEST_CRUISE_ALTITUDE_FT:
+                    break
+                pairs.append((i, dataclasses.replace(flown[i], cruise_altitude_ft=alt)))
+                alt = _next_lower_altitude(alt)
+            next_alt[i] = alt
+        if not pairs:
+            break
+        probe = _Batch(pdb, [p for _, p in pairs], [routes[i] for i, _ in pairs])
+        probe.climb_and_estimate()
+        for k, (i, plan) in enumerate(pairs):
+            if i in chosen or i in given_up:
+                continue
+            if probe.bad_other[k]:
+                given_up.add(i)  # the scalar engine will say what is wrong
+                continue
+            carried[i] = _merge(carried[i], probe.warnings[k])
+            if not probe.short[k]:
+                chosen[i] = plan
+        for i in short:
+            if i not in chosen and next_alt[i] < LOWEST_CRUISE_ALTITUDE_FT:
+                given_up.add(i)  # too short at any altitude: the scalar engine says so
     for i, plan in chosen.items():
         flown[i] = plan
     return [i for i in short if i in chosen]
@@ -591,9 +605,33 @@ class _Batch:
                 todo & ~ok, np.maximum(state["d"] - error - 0.5 * self.tol, toc["d"]), tod
             )
         self.bad |= ~done
+        good = [i for i in range(m) if not self.bad[i]]
+        positions = dict(zip(good, self._positions(good, climb_phases, final), strict=True))
         return [
-            None if self.bad[i] else self._result(i, climb_phases, toc, final) for i in range(m)
+            None if self.bad[i] else self._result(i, climb_phases, toc, final, positions)
+            for i in range(m)
         ]
+
+    def _positions(
+        self, good: list[int], climb: dict[str, _PhaseAcc], final: dict[int, Any]
+    ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Lat/lon of every phase boundary of the good flights, in one geodesic call."""
+        from vnav_cli.route import positions_many
+
+        bounds = []
+        for i in good:
+            _state, cruise, descent, _end, _drun = final[i]
+            ends = [
+                float(climb[n].values["end_nm"][i])
+                for n in ("climb_ias_250", "acceleration", "climb_ias", "climb_mach")
+                if climb[n].present[i]
+            ]
+            if cruise["present"]:
+                ends.append(float(_state["d"]))
+            ends += [v["end_nm"] for present, v in descent.values() if present]
+            length = float(self.routes[i].length_nm)
+            bounds.append(np.clip(np.array([0.0, *ends]), 0.0, length))
+        return positions_many([self.routes[i] for i in good], bounds)
 
     def _estimate_tod_weight(self, toc: dict[str, np.ndarray]) -> np.ndarray:
         """engine.flight._estimate_tod_weight_kg on arrays."""
@@ -663,10 +701,15 @@ class _Batch:
             )
 
     def _result(
-        self, i: int, climb: dict[str, _PhaseAcc], toc: dict[str, np.ndarray], final: dict[int, Any]
+        self,
+        i: int,
+        climb: dict[str, _PhaseAcc],
+        toc: dict[str, np.ndarray],
+        final: dict[int, Any],
+        positions: dict[int, tuple[np.ndarray, np.ndarray]],
     ) -> FlightResult:
         """Assemble one flight's FlightResult from the arrays."""
-        plan, route = self.plans[i], self.routes[i]
+        plan = self.plans[i]
         state, cruise, descent, end, drun = final[i]
         labels = {
             "climb_ias_250": speed_label("ias", self.low_climb[i]),
@@ -715,8 +758,7 @@ class _Batch:
             present, values = descent[name]
             if present:
                 rows.append((name, values))
-        bounds = np.array([rows[0][1]["start_nm"]] + [r[1]["end_nm"] for r in rows])
-        lats, lons = route.positions(np.clip(bounds, 0.0, float(route.length_nm)))
+        lats, lons = positions[i]
         phases = tuple(
             Phase(
                 phase=name,
