@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
+import os
+import tempfile
+
 import pytest
+
+# The tests' own PDB cache (vnav_cli/pdb/cache.py), so that a test run never writes to ~/.cache.
+os.environ.setdefault("VNAV_CACHE_DIR", tempfile.mkdtemp(prefix="vnav-test-cache-"))
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

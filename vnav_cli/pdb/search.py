@@ -9,7 +9,7 @@ import os
 from pathlib import Path
 
 from vnav_cli.errors import PdbError
-from vnav_cli.pdb.format import AIRCRAFT_FILE, Pdb, read_pdb
+from vnav_cli.pdb.format import AIRCRAFT_FILE, Pdb
 
 ENV_VAR = "VNAV_PDB_PATH"
 _SHIPPED_PACKAGE = "vnav_cli.shipped_pdb"
@@ -84,4 +84,6 @@ def load_pdb(name_or_path: str) -> Pdb:
 
 @functools.lru_cache(maxsize=16)
 def _read_cached(folder: Path) -> Pdb:
-    return read_pdb(folder)
+    from vnav_cli.pdb import cache
+
+    return cache.load(folder)

@@ -1,0 +1,80 @@
+"""The binary cache of parsed PDB tables: same tables, never stale, never required."""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from vnav_cli.pdb import cache, read_pdb
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture
+def e190(tmp_path: Path) -> Path:
+    folder = tmp_path / "E190"
+    shutil.copytree(ROOT / "pdb" / "E190", folder)
+    return folder
+
+
+def same(a, b) -> None:  # type: ignore[no-untyped-def]
+    assert a.aircraft == b.aircraft
+    for name, table in a.tables().items():
+        other = b.tables()[name]
+        assert table.axes == other.axes and table.outputs == other.outputs
+        for g, h in zip(table.grids, other.grids, strict=True):
+            np.testing.assert_array_equal(g, h)
+        for out in table.outputs:
+            np.testing.assert_array_equal(table.values[out], other.values[out])
+
+
+def test_cached_tables_equal_the_csv(
+    e190: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", str(tmp_path / "cache"))
+    first = cache.load(e190)  # reads the CSVs, writes the entry
+    assert len(list((tmp_path / "cache").glob("*.npz"))) == 1
+    second = cache.load(e190)  # from the entry
+    same(first, second)
+    same(read_pdb(e190), second)
+
+
+def test_a_changed_file_is_never_served_stale(
+    e190: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", str(tmp_path / "cache"))
+    cache.load(e190)
+    csv = e190 / "cruise_mach.csv"
+    lines = csv.read_text().splitlines()
+    header_at = next(i for i, line in enumerate(lines) if line.startswith("mach,"))
+    cells = lines[header_at + 1].split(",")
+    cells[-1] = "1234.5"
+    lines[header_at + 1] = ",".join(cells)
+    csv.write_text("\n".join(lines) + "\n")
+    os.utime(csv, ns=(1, 1))  # even with an old modification time: the size changed
+    fresh = cache.load(e190)
+    assert 1234.5 in fresh.cruise_mach.values["fuel_flow_kg_h"]
+
+
+def test_unwritable_or_off(e190: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv("VNAV_CACHE_DIR", str(blocker / "cache"))
+    same(cache.load(e190), read_pdb(e190))
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    assert cache.cache_dir() is None
+    same(cache.load(e190), read_pdb(e190))
+
+
+def test_a_damaged_entry_falls_back_to_the_csv(
+    e190: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", str(tmp_path / "cache"))
+    cache.load(e190)
+    (entry,) = (tmp_path / "cache").glob("*.npz")
+    entry.write_bytes(b"garbage")
+    same(cache.load(e190), read_pdb(e190))

@@ -1,0 +1,98 @@
+"""A binary cache of parsed PDB tables, so that a command does not parse 200,000 CSV rows each run.
+
+A PDB folder is read from its CSV files once (and validated, with every check of the format);
+its tables are then kept as one .npz file in the user's cache folder, under a key made of the
+folder's path and each file's name, size and modification time, and vnav's version. Any change
+to any file gives a new key, so a stale entry is never used. The cache is an optimisation only:
+when its folder cannot be written, or an entry cannot be read, vnav reads the CSV files.
+
+Location: $VNAV_CACHE_DIR, else $XDG_CACHE_HOME/vnav, else ~/.cache/vnav; VNAV_CACHE_DIR=off
+turns it off.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+from pathlib import Path
+
+import numpy as np
+
+from vnav_cli import __version__
+from vnav_cli.pdb.format import Pdb, read_aircraft_yaml, read_pdb
+from vnav_cli.pdb.table import TABLE_SPECS, Table
+
+ENV_VAR = "VNAV_CACHE_DIR"
+
+
+def cache_dir() -> Path | None:
+    """Where cached tables go, or None when caching is off."""
+    env = os.environ.get(ENV_VAR)
+    if env is not None:
+        return None if env.strip().lower() in ("", "off", "0", "no") else Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "vnav"
+
+
+def _key(folder: Path) -> str:
+    """A digest of everything a PDB's tables depend on."""
+    h = hashlib.sha256(f"vnav {__version__} pdb-cache 1\n{folder}\n".encode())
+    for entry in sorted(folder.iterdir(), key=lambda p: p.name):
+        if entry.is_file():
+            st = entry.stat()
+            h.update(f"{entry.name}\t{st.st_size}\t{st.st_mtime_ns}\n".encode())
+    return h.hexdigest()[:32]
+
+
+def load(folder: Path) -> Pdb:
+    """The PDB of a folder: from the cache when it holds this exact folder's tables."""
+    where = cache_dir()
+    if where is None:
+        return read_pdb(folder)
+    try:
+        entry = where / f"{_key(folder)}.npz"
+    except OSError:
+        return read_pdb(folder)
+    cached = _from_cache(folder, entry)
+    if cached is not None:
+        return cached
+    pdb = read_pdb(folder)
+    _store(pdb, entry)
+    return pdb
+
+
+def _from_cache(folder: Path, entry: Path) -> Pdb | None:
+    if not entry.is_file():
+        return None
+    try:
+        with np.load(entry, allow_pickle=False) as data:
+            tables = {}
+            for name in TABLE_SPECS:
+                axes = tuple(str(a) for a in data[f"{name}/axes"])
+                outputs = tuple(str(o) for o in data[f"{name}/outputs"])
+                grids = tuple(data[f"{name}/grid/{a}"] for a in axes)
+                values = {o: data[f"{name}/values/{o}"] for o in outputs}
+                tables[name] = Table(name, axes, grids, outputs, values)
+        aircraft = read_aircraft_yaml(folder)
+    except Exception:  # a damaged or foreign entry: read the CSV files instead
+        return None
+    return Pdb(folder.name, folder, aircraft, **tables)
+
+
+def _store(pdb: Pdb, entry: Path) -> None:
+    arrays: dict[str, np.ndarray] = {}
+    for name, table in pdb.tables().items():
+        arrays[f"{name}/axes"] = np.array(table.axes)
+        arrays[f"{name}/outputs"] = np.array(table.outputs)
+        for axis, grid in zip(table.axes, table.grids, strict=True):
+            arrays[f"{name}/grid/{axis}"] = grid
+        for output in table.outputs:
+            arrays[f"{name}/values/{output}"] = table.values[output]
+    tmp = entry.with_name(f"{entry.stem}.{os.getpid()}.tmp.npz")
+    with contextlib.suppress(OSError):
+        entry.parent.mkdir(parents=True, exist_ok=True)
+        np.savez(tmp, **arrays)  # type: ignore[arg-type]
+        os.replace(tmp, entry)  # atomic: a reader never sees half an entry
+    with contextlib.suppress(OSError):
+        tmp.unlink(missing_ok=True)
