@@ -90,7 +90,7 @@ def _airports_csv() -> str | None:
 
 
 #: After this many scans of airports.csv, index it whole: a batch looks up many airports.
-_SCANS_BEFORE_INDEX = 16
+_SCANS_BEFORE_INDEX = 3
 _scans = [0]
 
 
