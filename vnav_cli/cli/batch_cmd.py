@@ -51,7 +51,7 @@ if TYPE_CHECKING:
 @click.option(
     "--scheduler",
     metavar="ADDRESS",
-    help="Cost on a Dask cluster instead, e.g. tcp://10.0.0.5:8786 (needs the dask extra).",
+    help="Cost on a Dask cluster instead, e.g. tcp://scheduler.example:8786 (dask extra).",
 )
 @click.option("--phases", is_flag=True, help="One row per phase of each flight, not per flight.")
 @click.option(
@@ -90,7 +90,7 @@ def batch(
       vnav batch routes.csv --template flightplans/a320-lfpg-lemd-steps.yaml -o results.csv
       vnav batch routes.csv -o results.csv --resume          # after an interruption
       vnav batch routes.yaml --phases --format json -o phases.jsonl
-      vnav batch routes.csv -o results.csv --scheduler tcp://10.0.0.5:8786
+      vnav batch routes.csv -o results.csv --scheduler tcp://scheduler.example:8786
     """
     from vnav_cli.batch.costing import BatchJob
     from vnav_cli.batch.output import PartialFile, Tally, header, header_text
