@@ -6,6 +6,12 @@ import os
 import tempfile
 
 import pytest
+from hypothesis import settings
+
+# No per-example deadline (shared machines are noisy), and in CI the same examples every run, so
+# that a red build always means a real failure that the next run reproduces.
+settings.register_profile("vnav", deadline=None, derandomize=bool(os.environ.get("CI")))
+settings.load_profile("vnav")
 
 # The tests' own PDB cache (vnav_cli/pdb/cache.py), so that a test run never writes to ~/.cache.
 os.environ.setdefault("VNAV_CACHE_DIR", tempfile.mkdtemp(prefix="vnav-test-cache-"))
