@@ -350,3 +350,24 @@ def test_repr_is_short() -> None:
         "Table('climb_ias', axes=('ias_kt', 'weight_kg', 'isa_dev_c', 'altitude_ft'), "
         "grid 3x3x3x3, outputs=('fuel_kg', 'distance_nm'))"
     )
+
+
+def test_lookup_all_masked_equals_the_array_path_and_flags_outside() -> None:
+    """The batch path: same values as lookup_all_array, on and off nodes; outside is flagged."""
+    from vnav_cli.pdb import load_pdb
+
+    table = load_pdb("E190").climb_ias
+    rng = np.random.default_rng(11)
+    n = 400
+    ias = rng.choice(table.grids[0], n)  # on nodes of this axis: it is skipped, not interpolated
+    weight = rng.uniform(table.grids[1][0], table.grids[1][-1], n)
+    isa = np.where(rng.random(n) < 0.5, 0.0, rng.uniform(-20, 20, n))
+    alt = rng.choice(table.grids[3], n)
+    got, outside = table.lookup_all_masked(ias, weight, isa, alt)
+    want = table.lookup_all_array(ias, weight, isa, alt)
+    assert not outside.any()
+    for g, w in zip(got, want, strict=True):
+        np.testing.assert_allclose(g, w, rtol=1e-12, atol=1e-12)
+    weight[3], isa[5] = 1.0, float("nan")
+    _got, outside = table.lookup_all_masked(ias, weight, isa, alt)
+    assert list(np.flatnonzero(outside)) == [3, 5]

@@ -329,6 +329,7 @@ class Table:
         base = np.zeros(n_pts, dtype=np.intp)
         weights = np.ones((n_pts, 1))
         outside = np.zeros(n_pts, dtype=bool)
+        offsets = np.zeros(1, dtype=np.intp)
         for k, x in enumerate(coords):
             g = self.grids[k]
             lo, hi, tol = g[0], g[-1], kn.tol[k]
@@ -341,11 +342,14 @@ class Table:
             lo_i = g[i]
             t = (x - lo_i) / (g[i + 1] - lo_i)
             base += i * kn.strides[k]
-            # corner weights as an outer product, axis 0 the most significant bit of the corner
+            if not t.any():
+                continue  # every point on a node of this axis (band altitudes always are)
+            # corner weights as an outer product, the first axis the most significant
             weights = (weights[:, :, None] * np.stack((1.0 - t, t), axis=1)[:, None, :]).reshape(
                 n_pts, -1
             )
-        idx = (base[:, None] + fast.offsets).ravel()
+            offsets = (offsets[:, None] + np.array([0, kn.strides[k]])[None, :]).ravel()
+        idx = (base[:, None] + offsets).ravel()
         out = tuple(
             np.einsum("pc,pc->p", weights, flat[idx].reshape(weights.shape)) for flat in fast.flat
         )
