@@ -1,0 +1,321 @@
+"""The aircraft.yaml of a PDB folder: its reader and checker (docs/pdb-format.md)."""
+
+from __future__ import annotations
+
+import difflib
+import math
+import reprlib
+import stat
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from vnav_cli.pdb.table import fmt_number as _n
+
+FORMAT = "vnav-pdb/1"
+AIRCRAFT_FILE = "aircraft.yaml"
+_TEXT_KEYS = ("name", "description", "source", "license")
+_TOP_KEYS = ("format", *_TEXT_KEYS, "limits", "defaults", "build")
+_LIMIT_KEYS = ("mtow_kg", "oew_kg", "mlw_kg", "max_altitude_ft", "vmo_kt", "mmo")
+_OPTIONAL_LIMITS = ("mlw_kg",)
+#: Largest aircraft.yaml read (bytes): a bound on memory for a hostile folder.
+MAX_AIRCRAFT_BYTES = 1 << 20
+_MAX_YAML_DEPTH = 50
+
+
+@dataclass(frozen=True)
+class AircraftInfo:
+    """The aircraft.yaml of a PDB: identity, provenance, limits and plan defaults."""
+
+    name: str
+    description: str
+    source: str
+    license: str
+    mtow_kg: float
+    oew_kg: float
+    mlw_kg: float | None
+    max_altitude_ft: float
+    vmo_kt: float
+    mmo: float
+    defaults: dict[str, float] = field(default_factory=dict)
+    build: dict[str, object] = field(default_factory=dict)
+
+
+# --- aircraft.yaml ---------------------------------------------------------------------------
+
+
+def _read_aircraft(file: Path, problems: list[str]) -> AircraftInfo | None:
+    """Parse and check aircraft.yaml, appending a message per problem."""
+    text = _read_text(
+        file, MAX_AIRCRAFT_BYTES, f"missing (every PDB folder needs an {AIRCRAFT_FILE})", problems
+    )
+    if text is None:
+        return None
+    try:
+        doc = _safe_load(text)
+    except _DepthError as e:
+        problems.append(f"{file}:{e.line}:{e.column}: not valid YAML: nested too deeply")
+        return None
+    except _AliasError as e:
+        problems.append(
+            f"{file}:{e.line}:{e.column}: YAML anchors and aliases (&name, *name) are not "
+            "allowed in aircraft.yaml; write each value out"
+        )
+        return None
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{file}:{mark.line + 1}:{mark.column + 1}" if mark else str(file)
+        what = " ".join(str(getattr(e, "problem", None) or e).split())
+        problems.append(f"{where}: not valid YAML: {what}")
+        return None
+    except RecursionError:
+        problems.append(f"{file}:1:1: not valid YAML: nested too deeply")
+        return None
+    if not isinstance(doc, dict):
+        kind = "nothing" if doc is None else f"a {type(doc).__name__}"
+        problems.append(f"{file}:1:1: expected a mapping (format:, name:, limits: ...), got {kind}")
+        return None
+    at = _Marks(text)
+    found: list[tuple[tuple[int, int], str]] = []
+
+    def fail(key_path: tuple[str, ...], message: str, on_value: bool = True) -> None:
+        found.append((at(key_path, on_value), message))
+
+    fmt = doc.get("format")
+    if fmt is None:
+        fail((), f"missing key 'format' (the first line should be 'format: {FORMAT}')")
+    elif fmt != FORMAT:
+        fail(("format",), f"unsupported format {_show(fmt)}; this vnav reads {FORMAT}")
+    for key in doc:
+        if key not in _TOP_KEYS:
+            fail((str(key),), f"unknown key {_show(key)}{_hint(key, _TOP_KEYS, 'keys')}", False)
+    text_values = {}
+    for key in _TEXT_KEYS:
+        value = doc.get(key, "")
+        if key == "name" and value in ("", None):
+            fail((), "missing key 'name' (the aircraft's name, e.g. name: A320)")
+        elif isinstance(value, (dict, list)):
+            fail((key,), f"{key}: expected text, got a {type(value).__name__}")
+        text_values[key] = "" if value is None else str(value)
+    limits = _read_limits(doc, fail)
+    defaults = _read_section(doc, "defaults", fail, numbers=True)
+    build = _read_section(doc, "build", fail, numbers=False)
+    # In file order, so that read_pdb's one message is the first defect.
+    found.sort(key=lambda f: f[0])
+    problems.extend(f"{file}:{line}:{column}: {message}" for (line, column), message in found)
+    if found or limits is None:
+        return None
+    return AircraftInfo(
+        name=text_values["name"],
+        description=text_values["description"],
+        source=text_values["source"],
+        license=text_values["license"],
+        mtow_kg=limits["mtow_kg"],
+        oew_kg=limits["oew_kg"],
+        mlw_kg=limits.get("mlw_kg"),
+        max_altitude_ft=limits["max_altitude_ft"],
+        vmo_kt=limits["vmo_kt"],
+        mmo=limits["mmo"],
+        defaults=defaults,
+        build=build,
+    )
+
+
+def _read_limits(doc: dict[str, object], fail: Callable[..., None]) -> dict[str, float] | None:
+    """The `limits:` section: positive numbers, OEW below MTOW (mlw_kg absent if not given)."""
+    limits = doc.get("limits")
+    if limits is None:
+        fail((), f"missing key 'limits' (with {', '.join(_LIMIT_KEYS)})")
+        return None
+    if not isinstance(limits, dict):
+        fail(("limits",), "limits: expected a mapping of limit: value lines")
+        return None
+    ok = True
+    for key in limits:
+        if key not in _LIMIT_KEYS:
+            hint = _hint(key, _LIMIT_KEYS, "limits")
+            fail(("limits", str(key)), f"limits: unknown key {_show(key)}{hint}", False)
+            ok = False
+    out: dict[str, float] = {}
+    for key in _LIMIT_KEYS:
+        value = limits.get(key)
+        if value is None:
+            if key not in _OPTIONAL_LIMITS:
+                fail(("limits",), f"limits: missing key {key!r}", False)
+                ok = False
+        elif not _is_number(value) or not math.isfinite(value):
+            fail(("limits", key), f"limits.{key}: {_show(value)} is not a number")
+            ok = False
+        elif not value > 0:
+            fail(("limits", key), f"limits.{key}: {_n(value)} must be positive")
+            ok = False
+        else:
+            out[key] = float(value)
+    if not ok:
+        return None
+    mtow, oew, mlw = out["mtow_kg"], out["oew_kg"], out.get("mlw_kg")
+    if oew >= mtow:
+        fail(("limits", "oew_kg"), f"limits.oew_kg {_n(oew)} is not below mtow_kg {_n(mtow)}")
+        return None
+    if mlw is not None and not oew < mlw <= mtow:
+        fail(("limits", "mlw_kg"), f"limits.mlw_kg {_n(mlw)} is not between oew_kg and mtow_kg")
+        return None
+    return out
+
+
+def _read_section(
+    doc: dict[str, object], key: str, fail: Callable[..., None], numbers: bool
+) -> dict:
+    """An optional mapping section (`defaults:` of numbers, or free-form `build:`)."""
+    section = doc.get(key)
+    if section is None:
+        return {}
+    if not isinstance(section, dict):
+        fail((key,), f"{key}: expected a mapping of key: value lines")
+        return {}
+    if not numbers:
+        return section
+    out = {}
+    for name, value in section.items():
+        if not _is_number(value) or not math.isfinite(value):
+            fail((key, str(name)), f"{key}.{_name(name)}: {_show(value)} is not a number")
+        else:
+            out[str(name)] = float(value)
+    return out
+
+
+def _is_number(value: object) -> bool:
+    # YAML's true/false load as bool, a subclass of int: not a number for a limit.
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def _hint(key: object, known: tuple[str, ...], what: str) -> str:
+    """A did-you-mean for a misspelt key or column, else the list of the known ones."""
+    close = difflib.get_close_matches(str(key)[:100], known, n=1)
+    return f"; did you mean {close[0]!r}?" if close else f" (known {what}: {', '.join(known)})"
+
+
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = 60
+_REPR.maxlevel = 2
+
+
+def _show(value: object) -> str:
+    """A value as a message shows it: repr, cut short, on one line (a file may hold anything)."""
+    shown = _REPR.repr(value)
+    return shown if shown.isprintable() else repr(shown)[1:-1]
+
+
+def _name(key: object) -> str:
+    """A key as a message shows it: as written when short and printable, else like _show."""
+    text = str(key)
+    return text if len(text) <= 60 and text.isprintable() else _show(text)
+
+
+class _AliasError(Exception):
+    def __init__(self, mark: yaml.Mark) -> None:
+        super().__init__(mark)
+        self.line, self.column = mark.line + 1, mark.column + 1
+
+
+class _DepthError(_AliasError):
+    pass
+
+
+class _PlainLoader(yaml.SafeLoader):
+    """A safe loader that also refuses anchors and aliases (an alias bomb) and deep nesting."""
+
+    _depth = 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+            raise _AliasError(event.start_mark)
+        # Stopped here, with its line, rather than by a slow RecursionError far deeper.
+        if self._depth > _MAX_YAML_DEPTH:
+            raise _DepthError(event.start_mark)
+        self._depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+def _safe_load(text: str) -> object:
+    loader = _PlainLoader(text)
+    try:
+        return loader.get_single_data()
+    finally:
+        loader.dispose()
+
+
+def _read_text(file: Path, limit_bytes: int, missing: str, problems: list[str]) -> str | None:
+    """The UTF-8 text of a regular file of at most limit_bytes; None, reported, otherwise."""
+    try:
+        info = file.stat()
+    except FileNotFoundError:
+        problems.append(f"{file}: {missing}")
+        return None
+    except (OSError, ValueError) as e:
+        problems.append(f"{file}: cannot be read: {getattr(e, 'strerror', None) or e}")
+        return None
+    if not stat.S_ISREG(info.st_mode):
+        problems.append(f"{file}: not a regular file")
+        return None
+    too_big = f"larger than {limit_bytes >> 20} MiB, the most vnav reads of this file"
+    if info.st_size > limit_bytes:
+        problems.append(f"{file}: {too_big}")
+        return None
+    try:
+        with file.open("rb") as stream:
+            data = stream.read(limit_bytes + 1)
+    except OSError as e:
+        problems.append(f"{file}: cannot be read: {e.strerror or e}")
+        return None
+    if len(data) > limit_bytes:  # it grew since stat()
+        problems.append(f"{file}: {too_big}")
+        return None
+    try:
+        # utf-8-sig: spreadsheets often start a CSV export with a byte order mark.
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        problems.append(f"{file}:{line}: not UTF-8 text (byte {e.start} cannot be decoded)")
+        return None
+
+
+class _Marks:
+    """Line and column of each key of aircraft.yaml, parsed only when a message needs one."""
+
+    def __init__(self, text: str) -> None:
+        self._text = text
+        self._marks: dict[tuple[str, ...], tuple[yaml.Mark, yaml.Mark]] | None = None
+
+    def __call__(self, key_path: tuple[str, ...], on_value: bool = True) -> tuple[int, int]:
+        """Line and column of a key (or of its value); a missing key's parent stands in."""
+        if self._marks is None:
+            self._marks = {}
+            _collect_marks(yaml.compose(self._text, Loader=yaml.SafeLoader), (), self._marks)
+        for n in range(len(key_path), 0, -1):
+            marks = self._marks.get(key_path[:n])
+            if marks:
+                mark = marks[1] if on_value and n == len(key_path) else marks[0]
+                return mark.line + 1, mark.column + 1
+        return 1, 1
+
+
+def _collect_marks(
+    node: yaml.Node | None,
+    prefix: tuple[str, ...],
+    marks: dict[tuple[str, ...], tuple[yaml.Mark, yaml.Mark]],
+) -> None:
+    """Record the start of each key and value of the top two levels of mappings."""
+    if not isinstance(node, yaml.MappingNode) or len(prefix) > 1:
+        return
+    for key, value in node.value:
+        path = (*prefix, str(key.value))
+        marks.setdefault(path, (key.start_mark, value.start_mark))
+        _collect_marks(value, path, marks)

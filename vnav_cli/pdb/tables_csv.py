@@ -1,0 +1,315 @@
+"""The seven CSV tables of a PDB folder: a fast reader, and a checker naming file, line, column."""
+
+from __future__ import annotations
+
+import math
+import re
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+from vnav_cli.pdb.aircraft import _hint, _read_text
+from vnav_cli.pdb.table import Table, TableSpec
+from vnav_cli.pdb.table import fmt_number as _n
+
+_NONNEGATIVE = ("fuel_kg", "distance_nm", "fuel_flow_kg_h")
+#: Largest table file read (bytes): a bound on memory for a hostile folder.
+MAX_TABLE_BYTES = 64 << 20
+# Past this many problems of a kind (bad cells, duplicate rows, holes) in one table, further
+# ones are counted, not listed: a systematic error should not bury the rest of the report.
+_MAX_LISTED = 20
+
+# --- tables ----------------------------------------------------------------------------------
+
+
+def _is_data(line: str) -> bool:
+    s = line.strip()
+    return bool(s) and s[0] != "#"
+
+
+class _Source:
+    """A table file's text, split into lines and rows only when a message needs line numbers."""
+
+    def __init__(self, text: str, hline: int) -> None:
+        self.text = text
+        self._hline = hline
+        self._lines: list[str] | None = None
+        self._row_lines: list[int] | None = None
+
+    @property
+    def lines(self) -> list[str]:
+        if self._lines is None:
+            # Split on "\n" only, as np.loadtxt does, so that line numbers agree with it.
+            self._lines = self.text.split("\n")
+        return self._lines
+
+    def row_line(self, row: int) -> int:
+        """The line number of data row `row` (0 is the first row after the header)."""
+        if self._row_lines is None:
+            lines = self.lines
+            self._row_lines = [i + 1 for i in range(self._hline, len(lines)) if _is_data(lines[i])]
+        return self._row_lines[row]
+
+    def set_row_lines(self, row_lines: list[int]) -> None:
+        self._row_lines = row_lines
+
+
+_NON_SPACE = re.compile(r"\S")
+
+
+def _find_header(text: str) -> tuple[int, str, int] | None:
+    """Line number and text of the first line that is not a comment, and where the next starts."""
+    start, number = 0, 1
+    while start < len(text):
+        end = text.find("\n", start)
+        end = len(text) if end < 0 else end
+        if _is_data(text[start:end]):
+            return number, text[start:end], end + 1
+        start, number = end + 1, number + 1
+    return None
+
+
+def _loadtxt(source: Path | list[str], skiprows: int = 0) -> np.ndarray:
+    """The rows of a CSV body as a 2-D float array; ValueError for anything but numbers."""
+    return np.loadtxt(
+        source,
+        delimiter=",",
+        comments=None,
+        skiprows=skiprows,
+        ndmin=2,
+        dtype=np.float64,
+        encoding="utf-8-sig",
+    )
+
+
+def _read_table(file: Path, name: str, spec: TableSpec, problems: list[str]) -> Table | None:
+    """Parse and check one table file, appending a message per problem."""
+    text = _read_text(file, MAX_TABLE_BYTES, f"missing table file ({spec.description})", problems)
+    if text is None:
+        return None
+    found_header = _find_header(text)
+    if found_header is None:
+        columns = ",".join(spec.axes + spec.outputs)
+        problems.append(f"{file}:1: empty file (expected a header row: {columns})")
+        return None
+    hline, header_text, body_start = found_header
+    source = _Source(text, hline)
+    n_before = len(problems)
+    header = [c.strip() for c in header_text.split(",")]
+    axes = _check_header(file, hline, header, spec, problems)
+    header_ok = len(problems) == n_before
+    # Comment lines after the header are rare: only then is the body filtered line by line.
+    body = None
+    if text.find("#", body_start) >= 0:
+        body = [line for line in source.lines[hline:] if _is_data(line)]
+        has_rows = bool(body)
+    else:
+        has_rows = _NON_SPACE.search(text, body_start) is not None
+    if not has_rows:
+        problems.append(f"{file}:{hline}: no data rows after the header")
+        return None
+    found: list[tuple[int, str]] = []
+    try:
+        # Fast path: one bulk conversion (np.loadtxt skips empty lines itself); the slow pass
+        # below only runs to name the defects. Given the path, loadtxt decodes and splits in C,
+        # faster than from the text already read.
+        data = _loadtxt(file, skiprows=hline) if body is None else _loadtxt(body)
+        if data.shape[1] != len(header):
+            raise ValueError("row length differs from the header")
+    except ValueError:
+        data, row_lines = _parse_slowly(file, source.lines, hline, header, found)
+        source.set_row_lines(row_lines)
+    complete = not found
+    _check_cells(file, source, header, data, found)
+    # Stable sort: by line, then by column within a line, so the first message is the first defect.
+    found.sort(key=lambda f: f[0])
+    problems.extend(message for _, message in found[:_MAX_LISTED])
+    if len(found) > _MAX_LISTED:
+        problems.append(f"{file}: ... and {len(found) - _MAX_LISTED} more problems in its rows")
+    if not header_ok or axes is None:
+        return None
+    axis_cols = [header.index(a) for a in axes]
+    # Rows dropped by the slow pass, or non-finite axis values, would show up as bogus holes.
+    if not complete or not np.all(np.isfinite(data[:, axis_cols])):
+        return None
+    placed = _place_rows(file, hline, header, axes, data, source, problems)
+    if placed is None or len(problems) > n_before:
+        return None
+    grids, flat = placed
+    shape = tuple(g.size for g in grids)
+    values = {}
+    for out in spec.outputs:
+        v = np.empty(flat.size)
+        v[flat] = data[:, header.index(out)]
+        values[out] = v.reshape(shape)
+    return Table(name, axes, grids, spec.outputs, values)
+
+
+def _check_header(
+    file: Path, hline: int, header: list[str], spec: TableSpec, problems: list[str]
+) -> tuple[str, ...] | None:
+    """Missing, unknown and duplicate columns; returns the table's axes in canonical order."""
+    seen: dict[str, int] = {}
+    for j, col in enumerate(header, start=1):
+        if col in seen:
+            problems.append(
+                f"{file}:{hline}: column {col!r} appears twice (columns {seen[col]} and {j})"
+            )
+        elif not col:
+            problems.append(f"{file}:{hline}: column {j} has no name")
+        elif col not in spec.columns:
+            hint = _hint(col, spec.columns, "columns")
+            problems.append(f"{file}:{hline}: unknown column {col!r}{hint}")
+        seen.setdefault(col, j)
+    for col in spec.axes + spec.outputs:
+        if col not in seen:
+            problems.append(f"{file}:{hline}: missing column {col!r}")
+    if not all(c in seen for c in spec.axes):
+        return None
+    return spec.axes + tuple(a for a in spec.optional_axes if a in seen)
+
+
+def _parse_slowly(
+    file: Path, lines: list[str], hline: int, header: list[str], found: list[tuple[int, str]]
+) -> tuple[np.ndarray, list[int]]:
+    """Line by line, naming every malformed row or cell; returns the rows that parse."""
+    rows: list[list[float]] = []
+    row_lines: list[int] = []
+    split = [
+        (i + 1, [c.strip() for c in lines[i].split(",")])
+        for i in range(hline, len(lines))
+        if _is_data(lines[i])
+    ]
+    if not split:
+        return np.empty((0, len(header))), []
+    typical, n_typical = Counter(len(cells) for _, cells in split).most_common(1)[0]
+    header_wrong = typical != len(header) and 2 * n_typical > len(split)
+    if header_wrong:
+        # One message for the header rather than one per row when nearly every row disagrees.
+        what = f"the header has {len(header)} columns but {n_typical} of the {len(split)} rows"
+        found.append((hline, f"{file}:{hline}: {what} have {typical} cells"))
+    for line, cells in split:
+        if len(cells) != len(header):
+            if not header_wrong:
+                what = f"{len(cells)} cells, expected {len(header)} (one per column of the header)"
+                found.append((line, f"{file}:{line}: {what}"))
+            continue
+        row = []
+        for col, cell in zip(header, cells, strict=True):
+            try:
+                # float() also takes "1_000", which the fast path (np.loadtxt) refuses.
+                if "_" in cell:
+                    raise ValueError(cell)
+                row.append(float(cell))
+            except ValueError:
+                what = "empty cell" if not cell else f"{cell!r} is not a number"
+                found.append((line, f"{file}:{line}: column {col or '?'}: {what}"))
+        if len(row) == len(header):
+            rows.append(row)
+            row_lines.append(line)
+    return np.array(rows, dtype=np.float64).reshape(len(rows), len(header)), row_lines
+
+
+def _check_cells(
+    file: Path,
+    source: _Source,
+    header: list[str],
+    data: np.ndarray,
+    found: list[tuple[int, str]],
+) -> None:
+    """Non-finite cells anywhere; negative fuel, distance or fuel flow."""
+    bad = ~np.isfinite(data)
+    for j, col in enumerate(header):
+        if col in _NONNEGATIVE:
+            bad[:, j] |= data[:, j] < 0
+    for r, j in np.argwhere(bad):
+        line = source.row_line(int(r))
+        cell = source.lines[line - 1].split(",")[j].strip()
+        if math.isfinite(data[r, j]):
+            what = f"{cell} is negative (fuel, distance and fuel flow cannot be)"
+        else:
+            what = f"{cell!r} is not a finite number"
+        found.append((line, f"{file}:{line}: column {header[j]}: {what}"))
+
+
+def _place_rows(
+    file: Path,
+    hline: int,
+    header: list[str],
+    axes: tuple[str, ...],
+    data: np.ndarray,
+    source: _Source,
+    problems: list[str],
+) -> tuple[tuple[np.ndarray, ...], np.ndarray] | None:
+    """The grid the rows span and each row's flat index; None (reported) if not filled once."""
+    n_before = len(problems)
+    grids, index = [], []
+    for axis in axes:
+        grid, inverse = np.unique(data[:, header.index(axis)], return_inverse=True)
+        if grid.size < 2:
+            problems.append(
+                f"{file}:{hline}: column {axis}: only one distinct value ({_n(grid[0])}); "
+                "an axis needs at least 2"
+            )
+        grids.append(grid)
+        index.append(inverse.ravel())
+    if len(problems) > n_before:
+        return None
+    shape = tuple(g.size for g in grids)
+    flat = np.ravel_multi_index(tuple(index), shape)
+    counts = np.bincount(flat, minlength=math.prod(shape))
+
+    def combination(cell: int) -> str:
+        nodes = np.unravel_index(cell, shape)
+        return ", ".join(f"{a}={_n(g[i])}" for a, g, i in zip(axes, grids, nodes, strict=True))
+
+    if counts.max() > 1:
+        cells, first = np.unique(flat, return_index=True)
+        repeat = np.ones(flat.size, dtype=bool)
+        repeat[first] = False
+        repeats = np.flatnonzero(repeat)
+        for r in repeats[:_MAX_LISTED]:
+            cell = int(flat[r])
+            earlier = source.row_line(int(first[np.searchsorted(cells, cell)]))
+            problems.append(
+                f"{file}:{source.row_line(int(r))}: duplicate row: {combination(cell)} "
+                f"is also on line {earlier}"
+            )
+        if repeats.size > _MAX_LISTED:
+            problems.append(f"{file}: ... and {repeats.size - _MAX_LISTED} more duplicate rows")
+    holes = np.flatnonzero(counts == 0)
+    if holes.size:
+        _report_rare_values(file, axes, grids, index, source, problems)
+        for cell in holes[:_MAX_LISTED]:
+            problems.append(f"{file}: hole in the grid: no row for {combination(int(cell))}")
+        if holes.size > _MAX_LISTED:
+            problems.append(
+                f"{file}: ... and {holes.size - _MAX_LISTED} more holes "
+                f"({holes.size} of the grid's {counts.size} combinations have no row)"
+            )
+    if len(problems) > n_before:
+        return None
+    return tuple(grids), flat
+
+
+def _report_rare_values(
+    file: Path,
+    axes: tuple[str, ...],
+    grids: list[np.ndarray],
+    index: list[np.ndarray],
+    source: _Source,
+    problems: list[str],
+) -> None:
+    """Name axis values on far fewer rows than the others: one mistyped value makes many holes."""
+    for axis, grid, inverse in zip(axes, grids, index, strict=True):
+        per_value = np.bincount(inverse)
+        for node in np.flatnonzero(per_value * 2 <= per_value.max()):
+            rows = np.flatnonzero(inverse == node)
+            where = ", ".join(str(source.row_line(int(r))) for r in rows[:3])
+            more = ", ..." if rows.size > 3 else ""
+            line = source.row_line(int(rows[0]))
+            problems.append(
+                f"{file}:{line}: column {axis}: {_n(grid[node])} is on only {rows.size} row(s) "
+                f"(line {where}{more}), other values on up to {per_value.max()}; a typo?"
+            )
