@@ -192,8 +192,6 @@ def test_cruise_and_closing_by_hand() -> None:
 def test_sums_weights_and_cost() -> None:
     plan = synthetic_plan(cost_index_kg_h=30.0)
     r = cost_flight(synthetic_pdb(), plan, FlatRoute(800.0))
-    assert r.totals.fuel_kg == pytest.approx(sum(p.fuel_kg for p in r.phases))
-    assert r.totals.time_min == pytest.approx(sum(p.time_min for p in r.phases))
     assert r.totals.cost_kg == pytest.approx(r.totals.fuel_kg + 30.0 * r.totals.time_min / 60)
     assert r.totals.landing_weight_kg == pytest.approx(70000.0 - r.totals.fuel_kg)
     w = [s.start_weight_kg for s in r.segments] + [r.segments[-1].end_weight_kg]

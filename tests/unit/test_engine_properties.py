@@ -9,6 +9,7 @@ from pathlib import Path
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.segment_checks import check_segments
 from vnav_cli.engine.flight import cost_flight
 from vnav_cli.plan import read_plan
 from vnav_cli.route import build_route
@@ -31,20 +32,29 @@ def test_more_weight_never_burns_less(weight_kg: float, extra_kg: float) -> None
 
 @settings(max_examples=25, deadline=None)
 @given(st.floats(36000, 50000), st.floats(-20, 20), st.floats(0.70, 0.80))
-def test_totals_are_sums_and_distance_closes(weight_kg: float, isa_c: float, mach: float) -> None:
+def test_segment_log_holds_and_distance_closes(weight_kg: float, isa_c: float, mach: float) -> None:
     r = cost(weight_kg=weight_kg, isa_dev_c=isa_c, cruise_mach=mach)
-    assert abs(r.totals.fuel_kg - sum(p.fuel_kg for p in r.phases)) < 1e-6
-    assert abs(r.totals.time_min - sum(p.time_min for p in r.phases)) < 1e-9
+    check_segments(r, weight_kg)  # the sums, checked against the weight chain segment by segment
     assert ROUTE.length_nm - PLAN.tolerance_nm <= r.totals.distance_nm <= ROUTE.length_nm + 1e-6
-    weights = [s.start_weight_kg for s in r.segments]
-    assert all(b < a for a, b in itertools.pairwise(weights))
-    assert r.segments[-1].end_altitude_ft == 2000.0 and r.segments[0].start_altitude_ft == 2000.0
 
 
-@settings(max_examples=15, deadline=None)
-@given(st.sampled_from([5.0, 10.0, 25.0, 50.0, 100.0]))
-def test_spacing_changes_fuel_only_a_little(spacing_nm: float) -> None:
-    """Weight updated less often burns a little more (the paper's main source of error)."""
-    base = cost(waypoint_spacing_nm=25.0).totals.fuel_kg
-    other = cost(waypoint_spacing_nm=spacing_nm).totals.fuel_kg
-    assert abs(other - base) / base < 0.01
+SPACINGS_NM = (5.0, 10.0, 25.0, 50.0, 100.0)
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.floats(36000, 48000), st.floats(-15, 15))
+def test_coarser_spacing_burns_more_in_proportion(weight_kg: float, isa_c: float) -> None:
+    """Weight updated less often burns more (the paper's main error), to first order in spacing.
+
+    The cruise takes each segment's fuel flow at its start weight, so the excess over a fine
+    spacing grows with the spacing and nearly in proportion to it.
+    """
+    fuel = [
+        cost(weight_kg=weight_kg, isa_dev_c=isa_c, waypoint_spacing_nm=s).totals.fuel_kg
+        for s in SPACINGS_NM
+    ]
+    assert all(b > a for a, b in itertools.pairwise(fuel)), fuel
+    pairs = zip(SPACINGS_NM[1:], fuel[1:], strict=True)
+    per_nm = [(f - fuel[0]) / (s - SPACINGS_NM[0]) for s, f in pairs]
+    assert max(per_nm) < 1.3 * min(per_nm), per_nm
+    assert (fuel[-1] - fuel[0]) / fuel[0] < 0.005
