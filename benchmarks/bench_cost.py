@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from vnav_cli.engine.flight import cost_flight
+from vnav_cli.engine.api import cost_flight
 from vnav_cli.plan import read_plan
 from vnav_cli.route import build_route
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from vnav_cli.engine.flight import cost_flight
+from vnav_cli.engine.api import cost_flight
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import VnavError
 from vnav_cli.plan import check_against_route, parse_plan

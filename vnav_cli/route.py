@@ -301,8 +301,14 @@ def positions_many(
 
     The same numbers as calling each route's positions (the same forward problem, point by
     point, and the same exact end points); for batch runs, where one call per flight would cost
-    more than the flight's costing.
+    more than the flight's costing. An object that is not a Route but has `positions` (a test's
+    flat route) is asked for its own.
     """
+    if not all(isinstance(r, Route) for r in routes):
+        return [
+            r.positions(np.asarray(d, dtype=np.float64))
+            for r, d in zip(routes, distances_nm, strict=True)
+        ]
     lon0, lat0, azimuth, along_m, spans = [], [], [], [], []
     flats = []
     for route, distances in zip(routes, distances_nm, strict=True):

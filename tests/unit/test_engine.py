@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from vnav_cli import atmosphere as atm
-from vnav_cli.engine.flight import cost_flight
+from vnav_cli.engine.api import cost_flight
 from vnav_cli.pdb.table import Table
 
 WEIGHTS = np.array([40000.0, 80000.0])

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from vnav_cli import atmosphere as atm
-from vnav_cli.engine.flight import cost_flight
+from vnav_cli.engine.api import cost_flight
 from vnav_cli.pdb.table import Table
 
 WEIGHTS = np.array([30000.0, 90000.0])
@@ -129,6 +129,9 @@ def varying_pdb() -> SimpleNamespace:
     )
 
 
+ISA_PROFILE = ((0.0, 6.0), (2000.0, 14.0))
+
+
 def isa_at(distance_nm: float) -> float:
     """The plan's ISA deviation along the route: warmer towards the destination."""
     return 6.0 + 0.004 * distance_nm
@@ -154,6 +157,7 @@ def varying_plan(**over: object) -> SimpleNamespace:
     fields.update(over)
     plan = SimpleNamespace(**fields)
     plan.isa_dev_at = isa_at
+    plan.isa_profile = ISA_PROFILE  # the same deviation, as the engine reads a plan's profile
     return plan
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import contextlib
 import functools
 import re
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -61,7 +61,7 @@ def _route(places: tuple[Any, ...]) -> Any:
 
 def warm(job: BatchJob) -> None:
     """Load once, in a fresh worker, what its first chunk would: the engine and the template PDB."""
-    import vnav_cli.engine.flight  # noqa: F401
+    import vnav_cli.engine.api  # noqa: F401
 
     aircraft = job.template.values.get("aircraft")
     if isinstance(aircraft, str):
@@ -144,13 +144,8 @@ def _one_line(message: str) -> str:
 
 def _cost_plans(items: Sequence[tuple[Any, Any, Any]]) -> list[Any]:
     """Cost (plan, PDB, route) items: each gives a FlightResult or the VnavError it raised."""
-    cost_many: Callable[..., list[Any]] | None
-    try:
-        from vnav_cli.engine.vector import cost_many
-    except ImportError:  # the vectorised engine is not there (yet): one flight at a time
-        cost_many = None
-    if cost_many is None:
-        return [_cost_one(*item) for item in items]
+    from vnav_cli.engine.api import cost_many
+
     out: list[Any] = [None] * len(items)
     groups: dict[int, list[int]] = {}
     for index, (_plan, pdb, _route) in enumerate(items):
@@ -162,15 +157,6 @@ def _cost_plans(items: Sequence[tuple[Any, Any, Any]]) -> list[Any]:
         for i, result in zip(indices, cost_many(pdb, plans, routes), strict=True):
             out[i] = result
     return out
-
-
-def _cost_one(plan: Any, pdb: Any, route: Any) -> Any:
-    from vnav_cli.engine.flight import cost_flight
-
-    try:
-        return cost_flight(pdb, plan, route)
-    except VnavError as exc:
-        return exc
 
 
 def _inputs(row: RouteRow, job: BatchJob, name: str) -> dict[str, Any]:

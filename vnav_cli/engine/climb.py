@@ -1,100 +1,97 @@
 """Climb: 250 kt to 10,000 ft, acceleration, IAS climb to the crossover, Mach climb to the TOC.
 
-method.md section 5 steps 1-4.
+method.md section 5 steps 1-4, on arrays of flights.
 """
 
 from __future__ import annotations
 
-from vnav_cli import atmosphere as atm
-from vnav_cli.engine.context import (
-    FlightContext,
-    State,
-    speed_change_lookup,
-    speed_label,
-    walk_bands,
-)
-from vnav_cli.engine.result import Segment
+import numpy as np
 
-START_ALTITUDE_FT = 2000.0
-SPEED_LIMIT_ALTITUDE_FT = 10000.0
+from vnav_cli.engine.bands import walk
+from vnav_cli.engine.log import PHASE, SPEED_CHANGE, Log
+from vnav_cli.engine.run import SPEED_LIMIT_ALTITUDE_FT, START_ALTITUDE_FT, Run
+from vnav_cli.engine.schedule import Schedule
+from vnav_cli.engine.state import FlightState
 
 
-def climb(
-    ctx: FlightContext, weight_kg: float, top_altitude_ft: float
-) -> tuple[list[Segment], State]:
-    """Climb from 2,000 ft at the origin to `top_altitude_ft`: the segments and the TOC state."""
-    plan, pdb = ctx.plan, ctx.pdb
-    segs: list[Segment] = []
-    low_ias = min(plan.low_ias_kt, plan.climb_ias_kt)
-    state = State(0.0, START_ALTITUDE_FT, weight_kg)
-    state = walk_bands(
-        ctx,
+def climb(run: Run, top_altitude_ft: np.ndarray, log: Log) -> FlightState:
+    """Climb every flight from 2,000 ft at its origin to its top altitude: the TOC states."""
+    pdb, inp, m = run.pdb, run.inputs, run.m
+    everyone = np.ones(m, dtype=bool)
+    state = FlightState(np.zeros(m), np.full(m, START_ALTITUDE_FT), inp.weight_kg.copy())
+    low, ias, mach = inp.low_climb_ias_kt, inp.climb_ias_kt, inp.climb_mach
+    state = walk(
+        run,
         pdb.climb_ias,
         "climb_ias_250",
-        "ias",
-        low_ias,
+        Schedule.IAS,
+        low,
         state,
-        min(SPEED_LIMIT_ALTITUDE_FT, top_altitude_ft),
-        segs,
+        np.minimum(SPEED_LIMIT_ALTITUDE_FT, top_altitude_ft),
+        everyone,
+        log,
     )
-    if top_altitude_ft <= SPEED_LIMIT_ALTITUDE_FT:
-        return segs, state
-    if plan.climb_ias_kt > low_ias:
-        state = _accelerate(ctx, state, low_ias, plan.climb_ias_kt, top_altitude_ft, segs)
-    crossover_ft = atm.crossover_altitude_ft(plan.climb_ias_kt, plan.climb_mach)
-    if state.altitude_ft < crossover_ft:
-        state = walk_bands(
-            ctx,
-            pdb.climb_ias,
-            "climb_ias",
-            "ias",
-            plan.climb_ias_kt,
-            state,
-            min(crossover_ft, top_altitude_ft),
-            segs,
-        )
-    if state.altitude_ft < top_altitude_ft:
-        state = walk_bands(
-            ctx, pdb.climb_mach, "climb_mach", "mach", plan.climb_mach, state, top_altitude_ft, segs
-        )
-    return segs, state
+    above = top_altitude_ft > SPEED_LIMIT_ALTITUDE_FT
+    accel = above & (ias > low)
+    if accel.any():
+        state = _accelerate(run, state, accel, top_altitude_ft, log)
+    crossover_ft = run.crossover_ft(ias, mach, above)
+    ias_part = above & (state.altitude_ft < crossover_ft)
+    state = walk(
+        run,
+        pdb.climb_ias,
+        "climb_ias",
+        Schedule.IAS,
+        ias,
+        state,
+        np.minimum(crossover_ft, top_altitude_ft),
+        ias_part,
+        log,
+    )
+    mach_part = above & (state.altitude_ft < top_altitude_ft)
+    return walk(
+        run,
+        pdb.climb_mach,
+        "climb_mach",
+        Schedule.MACH,
+        mach,
+        state,
+        top_altitude_ft,
+        mach_part,
+        log,
+    )
 
 
 def _accelerate(
-    ctx: FlightContext,
-    state: State,
-    from_ias_kt: float,
-    to_ias_kt: float,
-    top_altitude_ft: float,
-    segs: list[Segment],
-) -> State:
-    """Accelerate at 10,000 ft from `from_ias_kt` to `to_ias_kt` (Climb acceleration table).
+    run: Run, state: FlightState, mask: np.ndarray, top_altitude_ft: np.ndarray, log: Log
+) -> FlightState:
+    """Accelerate at 10,000 ft from 250 kt to the climb IAS (Climb acceleration table).
 
-    The time uses the mean of the initial and final TAS (method.md 5.2).
+    The altitude gained takes the flight to A0 above 10,000 ft; the IAS climb then flies the
+    partial band from A0 (method.md 5.2). The time uses the mean of the initial and final TAS.
     """
-    isa = ctx.isa_at(state.distance_nm)
-    delta = to_ias_kt - from_ias_kt
-    fuel_kg, dist_nm, gain_ft = speed_change_lookup(
-        ctx.pdb.climb_accel, state.weight_kg, from_ias_kt, state.altitude_ft, delta, isa
+    inp = run.inputs
+    isa = run.isa_at(state.distance_nm)
+    low, ias = inp.low_climb_ias_kt, inp.climb_ias_kt
+    fuel, dist, gain = run.speed_change(
+        run.pdb.climb_accel, state.weight_kg, low, ias - low, isa, mask
     )
-    end_alt = min(state.altitude_ft + gain_ft, top_altitude_ft)
-    tas0 = atm.ias_to_tas_kt(from_ias_kt, state.altitude_ft, isa)
-    tas1 = atm.ias_to_tas_kt(to_ias_kt, end_alt, isa)
-    time_s = dist_nm / (0.5 * (tas0 + tas1)) * 3600.0
-    segs.append(
-        Segment(
-            phase="acceleration",
-            start_nm=state.distance_nm,
-            end_nm=state.distance_nm + dist_nm,
-            start_altitude_ft=state.altitude_ft,
-            end_altitude_ft=end_alt,
-            start_tas_kt=tas0,
-            end_tas_kt=tas1,
-            speed=f"{speed_label('ias', from_ias_kt)}-{speed_label('ias', to_ias_kt)}",
-            start_weight_kg=state.weight_kg,
-            fuel_kg=fuel_kg,
-            time_s=time_s,
-            isa_dev_c=isa,
-        )
+    end_alt = np.minimum(state.altitude_ft + gain, top_altitude_ft)
+    log.add(
+        mask,
+        phase=PHASE["acceleration"],
+        schedule=int(Schedule.IAS),
+        kind=SPEED_CHANGE,
+        speed0=low,
+        speed1=ias,
+        start_nm=state.distance_nm,
+        end_nm=state.distance_nm + dist,
+        dist=dist,
+        start_alt=state.altitude_ft,
+        end_alt=end_alt,
+        start_w=state.weight_kg,
+        fuel=fuel,
+        isa=isa,
     )
-    return State(state.distance_nm + dist_nm, end_alt, state.weight_kg - fuel_kg)
+    after = FlightState(state.distance_nm + dist, end_alt, state.weight_kg - fuel)
+    return state.where(mask, after)

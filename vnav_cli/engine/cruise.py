@@ -1,145 +1,175 @@
-"""Cruise waypoint by waypoint at Cruise Mach, with step climbs at Climb Mach.
+"""Cruise waypoint by waypoint at Cruise Mach, with step climbs at Climb Mach, on arrays.
 
-method.md section 5 steps 6-7. The en-route part from the TOC is generated lazily and kept, so
-that the top-of-descent iteration can cut it at any distance without recomputing it.
+method.md section 5 steps 6-7. The en-route part after the TOC is flown once, far enough for
+every top of descent the closing passes try, and cut at each of them (`cut`). A lookup that
+fails in it fails the flight only if the part that fails is flown before the TOD, as a flight
+that descends earlier never meets it.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import numpy as np
 
 from vnav_cli import atmosphere as atm
-from vnav_cli.engine.context import (
-    FlightContext,
-    State,
-    check_weight,
-    speed_label,
-    walk_bands,
-)
-from vnav_cli.engine.result import Segment
+from vnav_cli.engine.bands import walk
+from vnav_cli.engine.log import CRUISE, PHASE, Log, Rows
+from vnav_cli.engine.run import Run
+from vnav_cli.engine.schedule import Schedule
+from vnav_cli.engine.state import FlightState, Status
 
 
-@dataclass(frozen=True, slots=True)
-class _Piece:
-    """A generated en-route segment and the step climb it belongs to (-1 for cruise)."""
-
-    segment: Segment
-    step_index: int
+def cruise_leg(
+    run: Run, start: FlightState, end_nm: np.ndarray, mask: np.ndarray, log: Log
+) -> FlightState:
+    """One cruise leg per flight in mask: fuel = fuel flow (start weight) x distance / TAS."""
+    inp = run.inputs
+    isa = run.isa_at(start.distance_nm)
+    w, alt, mach = start.weight_kg, start.altitude_ft, inp.cruise_mach
+    run.check_weight(w, mask)
+    (ff_kg_h,) = run.lookup(run.pdb.cruise_mach, [mach, w, isa, alt], mask)
+    tas = atm.mach_to_tas_kt(mach, alt, isa)
+    dist = end_nm - start.distance_nm
+    time_s = dist / tas * 3600.0
+    fuel = ff_kg_h * time_s / 3600.0
+    log.add(
+        mask,
+        phase=PHASE["cruise"],
+        schedule=int(Schedule.MACH),
+        kind=CRUISE,
+        speed0=mach,
+        speed1=mach,
+        start_nm=start.distance_nm,
+        end_nm=end_nm,
+        dist=dist,
+        start_alt=alt,
+        end_alt=alt,
+        start_w=w,
+        fuel=fuel,
+        isa=isa,
+        time=time_s,
+    )
+    return start.where(mask, FlightState(end_nm, alt, w - fuel))
 
 
 class Enroute:
-    """The cruise and step climbs after the TOC, extended on demand and cut at any TOD."""
+    """The cruise and step climbs after the TOC, flown on demand and cut at any TOD."""
 
-    def __init__(self, ctx: FlightContext, toc: State, route_length_nm: float) -> None:
-        self._ctx = ctx
-        self._pieces: list[_Piece] = []
+    def __init__(self, run: Run, toc: FlightState, active: np.ndarray) -> None:
+        inp = run.inputs
+        self._main = run
+        # Its own status: an error met here counts only if the flight gets that far.
+        self._run = run.with_status(Status(run.m))
+        self._toc = toc
         self._state = toc
-        self._route_length_nm = route_length_nm
-        plan = ctx.plan
-        self._steps = [s for s in plan.step_climbs if s.at_nm > toc.distance_nm]
-        for s in plan.step_climbs:
-            if s.at_nm <= toc.distance_nm:
-                ctx.warn(
-                    f"step climb at {s.at_nm:g} nm skipped: it is before the top of climb "
-                    f"({toc.distance_nm:.1f} nm)"
-                )
-        self._next_step = 0
-        self._leg_start_nm = toc.distance_nm  # where the current run of waypoints started
-
-    def _extend(self) -> None:
-        """Generate the next cruise segment, or the next step climb when its point is reached."""
-        ctx, plan, st = self._ctx, self._ctx.plan, self._state
-        spacing = plan.waypoint_spacing_nm
-        next_step_nm = (
-            self._steps[self._next_step].at_nm if self._next_step < len(self._steps) else None
-        )
-        if next_step_nm is not None and st.distance_nm >= next_step_nm - 1e-9:
-            step = self._steps[self._next_step]
-            segs: list[Segment] = []
-            target = min(step.altitude_ft, ctx.pdb.aircraft.max_altitude_ft)
-            self._state = walk_bands(
-                ctx, ctx.pdb.climb_mach, "step_climb", "mach", plan.climb_mach, st, target, segs
+        self._active = active.copy()
+        self._leg_start_nm = toc.distance_nm.copy()
+        before_toc = inp.step_at_nm <= toc.distance_nm[:, None]
+        self._next = np.sum(before_toc, axis=1)
+        for i, j in zip(*np.nonzero(before_toc & active[:, None]), strict=True):
+            run.status.warn(
+                int(i),
+                f"step climb at {inp.step_at_nm[i, j]:g} nm skipped: it is before the top of "
+                f"climb ({toc.distance_nm[i]:.1f} nm)",
             )
-            self._pieces.extend(_Piece(s, self._next_step) for s in segs)
-            self._next_step += 1
-            self._leg_start_nm = self._state.distance_nm
-            return
-        # Waypoints are equidistant from where this run of cruise started (TOC or the end of a
-        # step climb); the segment before a step climb is whatever distance remains.
-        k = round((st.distance_nm - self._leg_start_nm) / spacing)
-        end_nm = self._leg_start_nm + (k + 1) * spacing
-        if next_step_nm is not None:
-            end_nm = min(end_nm, next_step_nm)
-        end_nm = min(end_nm, self._route_length_nm)
-        if end_nm <= st.distance_nm + 1e-9:
-            end_nm = st.distance_nm + spacing  # past the route end; only for the TOD search
-        seg = cruise_segment(ctx, st, end_nm)
-        self._pieces.append(_Piece(seg, -1))
-        self._state = State(seg.end_nm, st.altitude_ft, seg.end_weight_kg)
+        self._error_nm = np.full(run.m, np.inf)  # where a flight's en-route part fails
+        self._log = Log()
+        self._rows: Rows | None = None
 
-    def until(self, tod_nm: float) -> tuple[list[Segment], State, int]:
-        """Segments from the TOC to `tod_nm`, the state there and how many step climbs were flown.
-
-        A step climb that would not end before the TOD is left out and the cruise goes on at the
-        altitude before it.
-        """
-        while not self._pieces or self._pieces[-1].segment.end_nm < tod_nm:
-            self._extend()
-        out: list[Segment] = []
-        steps_flown = 0
-        for piece in self._pieces:
-            seg = piece.segment
-            if seg.end_nm <= tod_nm + 1e-9:
-                out.append(seg)
-                steps_flown = max(steps_flown, piece.step_index + 1)
-                continue
-            if piece.step_index >= 0:
-                # cut inside a step climb: drop the step climb's segments flown so far
-                while out and out[-1].phase == "step_climb":
-                    out.pop()
-                steps_flown = piece.step_index
-                start = (
-                    State(out[-1].end_nm, out[-1].end_altitude_ft, out[-1].end_weight_kg)
-                    if out
-                    else None
+    def _fly_to(self, target_nm: np.ndarray) -> None:
+        """Fly on until every active flight is at or past target_nm (or has failed)."""
+        run, inp = self._run, self._run.inputs
+        n_steps = inp.step_at_nm.shape[1]
+        rows = np.arange(run.m)
+        max_alt = float(run.pdb.aircraft.max_altitude_ft)
+        while True:
+            st = self._state
+            need = self._active & run.status.alive & (st.distance_nm < target_nm)
+            if not need.any():
+                break
+            has_step = self._next < n_steps
+            nxt = np.minimum(self._next, max(n_steps - 1, 0))
+            next_at = (
+                np.where(has_step, inp.step_at_nm[rows, nxt], np.inf)
+                if n_steps
+                else (np.full(run.m, np.inf))
+            )
+            due = need & has_step & (st.distance_nm >= next_at - 1e-9)
+            alive_before = run.status.alive.copy()
+            if due.any():
+                target_alt = np.minimum(inp.step_altitude_ft[rows, nxt], max_alt)
+                st = walk(
+                    run,
+                    run.pdb.climb_mach,
+                    "step_climb",
+                    Schedule.MACH,
+                    inp.climb_mach,
+                    st,
+                    target_alt,
+                    due,
+                    self._log,
+                    step=self._next.copy(),
                 )
-            else:
-                start = State(seg.start_nm, seg.start_altitude_ft, seg.start_weight_kg)
-            if start is None:
-                raise AssertionError("an en-route part cannot start with a step climb")
-            if tod_nm > start.distance_nm + 1e-9:
-                out.append(cruise_segment(self._ctx, start, tod_nm))
-            break
-        last = out[-1] if out else None
-        if last is None:
-            raise AssertionError("empty en-route part")
-        return out, State(last.end_nm, last.end_altitude_ft, last.end_weight_kg), steps_flown
+                self._next = np.where(due, self._next + 1, self._next)
+                self._leg_start_nm = np.where(due, st.distance_nm, self._leg_start_nm)
+            leg = need & ~due
+            if leg.any():
+                # Waypoints are equidistant from where this run of cruise started (TOC or the
+                # end of a step climb); the leg before a step climb is whatever remains.
+                spacing = inp.spacing_nm
+                k = np.round((st.distance_nm - self._leg_start_nm) / spacing)
+                end = self._leg_start_nm + (k + 1.0) * spacing
+                end = np.minimum(np.minimum(end, next_at), inp.length_nm)
+                # past the route's end (a step climb can end there): only for the TOD search
+                end = np.where(end <= st.distance_nm + 1e-9, st.distance_nm + spacing, end)
+                st = cruise_leg(run, st, end, leg, self._log)
+            failed = alive_before & ~run.status.alive
+            self._error_nm = np.where(failed, self._state.distance_nm, self._error_nm)
+            self._state = st
+            self._rows = None
+
+    def cut(self, tod_nm: np.ndarray, mask: np.ndarray, log: Log) -> FlightState:
+        """The en-route part up to each flight's TOD (mask), appended to log; the TOD states.
+
+        A step climb that would not end before the TOD is left out, and the cruise goes on at
+        the altitude before it. Flights outside mask stay at the TOC.
+        """
+        self._fly_to(np.where(mask, tod_nm, -np.inf))
+        main = self._main.status
+        for i in np.flatnonzero(mask & (tod_nm > self._error_nm)):
+            main.fail(int(i), self._run.status.errors[i])  # type: ignore[arg-type]
+        if self._rows is None:
+            self._rows = self._log.rows()
+        start = self._toc
+        rows = self._rows
+        if len(rows):
+            flight, step = rows["flight"], rows["step"]
+            flights = np.arange(self._main.m)
+            first = np.searchsorted(flight, flights, side="left")
+            last = np.searchsorted(flight, flights, side="right")
+            included = rows["end_nm"] <= tod_nm[flight] + 1e-9
+            cut = first + np.bincount(flight[included], minlength=self._main.m)
+            has_cut = mask & (cut < last)
+            r = np.minimum(cut, len(rows) - 1)
+            # a step climb cut short is dropped whole: back to the first row of that step
+            r = np.where(has_cut & (step[r] >= 0), _first_of_run(flight, step)[r], r)
+            keep_to = np.where(has_cut, r, np.where(mask, last, first))
+            log.add_rows(rows.select(np.arange(len(rows)) < keep_to[flight]))
+            at_cut = FlightState(rows["start_nm"][r], rows["start_alt"][r], rows["start_w"][r])
+            lr = np.maximum(last - 1, 0)
+            end_w = rows["start_w"][lr] - rows["fuel"][lr]
+            at_end = FlightState(rows["end_nm"][lr], rows["end_alt"][lr], end_w)
+            start = start.where(mask & (last > first), at_end.where(has_cut, at_cut))
+        partial = mask & (tod_nm > start.distance_nm + 1e-9)
+        return cruise_leg(
+            self._main, start, np.where(partial, tod_nm, start.distance_nm), partial, log
+        )
 
 
-def cruise_segment(ctx: FlightContext, start: State, end_nm: float) -> Segment:
-    """One cruise leg: fuel = fuel flow (Cruise Mach table, start weight) x distance / TAS."""
-    plan = ctx.plan
-    if start.weight_kg < ctx.pdb.aircraft.oew_kg:
-        check_weight(ctx, start.weight_kg)
-    isa = plan.isa_dev_at(start.distance_nm)
-    mach = plan.cruise_mach
-    ff_kg_h = ctx.pdb.cruise_mach.lookup(
-        "fuel_flow_kg_h", mach, start.weight_kg, isa, start.altitude_ft
-    )
-    tas = atm.mach_to_tas_kt(mach, start.altitude_ft, isa)
-    dist = end_nm - start.distance_nm
-    time_s = dist / tas * 3600.0
-    return Segment(
-        phase="cruise",
-        start_nm=start.distance_nm,
-        end_nm=end_nm,
-        start_altitude_ft=start.altitude_ft,
-        end_altitude_ft=start.altitude_ft,
-        start_tas_kt=tas,
-        end_tas_kt=tas,
-        speed=speed_label("mach", mach),
-        start_weight_kg=start.weight_kg,
-        fuel_kg=ff_kg_h * time_s / 3600.0,
-        time_s=time_s,
-        isa_dev_c=isa,
-    )
+def _first_of_run(flight: np.ndarray, step: np.ndarray) -> np.ndarray:
+    """For every row, the index of the first row of its run of equal (flight, step)."""
+    n = len(flight)
+    if n == 0:
+        return np.zeros(0, dtype=np.intp)
+    starts = np.ones(n, dtype=bool)
+    starts[1:] = (flight[1:] != flight[:-1]) | (step[1:] != step[:-1])
+    return np.maximum.accumulate(np.where(starts, np.arange(n), 0))

@@ -1,105 +1,98 @@
 """Descent: Mach descent to the crossover, IAS descent, deceleration to 250 kt at 10,000 ft, 250 kt
-descent to 2,000 ft. method.md section 5 step 8.
+descent to 2,000 ft. method.md section 5 step 8, on arrays of flights.
 """
 
 from __future__ import annotations
 
-from vnav_cli import atmosphere as atm
-from vnav_cli.engine.climb import SPEED_LIMIT_ALTITUDE_FT, START_ALTITUDE_FT
-from vnav_cli.engine.context import (
-    FlightContext,
-    State,
-    speed_change_lookup,
-    speed_label,
-    walk_bands,
-)
-from vnav_cli.engine.result import Segment
+import numpy as np
+
+from vnav_cli.engine.bands import walk
+from vnav_cli.engine.log import PHASE, SPEED_CHANGE, Log
+from vnav_cli.engine.run import SPEED_LIMIT_ALTITUDE_FT, START_ALTITUDE_FT, Run
+from vnav_cli.engine.schedule import Schedule
+from vnav_cli.engine.state import FlightState
 
 END_ALTITUDE_FT = START_ALTITUDE_FT
 
 
-def descend(ctx: FlightContext, tod: State) -> tuple[list[Segment], State]:
-    """Descend from the top of descent to 2,000 ft; returns the segments and the end state."""
-    plan, pdb = ctx.plan, ctx.pdb
-    segs: list[Segment] = []
+def descend(run: Run, tod: FlightState, active: np.ndarray, log: Log) -> FlightState:
+    """Descend the active flights from their TOD to 2,000 ft: the end states."""
+    pdb, inp, m = run.pdb, run.inputs, run.m
+    low, ias, mach = inp.low_descent_ias_kt, inp.descent_ias_kt, inp.descent_mach
+    limit = np.full(m, SPEED_LIMIT_ALTITUDE_FT)
     state = tod
-    low_ias = min(plan.low_ias_kt, plan.descent_ias_kt)
-    if state.altitude_ft > SPEED_LIMIT_ALTITUDE_FT:
-        crossover_ft = atm.crossover_altitude_ft(plan.descent_ias_kt, plan.descent_mach)
-        if state.altitude_ft > crossover_ft:
-            state = walk_bands(
-                ctx,
-                pdb.descent_mach,
-                "descent_mach",
-                "mach",
-                plan.descent_mach,
-                state,
-                max(crossover_ft, SPEED_LIMIT_ALTITUDE_FT),
-                segs,
-            )
-        if plan.descent_ias_kt > low_ias:
-            state = _descend_and_decelerate(ctx, state, plan.descent_ias_kt, low_ias, segs)
-        else:
-            state = walk_bands(
-                ctx,
-                pdb.descent_ias,
-                "descent_ias",
-                "ias",
-                plan.descent_ias_kt,
-                state,
-                SPEED_LIMIT_ALTITUDE_FT,
-                segs,
-            )
-    state = walk_bands(
-        ctx, pdb.descent_ias, "descent_ias_250", "ias", low_ias, state, END_ALTITUDE_FT, segs
+    high = active & (state.altitude_ft > SPEED_LIMIT_ALTITUDE_FT)
+    crossover_ft = run.crossover_ft(ias, mach, high)
+    mach_part = high & (state.altitude_ft > crossover_ft)
+    state = walk(
+        run,
+        pdb.descent_mach,
+        "descent_mach",
+        Schedule.MACH,
+        mach,
+        state,
+        np.maximum(crossover_ft, SPEED_LIMIT_ALTITUDE_FT),
+        mach_part,
+        log,
     )
-    return segs, state
+    decel = high & (ias > low)
+    if decel.any():
+        state = _descend_and_decelerate(run, state, decel, log)
+    plain = high & ~decel
+    state = walk(run, pdb.descent_ias, "descent_ias", Schedule.IAS, ias, state, limit, plain, log)
+    return walk(
+        run,
+        pdb.descent_ias,
+        "descent_ias_250",
+        Schedule.IAS,
+        low,
+        state,
+        np.full(m, END_ALTITUDE_FT),
+        active,
+        log,
+    )
 
 
 def _descend_and_decelerate(
-    ctx: FlightContext, state: State, from_ias_kt: float, to_ias_kt: float, segs: list[Segment]
-) -> State:
+    run: Run, state: FlightState, mask: np.ndarray, log: Log
+) -> FlightState:
     """IAS descent down to where the deceleration starts, then the deceleration to 10,000 ft.
 
     The Deceleration table gives the altitude lost while slowing down for a deceleration that
     ENDS at 10,000 ft; its fuel and distance are looked up with the weight at its start.
     """
-    pdb = ctx.pdb
-    delta = from_ias_kt - to_ias_kt
-    isa = ctx.isa_at(state.distance_nm)
+    pdb, inp = run.pdb, run.inputs
+    low, ias = inp.low_descent_ias_kt, inp.descent_ias_kt
+    delta = ias - low
     # The altitude lost while decelerating hardly depends on the weight (for a fixed share of
     # the energy it does not at all), so the weight at the top of the IAS descent places it.
-    _f, _d, loss_ft = speed_change_lookup(
-        pdb.descent_decel, state.weight_kg, from_ias_kt, SPEED_LIMIT_ALTITUDE_FT, delta, isa
+    isa = run.isa_at(state.distance_nm)
+    _f, _d, loss = run.speed_change(pdb.descent_decel, state.weight_kg, ias, delta, isa, mask)
+    start_alt = np.minimum(SPEED_LIMIT_ALTITUDE_FT + loss, state.altitude_ft)
+    state = walk(
+        run, pdb.descent_ias, "descent_ias", Schedule.IAS, ias, state, start_alt, mask, log
     )
-    start_alt = min(SPEED_LIMIT_ALTITUDE_FT + loss_ft, state.altitude_ft)
-    ias_state = walk_bands(
-        ctx, pdb.descent_ias, "descent_ias", "ias", from_ias_kt, state, start_alt, segs
+    isa = run.isa_at(state.distance_nm)
+    fuel, dist, _loss = run.speed_change(pdb.descent_decel, state.weight_kg, ias, delta, isa, mask)
+    log.add(
+        mask,
+        phase=PHASE["deceleration"],
+        schedule=int(Schedule.IAS),
+        kind=SPEED_CHANGE,
+        speed0=ias,
+        speed1=low,
+        start_nm=state.distance_nm,
+        end_nm=state.distance_nm + dist,
+        dist=dist,
+        start_alt=start_alt,
+        end_alt=SPEED_LIMIT_ALTITUDE_FT,
+        start_w=state.weight_kg,
+        fuel=fuel,
+        isa=isa,
     )
-    weight_at_decel = ias_state.weight_kg
-    isa = ctx.isa_at(ias_state.distance_nm)
-    fuel_kg, dist_nm, _loss = speed_change_lookup(
-        pdb.descent_decel, weight_at_decel, from_ias_kt, SPEED_LIMIT_ALTITUDE_FT, delta, isa
+    after = FlightState(
+        state.distance_nm + dist,
+        np.full(run.m, SPEED_LIMIT_ALTITUDE_FT),
+        state.weight_kg - fuel,
     )
-    tas0 = atm.ias_to_tas_kt(from_ias_kt, start_alt, isa)
-    tas1 = atm.ias_to_tas_kt(to_ias_kt, SPEED_LIMIT_ALTITUDE_FT, isa)
-    time_s = dist_nm / (0.5 * (tas0 + tas1)) * 3600.0
-    segs.append(
-        Segment(
-            phase="deceleration",
-            start_nm=ias_state.distance_nm,
-            end_nm=ias_state.distance_nm + dist_nm,
-            start_altitude_ft=start_alt,
-            end_altitude_ft=SPEED_LIMIT_ALTITUDE_FT,
-            start_tas_kt=tas0,
-            end_tas_kt=tas1,
-            speed=f"{speed_label('ias', from_ias_kt)}-{speed_label('ias', to_ias_kt)}",
-            start_weight_kg=weight_at_decel,
-            fuel_kg=fuel_kg,
-            time_s=time_s,
-            isa_dev_c=isa,
-        )
-    )
-    return State(
-        ias_state.distance_nm + dist_nm, SPEED_LIMIT_ALTITUDE_FT, weight_at_decel - fuel_kg
-    )
+    return state.where(mask, after)

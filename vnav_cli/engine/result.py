@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 #: The phase names, in the order they can occur (cruise and step_climb alternate as flown).
@@ -105,73 +106,7 @@ class FlightResult:
     aircraft: str
     cruise_altitude_ft: float  # the first cruise altitude actually flown
     cost_index_kg_h: float
-    segments: tuple[Segment, ...]
+    segments: Sequence[Segment]  # a tuple, or the engine's view on its segment log
     phases: tuple[Phase, ...]
     totals: Totals
     warnings: tuple[str, ...]
-
-
-def summarize_phases(segments: tuple[Segment, ...]) -> tuple[Phase, ...]:
-    """Group consecutive segments of the same phase into phases, in flight order."""
-    phases: list[Phase] = []
-    group: list[Segment] = []
-
-    def close() -> None:
-        first, last = group[0], group[-1]
-        phases.append(
-            Phase(
-                phase=first.phase,
-                start_nm=first.start_nm,
-                end_nm=last.end_nm,
-                start_altitude_ft=first.start_altitude_ft,
-                end_altitude_ft=last.end_altitude_ft,
-                start_tas_kt=first.start_tas_kt,
-                end_tas_kt=last.end_tas_kt,
-                speed=first.speed if first.speed == last.speed else f"{first.speed}-{last.speed}",
-                start_weight_kg=first.start_weight_kg,
-                end_weight_kg=last.end_weight_kg,
-                fuel_kg=sum(s.fuel_kg for s in group),
-                time_s=sum(s.time_s for s in group),
-                n_segments=len(group),
-                start_lat=first.start_lat,
-                start_lon=first.start_lon,
-                end_lat=last.end_lat,
-                end_lon=last.end_lon,
-            )
-        )
-
-    for seg in segments:
-        if group and seg.phase != group[-1].phase:
-            close()
-            group = []
-        group.append(seg)
-    if group:
-        close()
-    return tuple(phases)
-
-
-def with_positions(
-    segments: list[Segment], lats: list[float], lons: list[float]
-) -> tuple[Segment, ...]:
-    """Attach lat/lon to segments from positions at [start_0, end_0, end_1, ...]."""
-    return tuple(
-        Segment(
-            s.phase,
-            s.start_nm,
-            s.end_nm,
-            s.start_altitude_ft,
-            s.end_altitude_ft,
-            s.start_tas_kt,
-            s.end_tas_kt,
-            s.speed,
-            s.start_weight_kg,
-            s.fuel_kg,
-            s.time_s,
-            s.isa_dev_c,
-            lats[i],
-            lons[i],
-            lats[i + 1],
-            lons[i + 1],
-        )
-        for i, s in enumerate(segments)
-    )

@@ -320,16 +320,25 @@ class Table:
 
         Points outside the grid (or NaN) are not an error here: they are clamped onto the grid
         and flagged, so that a caller costing many flights at once can set those flights aside
-        and report them one by one. For the engine's batch path: one gather of all 2^n corners
-        of all outputs, weighted in one product, instead of a recursion per output.
+        and report them (`range_error` names the first bad axis). The arithmetic is the scalar
+        kernel's, operation for operation, so a point gives the same bytes whether it is looked
+        up alone or among many; a single point takes the scalar kernel itself, which is faster.
         """
         kn = self._kernel
+        n_pts = len(coords[0])
+        if n_pts == 1:
+            try:
+                at, fractions = kn.bracket([float(c[0]) for c in coords])
+            except PdbRangeError:
+                zeros = tuple(np.zeros(1) for _ in kn.flat_all)
+                return zeros, np.ones(1, dtype=bool)
+            combine = kn.combine
+            single = tuple(np.array([combine(f, at, fractions)]) for f in kn.flat_all)
+            return single, np.zeros(1, dtype=bool)
         fast = self._fast_array()
-        n_pts = np.asarray(coords[0]).shape[0]
         base = np.zeros(n_pts, dtype=np.intp)
-        weights = np.ones((n_pts, 1))
         outside = np.zeros(n_pts, dtype=bool)
-        offsets = np.zeros(1, dtype=np.intp)
+        ts: list[np.ndarray | None] = []
         for k, x in enumerate(coords):
             g = self.grids[k]
             lo, hi, tol = g[0], g[-1], kn.tol[k]
@@ -342,21 +351,32 @@ class Table:
             lo_i = g[i]
             t = (x - lo_i) / (g[i + 1] - lo_i)
             base += i * kn.strides[k]
-            if not t.any():
-                continue  # every point on a node of this axis (band altitudes always are)
-            # corner weights as an outer product, the first axis the most significant
-            weights = (weights[:, :, None] * np.stack((1.0 - t, t), axis=1)[:, None, :]).reshape(
-                n_pts, -1
-            )
-            offsets = (offsets[:, None] + np.array([0, kn.strides[k]])[None, :]).ravel()
-        idx = (base[:, None] + offsets).ravel()
-        out = tuple(
-            np.einsum("pc,pc->p", weights, flat[idx].reshape(weights.shape)) for flat in fast.flat
-        )
-        return out, outside
+            # every point on a node of this axis (band altitudes always are): v0 * 1 + v1 * 0 is
+            # v0 exactly, so the pair need not be formed
+            ts.append(t if t.any() else None)
+        idx = base[:, None] + fast.offsets[None, :]
+        out = []
+        for flat in fast.flat:
+            vals = flat[idx]
+            for t in reversed(ts):  # last axis first, pairs of corners, as _Kernel._combine
+                vals = (
+                    vals[:, 0::2]
+                    if t is None
+                    else (vals[:, 0::2] * (1.0 - t)[:, None] + vals[:, 1::2] * t[:, None])
+                )
+            out.append(vals[:, 0])
+        return tuple(out), outside
+
+    def range_error(self, *coords: float) -> PdbRangeError:
+        """The error for a point outside the grid: the first axis it leaves, as a lookup says."""
+        try:
+            self._kernel.bracket(list(coords))
+        except PdbRangeError as exc:
+            return exc
+        raise ValueError(f"{self.name}: the point {coords} is inside the grid")
 
     def _fast_array(self) -> _FastArray:
-        """The stacked values and corner masks of lookup_all_masked, made on first use."""
+        """The flattened values and corner offsets of lookup_all_masked, made on first use."""
         fast = self.__dict__.get("_fast")
         if fast is None:
             kn = self._kernel

@@ -7,7 +7,7 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
-from vnav_cli.engine.flight import cost_flight
+from vnav_cli.engine.api import cost_flight
 from vnav_cli.engine.result import PHASE_NAMES, FlightResult
 from vnav_cli.model.physics import load_openap_model
 from vnav_cli.plan import check_against_route, parse_plan

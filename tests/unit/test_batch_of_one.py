@@ -1,0 +1,100 @@
+"""One engine: a flight costs exactly the same alone as inside a batch of mixed flights.
+
+The batches mix what used to be handed from one engine to another: step climbs (one, two,
+back to back), ISA profiles along the route, routes too short for the planned cruise altitude,
+routes too short to fly at all, and several aircraft.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import random
+from pathlib import Path
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from tests.segment_checks import check_segments
+from vnav_cli.batch.costing import _cost_plans
+from vnav_cli.engine.api import cost_flight
+from vnav_cli.errors import VnavError
+from vnav_cli.plan import StepClimb, read_plan
+from vnav_cli.route import build_route, find_airport
+
+ROOT = Path(__file__).resolve().parents[2]
+AIRPORTS = ["KLAX", "KMSP", "KJFK", "KORD", "KMDW", "KDFW", "KSEA", "KMIA", "KBOS", "CYUL"]
+AIRPORTS += ["CYOW", "CYYZ", "CYVR", "KSFO", "KSAN", "KLAS", "KEWR", "KLGA"]
+PLAN_FILES = ["e190-cyul-cyvr-4.yaml", "a320-lfpg-lemd-steps.yaml", "a333-klax-kmsp-4.yaml"]
+
+
+def odd_flight(rng: random.Random):  # type: ignore[no-untyped-def]
+    base, pdb = read_plan(ROOT / "flightplans" / rng.choice(PLAN_FILES))
+    ac = pdb.aircraft
+    a, b = rng.sample(AIRPORTS, 2)
+    route = build_route((find_airport(a), find_airport(b)))
+    length = route.length_nm
+    alt = float(rng.randrange(25000, 40000, 1000))
+    steps: tuple[StepClimb, ...] = ()
+    if rng.random() < 0.4 and length > 300:
+        ats = sorted(rng.uniform(50, length - 20) for _ in range(rng.choice([1, 2, 3])))
+        if rng.random() < 0.3:
+            ats = [ats[0], ats[0] + 1.0]  # back to back
+        steps = tuple(StepClimb(x, alt + 2000 * (j + 1), 0) for j, x in enumerate(ats))
+    profile: tuple[tuple[float, float], ...] = ()
+    if rng.random() < 0.3:
+        points = sorted(rng.uniform(0, length) for _ in range(rng.randint(2, 4)))
+        profile = tuple((x, rng.uniform(-15, 15)) for x in points)
+    plan = dataclasses.replace(
+        base,
+        origin=find_airport(a),
+        destination=find_airport(b),
+        weight_kg=rng.uniform(ac.oew_kg + 0.1 * (ac.mtow_kg - ac.oew_kg), ac.mtow_kg),
+        cruise_altitude_ft=alt,
+        cruise_mach=rng.choice([0.72, 0.76, 0.78]),
+        climb_ias_kt=rng.choice([250.0, 270.0, 290.0, 300.0]),
+        descent_ias_kt=rng.choice([250.0, 280.0, 300.0]),
+        isa_dev_c=rng.uniform(-15, 15),
+        isa_profile=profile,
+        step_climbs=steps,
+        waypoint_spacing_nm=rng.choice([10.0, 25.0, 50.0]),
+    )
+    return plan, pdb, route
+
+
+def alone(item):  # type: ignore[no-untyped-def]
+    plan, pdb, route = item
+    try:
+        return cost_flight(pdb, plan, route)
+    except VnavError as exc:
+        return exc
+
+
+def assert_same(got, want) -> None:  # type: ignore[no-untyped-def]
+    if isinstance(want, VnavError):
+        assert type(got) is type(want) and str(got) == str(want)
+        return
+    assert got == want  # every field, every phase and every segment, to the last bit
+
+
+@settings(max_examples=8, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(2, 64))
+def test_a_batch_costs_every_flight_as_it_costs_alone(seed: int, n: int) -> None:
+    rng = random.Random(seed)
+    items = [odd_flight(rng) for _ in range(n)]
+    for got, item in zip(_cost_plans(items), items, strict=True):
+        assert_same(got, alone(item))
+
+
+def test_the_sample_holds_what_it_claims() -> None:
+    """The mix exercises lowered cruises, errors, steps and profiles, and every result holds."""
+    rng = random.Random(7)
+    items = [odd_flight(rng) for _ in range(64)]
+    results = _cost_plans(items)
+    ok = [(r, it) for r, it in zip(results, items, strict=True) if not isinstance(r, VnavError)]
+    assert any(isinstance(r, VnavError) for r in results)
+    assert any(r.cruise_altitude_ft < it[0].cruise_altitude_ft for r, it in ok)
+    assert any(any(p.phase == "step_climb" for p in r.phases) for r, _ in ok)
+    assert any(it[0].isa_profile for _, it in ok)
+    assert len({it[1].aircraft.name for _, it in ok}) == len(PLAN_FILES)
+    for r, (plan, _pdb, _route) in ok:
+        check_segments(r, plan.weight_kg)

@@ -1,0 +1,278 @@
+"""From the segment log to FlightResults: times, slow-climb warnings, phases, totals, positions.
+
+Everything here is computed from the rows of the log at once, for all flights: the phases are
+runs of rows of one name (reduced with np.add.reduceat), the totals are reductions of a
+flight's rows, and the printed segments are the rows themselves (made into Segment objects only
+when someone reads them).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from typing import Any, overload
+
+import numpy as np
+
+from vnav_cli.engine.log import BAND, CRUISE, PHASE, SPEED_CHANGE, Rows
+from vnav_cli.engine.result import PHASE_NAMES, FlightResult, Phase, Segment, Totals
+from vnav_cli.engine.run import BAND_FT
+from vnav_cli.engine.schedule import Schedule, tas_kt
+from vnav_cli.engine.state import Status
+
+#: A climb band flown slower than this is beyond the aircraft's climb capability (ft/min).
+MIN_USEFUL_ROC_FPM = 300.0
+_CLIMBS = [PHASE[p] for p in ("climb_ias_250", "climb_ias", "climb_mach", "step_climb")]
+_CLIMB_PHASES = [PHASE[p] for p in ("climb_ias_250", "acceleration", "climb_ias", "climb_mach")]
+_DESCENTS = [PHASE[p] for p in ("descent_mach", "descent_ias", "deceleration", "descent_ias_250")]
+
+
+def with_times(rows: Rows) -> Rows:
+    """The rows with their TAS at both ends and their time (method.md eq. 5).
+
+    A band's time is its distance over the TAS at the middle of the part flown, a speed
+    change's over the mean of its initial and final TAS (method.md 5.2); a cruise leg carries
+    its time, which its fuel needed.
+    """
+    c = rows.cols
+    sched = c["schedule"]
+    start_tas = tas_kt(sched, c["speed0"], c["start_alt"], c["isa"])
+    end_tas = tas_kt(sched, c["speed1"], c["end_alt"], c["isa"])
+    kind = c["kind"]
+    band = kind == BAND
+    time_s = c["time"].copy()
+    if band.any():
+        mid = 0.5 * (c["start_alt"][band] + c["end_alt"][band])
+        mid_tas = tas_kt(sched[band], c["speed0"][band], mid, c["isa"][band])
+        time_s[band] = c["dist"][band] / mid_tas * 3600.0
+    change = kind == SPEED_CHANGE
+    time_s[change] = c["dist"][change] / (0.5 * (start_tas[change] + end_tas[change])) * 3600.0
+    return Rows({**c, "start_tas": start_tas, "end_tas": end_tas, "time": time_s})
+
+
+def warn_slow_climbs(rows: Rows, status: Status, flights: np.ndarray) -> None:
+    """The warning for a climb band slower than 300 ft/min, for rows of `flights` (row index
+    -> flight index in status)."""
+    c = rows.cols
+    climbing = np.isin(c["phase"], _CLIMBS) & (c["kind"] == BAND) & (c["time"] > 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        roc = (c["end_alt"] - c["start_alt"]) / (c["time"] / 60.0)
+    for r in np.flatnonzero(climbing & (roc < MIN_USEFUL_ROC_FPM)):
+        lower = np.floor(c["start_alt"][r] / BAND_FT + 1e-9) * BAND_FT
+        status.warn(
+            int(flights[c["flight"][r]]),
+            f"{PHASE_NAMES[c['phase'][r]]}: the climb through {lower:.0f}-{lower + BAND_FT:.0f} "
+            f"ft at {c['start_w'][r]:.0f} kg is only {roc[r]:.0f} ft/min: above the aircraft's "
+            "climb capability at this weight and temperature",
+        )
+
+
+def warn_skipped_steps(rows: Rows, inputs: Any, status: Status, flights: np.ndarray) -> None:
+    """Warn about planned step climbs a closed flight did not fly (beyond its top of descent)."""
+    c = rows.cols
+    f, phase = c["flight"], c["phase"]
+    step_phase = PHASE["step_climb"]
+    entering = (phase == step_phase) & np.r_[True, (phase[:-1] != step_phase) | (f[:-1] != f[1:])]
+    flown = np.bincount(f[entering], minlength=len(flights))
+    is_climb = np.isin(phase, _CLIMB_PHASES)
+    toc_nm = np.zeros(len(flights))
+    np.maximum.at(toc_nm, f[is_climb], c["end_nm"][is_climb])
+    for k in range(len(flights)):
+        after_toc = [a for a in inputs.step_at_nm[k] if np.isfinite(a) and a > toc_nm[k]]
+        for at_nm in after_toc[flown[k] :]:
+            status.warn(
+                int(flights[k]),
+                f"step climb at {at_nm:g} nm skipped: it would not end before the top of descent",
+            )
+
+
+def results(
+    rows: Rows, inputs: Any, routes: Sequence[Any], aircraft: str, warnings: list[list[str]]
+) -> list[FlightResult]:
+    """One FlightResult per flight of `inputs`, every one of which has rows (closed flights)."""
+    from vnav_cli.route import positions_many
+
+    c = rows.cols
+    m = inputs.m
+    f, phase = c["flight"], c["phase"]
+    n = len(f)
+    first = np.searchsorted(f, np.arange(m), side="left")
+    last = np.searchsorted(f, np.arange(m), side="right") - 1
+    run_start = np.r_[True, (f[1:] != f[:-1]) | (phase[1:] != phase[:-1])]
+    starts = np.flatnonzero(run_start)
+    ends = np.r_[starts[1:], n] - 1
+    phase_fuel = np.add.reduceat(c["fuel"], starts)
+    phase_time = np.add.reduceat(c["time"], starts)
+    fuel = np.add.reduceat(c["fuel"], first)
+    time_s = np.add.reduceat(c["time"], first)
+    end_w = c["start_w"] - c["fuel"]
+    labels = _labels(c)
+    run_flight = f[starts]
+    runs_of = np.searchsorted(run_flight, np.arange(m + 1), side="left")
+    bounds = [
+        np.clip(
+            np.r_[c["start_nm"][first[i]], c["end_nm"][ends[runs_of[i] : runs_of[i + 1]]]],
+            0.0,
+            inputs.length_nm[i],
+        )
+        for i in range(m)
+    ]
+    positions = positions_many(routes, bounds)
+    climb_rows = np.isin(phase, _CLIMB_PHASES)
+    descent_rows = np.isin(phase, _DESCENTS)
+    out = []
+    for i in range(m):
+        lats, lons = positions[i]
+        phases = []
+        for k, (a, b) in enumerate(
+            zip(starts[runs_of[i] : runs_of[i + 1]], ends[runs_of[i] : runs_of[i + 1]], strict=True)
+        ):
+            ra = runs_of[i] + k
+            la, lb = labels[a], labels[b]
+            phases.append(
+                Phase(
+                    phase=PHASE_NAMES[phase[a]],
+                    start_nm=float(c["start_nm"][a]),
+                    end_nm=float(c["end_nm"][b]),
+                    start_altitude_ft=float(c["start_alt"][a]),
+                    end_altitude_ft=float(c["end_alt"][b]),
+                    start_tas_kt=float(c["start_tas"][a]),
+                    end_tas_kt=float(c["end_tas"][b]),
+                    speed=la if la == lb else f"{la}-{lb}",
+                    start_weight_kg=float(c["start_w"][a]),
+                    end_weight_kg=float(end_w[b]),
+                    fuel_kg=float(phase_fuel[ra]),
+                    time_s=float(phase_time[ra]),
+                    n_segments=int(b - a + 1),
+                    start_lat=float(lats[k]),
+                    start_lon=float(lons[k]),
+                    end_lat=float(lats[k + 1]),
+                    end_lon=float(lons[k + 1]),
+                )
+            )
+        lo, hi = first[i], last[i]
+        in_climb = np.flatnonzero(climb_rows[lo : hi + 1])
+        in_descent = np.flatnonzero(descent_rows[lo : hi + 1])
+        ci = float(inputs.cost_index_kg_h[i])
+        totals = Totals(
+            fuel_kg=float(fuel[i]),
+            time_min=float(time_s[i]) / 60.0,
+            cost_kg=float(fuel[i]) + ci * float(time_s[i]) / 3600.0,
+            distance_nm=float(c["end_nm"][hi] - c["start_nm"][lo]),
+            landing_weight_kg=float(end_w[hi]),
+            toc_nm=float(c["end_nm"][lo + in_climb[-1]]) if len(in_climb) else 0.0,
+            tod_nm=float(c["start_nm"][lo + in_descent[0]])
+            if len(in_descent)
+            else float(c["end_nm"][hi]),
+        )
+        out.append(
+            FlightResult(
+                name=inputs.plans[i].name,
+                aircraft=aircraft,
+                cruise_altitude_ft=float(inputs.cruise_altitude_ft[i]),
+                cost_index_kg_h=ci,
+                segments=SegmentView(
+                    rows, labels, int(lo), int(hi) + 1, routes[i], float(inputs.length_nm[i])
+                ),
+                phases=tuple(phases),
+                totals=totals,
+                warnings=tuple(warnings[i]),
+            )
+        )
+    return out
+
+
+def _labels(c: dict[str, np.ndarray]) -> list[str]:
+    """Every row's speed as printed: `290 kt`, `M0.78` or `250 kt-290 kt`."""
+    cache: dict[tuple[int, int, float, float], str] = {}
+    out = []
+    for key in zip(
+        c["kind"].tolist(),
+        c["schedule"].tolist(),
+        c["speed0"].tolist(),
+        c["speed1"].tolist(),
+        strict=True,
+    ):
+        label = cache.get(key)
+        if label is None:
+            kind, sched, s0, s1 = key
+            if kind == SPEED_CHANGE:
+                label = f"{Schedule.IAS.label(s0)}-{Schedule.IAS.label(s1)}"
+            else:
+                label = Schedule(sched).label(s0)
+            cache[key] = label
+        out.append(label)
+    return out
+
+
+class SegmentView(Sequence[Segment]):
+    """One flight's rows of the log as Segment objects, made (with positions) when first read."""
+
+    def __init__(
+        self, rows: Rows, labels: list[str], lo: int, hi: int, route: Any, length_nm: float
+    ) -> None:
+        self._args = (rows, labels, lo, hi, route, length_nm)
+        self._segments: tuple[Segment, ...] | None = None
+
+    def _all(self) -> tuple[Segment, ...]:
+        if self._segments is None:
+            rows, labels, lo, hi, route, length_nm = self._args
+            c = {k: v[lo:hi].tolist() for k, v in rows.cols.items()}
+            bounds = np.clip(np.r_[c["start_nm"][:1], c["end_nm"]], 0.0, length_nm)
+            lats, lons = route.positions(bounds)
+            lats, lons = lats.tolist(), lons.tolist()
+            self._segments = tuple(
+                Segment(
+                    PHASE_NAMES[c["phase"][k]],
+                    c["start_nm"][k],
+                    c["end_nm"][k],
+                    c["start_alt"][k],
+                    c["end_alt"][k],
+                    c["start_tas"][k],
+                    c["end_tas"][k],
+                    labels[lo + k],
+                    c["start_w"][k],
+                    c["fuel"][k],
+                    c["time"][k],
+                    c["isa"][k],
+                    lats[k],
+                    lons[k],
+                    lats[k + 1],
+                    lons[k + 1],
+                )
+                for k in range(hi - lo)
+            )
+        return self._segments
+
+    def __len__(self) -> int:
+        return self._args[3] - self._args[2]
+
+    @overload
+    def __getitem__(self, index: int) -> Segment: ...
+    @overload
+    def __getitem__(self, index: slice) -> tuple[Segment, ...]: ...
+    def __getitem__(self, index: int | slice) -> Segment | tuple[Segment, ...]:
+        return self._all()[index]
+
+    def __iter__(self) -> Iterator[Segment]:
+        return iter(self._all())
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, Sequence):
+            return tuple(self) == tuple(other)
+        return NotImplemented
+
+    def __hash__(self) -> int:
+        return hash(self._all())
+
+    def __repr__(self) -> str:
+        return f"SegmentView({len(self)} segments)"
+
+
+__all__ = [
+    "CRUISE",
+    "SegmentView",
+    "results",
+    "warn_skipped_steps",
+    "warn_slow_climbs",
+    "with_times",
+]

@@ -1,0 +1,102 @@
+"""The band walker, the heart of the method (method.md 5.1-5.4 and 5.8), on arrays of flights.
+
+A climb or descent between two altitudes is walked band by band, each 1,000 ft band looked up
+in a table by its LOWER edge; a band only partly flown costs the fraction (A1 - A0) / 1000 of it
+(paper eq. 7). The weight is updated after every band. Which bands a flight flies does not
+depend on its weight, so they are laid out for all flights first; only the weight (and, with
+an ISA profile, the deviation at the band's start) is carried from band to band.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vnav_cli.engine.log import BAND, PHASE, Log
+from vnav_cli.engine.run import ALT_EPS_FT, BAND_FT, Run
+from vnav_cli.engine.schedule import Schedule
+from vnav_cli.engine.state import FlightState
+from vnav_cli.pdb.table import Table
+
+
+def walk(
+    run: Run,
+    table: Table,
+    phase: str,
+    schedule: Schedule,
+    speed: np.ndarray,
+    state: FlightState,
+    to_altitude_ft: np.ndarray,
+    active: np.ndarray,
+    log: Log,
+    step: np.ndarray | int = -1,
+) -> FlightState:
+    """Climb or descend the active flights to `to_altitude_ft`; the others stay as they are."""
+    alt0 = state.altitude_ft
+    climbing = to_altitude_ft > alt0
+    remaining = np.abs(to_altitude_ft - alt0)
+    go = active & (remaining > ALT_EPS_FT)
+    end_state = FlightState(
+        state.distance_nm, np.where(active, to_altitude_ft, alt0), state.weight_kg
+    )
+    if not go.any():
+        return end_state
+    lower0 = np.where(
+        climbing,
+        np.floor(alt0 / BAND_FT + 1e-9) * BAND_FT,
+        np.ceil(alt0 / BAND_FT - 1e-9) * BAND_FT - BAND_FT,
+    )
+    n_bands = int(np.max(np.where(go, np.ceil(remaining / BAND_FT), 0.0))) + 1
+    j = np.arange(n_bands, dtype=np.float64)[:, None]
+    lowers = lower0 + np.where(climbing, BAND_FT, -BAND_FT) * j  # (bands, flights)
+    ends = np.where(
+        climbing, np.minimum(lowers + BAND_FT, to_altitude_ft), np.maximum(lowers, to_altitude_ft)
+    )
+    starts = np.vstack([alt0[None, :], ends[:-1]])
+    valid = go & np.where(
+        climbing, to_altitude_ft - starts > ALT_EPS_FT, starts - to_altitude_ft > ALT_EPS_FT
+    )
+    fractions = np.abs(ends - starts) / BAND_FT
+    d, w = state.distance_nm, state.weight_kg
+    cols: dict[str, list[np.ndarray]] = {
+        k: [] for k in ("start_nm", "start_w", "isa", "fuel", "dist")
+    }
+    used = 0
+    for k in range(n_bands):
+        v = valid[k]
+        if not v.any():
+            break
+        used += 1
+        isa = run.isa_at(d)
+        run.check_weight(w, v)
+        fuel, dist = run.lookup(table, [speed, w, isa, lowers[k]], v)
+        fuel = fuel * fractions[k]
+        dist = dist * fractions[k]
+        for name, value in (
+            ("start_nm", d),
+            ("start_w", w),
+            ("isa", isa),
+            ("fuel", fuel),
+            ("dist", dist),
+        ):
+            cols[name].append(value)
+        d = np.where(v, d + dist, d)
+        w = np.where(v, w - fuel, w)
+    block = {name: np.vstack(values) for name, values in cols.items()}
+    log.add(
+        valid[:used],
+        phase=PHASE[phase],
+        schedule=int(schedule),
+        kind=BAND,
+        step=step,
+        speed0=speed,
+        speed1=speed,
+        start_nm=block["start_nm"],
+        end_nm=block["start_nm"] + block["dist"],
+        dist=block["dist"],
+        start_alt=starts[:used],
+        end_alt=ends[:used],
+        start_w=block["start_w"],
+        fuel=block["fuel"],
+        isa=block["isa"],
+    )
+    return FlightState(d, end_state.altitude_ft, w)

@@ -1,0 +1,132 @@
+"""A flight at one cruise altitude: climb, first TOD estimate, and the passes that close on the
+destination (method.md section 5 steps 5 and 9), on arrays of flights.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from vnav_cli import atmosphere as atm
+from vnav_cli.engine.climb import climb
+from vnav_cli.engine.cruise import Enroute
+from vnav_cli.engine.descent import descend
+from vnav_cli.engine.log import Log, Rows
+from vnav_cli.engine.run import BAND_FT, START_ALTITUDE_FT, Run
+from vnav_cli.engine.state import FlightState
+from vnav_cli.errors import VnavError
+
+MAX_TOD_ITERATIONS = 30
+#: A rough descent gradient (nm per 1,000 ft) used only to guess the cruise length up front.
+_DESCENT_NM_PER_1000_FT = 3.2
+
+
+@dataclass
+class Attempt:
+    """What flying at one cruise altitude gave, per flight.
+
+    `fits`: the climb and the estimated descent fit in the route; `closed`: a closing pass
+    ended within the tolerance (its rows are in `rows`); `no_room`: even a TOD at the TOC ends
+    past the destination. A flight that is none of these has failed (run.status says why).
+    """
+
+    climb_rows: Rows
+    rows: Rows  # climb, cruise and descent of the closed flights
+    fits: np.ndarray
+    closed: np.ndarray
+    no_room: np.ndarray
+    needed_nm: np.ndarray  # climb + estimated descent distance
+    enroute_warnings: list[list[str]]  # warnings of the en-route part (step climbs before TOC)
+
+
+def fly(run: Run) -> Attempt:
+    """Cost every flight at its input cruise altitude."""
+    inp, m = run.inputs, run.m
+    climb_log = Log()
+    toc = climb(run, inp.cruise_altitude_ft, climb_log)
+    climb_rows = climb_log.rows()
+    tod_w = _estimate_tod_weight_kg(run, toc)
+    est = FlightState(np.zeros(m), toc.altitude_ft, tod_w)
+    est_end = descend(run, est, run.status.alive.copy(), Log())
+    needed = toc.distance_nm + est_end.distance_nm
+    fits = run.status.alive & (needed <= inp.length_nm)
+    before = [list(w) for w in run.status.warnings]
+    enroute = Enroute(run, toc, fits)
+    enroute_warnings = [w[len(b) :] for w, b in zip(run.status.warnings, before, strict=True)]
+    closed, no_room, rows = _close(run, enroute, toc, est_end.distance_nm, fits)
+    return Attempt(
+        climb_rows,
+        Rows.concat([climb_rows.select(closed[climb_rows["flight"]]), rows]),
+        fits,
+        closed,
+        no_room,
+        needed,
+        enroute_warnings,
+    )
+
+
+def _estimate_tod_weight_kg(run: Run, toc: FlightState) -> np.ndarray:
+    """A first guess of the weight at the TOD: the TOC weight less a cruise at the TOC fuel flow.
+
+    Placing the first TOD with a descent from this weight, rather than from the TOC weight,
+    usually closes on the destination at the first pass and saves one descent computation.
+    """
+    inp, table = run.inputs, run.pdb.cruise_mach
+    alt, mach = toc.altitude_ft, inp.cruise_mach
+    guess_nm = (alt - START_ALTITUDE_FT) / BAND_FT * _DESCENT_NM_PER_1000_FT
+    cruise_nm = inp.length_nm - toc.distance_nm - guess_nm
+    cruising = run.status.alive & (cruise_nm > 0.0)
+    isa = run.isa_at(toc.distance_nm)
+    hours = cruise_nm / atm.mach_to_tas_kt(mach, alt, isa)
+    floor_kg = max(run.oew_kg, float(table.bounds("weight_kg")[0]))
+    (ff,) = run.lookup(table, [mach, toc.weight_kg, isa, alt], cruising)
+    mid_kg = np.maximum(toc.weight_kg - 0.5 * ff * hours, floor_kg)  # the flow at mid-cruise
+    (ff,) = run.lookup(table, [mach, mid_kg, isa, alt], cruising)
+    return np.where(cruising, np.maximum(toc.weight_kg - ff * hours, floor_kg), toc.weight_kg)
+
+
+def _close(
+    run: Run, enroute: Enroute, toc: FlightState, estimate_nm: np.ndarray, active: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, Rows]:
+    """Move each TOD until its descent ends within the tolerance short of the destination.
+
+    The descent is recomputed from each new TOD weight and altitude (method.md 5.9). The target
+    is the middle of the tolerance window, which converges in two or three passes.
+    """
+    inp, status = run.inputs, run.status
+    tol, length = inp.tolerance_nm, inp.length_nm
+    tod = np.maximum(length - estimate_nm - 0.5 * tol, toc.distance_nm)
+    open_ = active & status.alive
+    closed = np.zeros(run.m, dtype=bool)
+    no_room = np.zeros(run.m, dtype=bool)
+    kept: list[Rows] = []
+    for _ in range(MAX_TOD_ITERATIONS):
+        if not open_.any():
+            break
+        log = Log()
+        cruising = open_ & (tod > toc.distance_nm + 1e-9)
+        tod_state = toc.where(cruising, enroute.cut(tod, cruising, log))
+        end = descend(run, tod_state, open_, log)
+        error_nm = end.distance_nm - length  # > 0: past the destination
+        ok = open_ & status.alive & (error_nm >= -tol) & (error_nm <= 1e-6)
+        past = open_ & status.alive & ~ok & (error_nm > 1e-6)
+        stuck = past & (tod_state.distance_nm <= toc.distance_nm + 1e-9)
+        if ok.any():
+            rows = log.rows()
+            kept.append(rows.select(ok[rows["flight"]]))
+        closed |= ok
+        no_room |= stuck
+        open_ &= status.alive & ~ok & ~stuck
+        tod = np.where(
+            open_, np.maximum(tod_state.distance_nm - error_nm - 0.5 * tol, toc.distance_nm), tod
+        )
+    for i in np.flatnonzero(open_ & status.alive):
+        status.fail(
+            int(i),
+            VnavError(
+                f"{inp.plans[i].source}: the top-of-descent iteration did not close on the "
+                f"destination within {tol[i]:g} nm after {MAX_TOD_ITERATIONS} passes"
+            ),
+        )
+    return closed, no_room, Rows.concat(kept)

@@ -1,0 +1,140 @@
+"""The plans of a batch as arrays, built once: the engine's only loop over plans."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, fields, replace
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class IsaSampler:
+    """ISA deviation (C) along each flight's route: a constant or a profile, on flat arrays.
+
+    Row i holds flight i's profile points (`at_nm` ascending, `isa_dev_c`), padded with +inf
+    distances and the last value; a constant is a profile of one point. Between points the
+    deviation is linear; before the first and after the last it is held (FlightPlan.isa_dev_at).
+    """
+
+    at_nm: np.ndarray  # (flights, points)
+    isa_dev_c: np.ndarray  # (flights, points)
+
+    @property
+    def constant(self) -> bool:
+        """Every flight has one deviation for its whole route."""
+        return self.at_nm.shape[1] == 1
+
+    def at(self, distance_nm: np.ndarray) -> np.ndarray:
+        """The deviation of each flight at its distance along the route."""
+        if self.constant:
+            return self.isa_dev_c[:, 0]
+        x, y = self.at_nm, self.isa_dev_c
+        i = np.sum(x <= distance_nm[:, None], axis=1)
+        rows = np.arange(len(i))
+        j = np.clip(i, 1, x.shape[1] - 1)
+        x0, y0, x1, y1 = x[rows, j - 1], y[rows, j - 1], x[rows, j], y[rows, j]
+        with np.errstate(invalid="ignore"):
+            inside = y0 + (y1 - y0) * (distance_nm - x0) / (x1 - x0)
+        last = y[rows, -1]
+        return np.where(i == 0, y[:, 0], np.where(i >= _count(x), last, inside))
+
+    def take(self, rows: np.ndarray) -> IsaSampler:
+        return IsaSampler(self.at_nm[rows], self.isa_dev_c[rows])
+
+
+def _count(x: np.ndarray) -> np.ndarray:
+    """How many real (finite) points each row holds."""
+    return np.sum(np.isfinite(x), axis=1)
+
+
+@dataclass(frozen=True)
+class FlightInputs:
+    """One row per flight: the plan's figures, its route length, its steps and ISA profile."""
+
+    plans: tuple[Any, ...]  # the FlightPlans, for names and messages
+    length_nm: np.ndarray
+    weight_kg: np.ndarray
+    cruise_altitude_ft: np.ndarray
+    cruise_mach: np.ndarray
+    climb_ias_kt: np.ndarray
+    climb_mach: np.ndarray
+    descent_mach: np.ndarray
+    descent_ias_kt: np.ndarray
+    low_climb_ias_kt: np.ndarray  # 250 kt below 10,000 ft, or the climb IAS if lower
+    low_descent_ias_kt: np.ndarray
+    spacing_nm: np.ndarray
+    tolerance_nm: np.ndarray
+    cost_index_kg_h: np.ndarray
+    step_at_nm: np.ndarray  # (flights, steps), +inf padded
+    step_altitude_ft: np.ndarray  # (flights, steps)
+    isa: IsaSampler
+
+    @property
+    def m(self) -> int:
+        return len(self.plans)
+
+    def take(self, rows: np.ndarray, **arrays: np.ndarray) -> FlightInputs:
+        """These rows (repeats allowed), with some arrays replaced (e.g. cruise_altitude_ft)."""
+        out: dict[str, Any] = {}
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name == "plans":
+                out[f.name] = tuple(value[i] for i in rows)
+            elif f.name == "isa":
+                out[f.name] = value.take(rows)
+            else:
+                out[f.name] = value[rows]
+        out.update(arrays)
+        return replace(self, **out)
+
+
+def flight_inputs(plans: Sequence[Any], routes: Sequence[Any]) -> FlightInputs:
+    """Arrays of the plans' figures (FlightPlan objects) and their routes' lengths."""
+
+    def arr(name: str) -> np.ndarray:
+        return np.array([float(getattr(p, name)) for p in plans], dtype=np.float64)
+
+    low = arr("low_ias_kt")
+    climb_ias, descent_ias = arr("climb_ias_kt"), arr("descent_ias_kt")
+    n_steps = max((len(p.step_climbs) for p in plans), default=0)
+    step_at = np.full((len(plans), n_steps), np.inf)
+    step_alt = np.zeros((len(plans), n_steps))
+    for i, p in enumerate(plans):
+        for j, s in enumerate(p.step_climbs):
+            step_at[i, j], step_alt[i, j] = s.at_nm, s.altitude_ft
+    profiles = [tuple(getattr(p, "isa_profile", ()) or ()) for p in plans]
+    n_points = max((len(q) for q in profiles), default=1) or 1
+    at = np.full((len(plans), n_points), np.inf)
+    isa = np.zeros((len(plans), n_points))
+    for i, (p, q) in enumerate(zip(plans, profiles, strict=True)):
+        if not q:
+            at[i, 0], isa[i, :] = 0.0, float(p.isa_dev_at(0.0))
+            if n_points > 1:
+                at[i, 1:] = np.inf
+            continue
+        for j, (x, y) in enumerate(q):
+            at[i, j], isa[i, j] = x, y
+        isa[i, len(q) :] = q[-1][1]
+    if n_points == 1:
+        at[:, 0] = 0.0
+    return FlightInputs(
+        plans=tuple(plans),
+        length_nm=np.array([float(r.length_nm) for r in routes], dtype=np.float64),
+        weight_kg=arr("weight_kg"),
+        cruise_altitude_ft=arr("cruise_altitude_ft"),
+        cruise_mach=arr("cruise_mach"),
+        climb_ias_kt=climb_ias,
+        climb_mach=arr("climb_mach"),
+        descent_mach=arr("descent_mach"),
+        descent_ias_kt=descent_ias,
+        low_climb_ias_kt=np.minimum(low, climb_ias),
+        low_descent_ias_kt=np.minimum(low, descent_ias),
+        spacing_nm=arr("waypoint_spacing_nm"),
+        tolerance_nm=arr("tolerance_nm"),
+        cost_index_kg_h=arr("cost_index_kg_h"),
+        step_at_nm=step_at,
+        step_altitude_ft=step_alt,
+        isa=IsaSampler(at, isa),
+    )

@@ -1,0 +1,108 @@
+"""The segment log: every band, speed change and cruise leg flown, as columns of rows.
+
+Phases append blocks of rows as they fly them (a block is one step for every flight in a mask,
+or a whole walk of bands); `rows()` gathers them flight by flight, in the order flown. A flight's
+phases, its totals and its printed segments all come from these rows, so one flight's output
+and a batch's come from the same place.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from vnav_cli.engine.result import PHASE_NAMES
+
+PHASE = {name: code for code, name in enumerate(PHASE_NAMES)}
+
+#: Row kinds: how a row's time is computed from its distance and speeds.
+BAND, SPEED_CHANGE, CRUISE = 0, 1, 2
+
+FLOAT_COLUMNS = (
+    "speed0",  # the scheduled speed (kt or Mach); a speed change's initial IAS
+    "speed1",  # a speed change's final IAS; otherwise the scheduled speed again
+    "start_nm",
+    "end_nm",
+    "start_alt",
+    "end_alt",
+    "start_w",
+    "fuel",
+    "dist",  # the band's or leg's distance as looked up (end_nm - start_nm up to rounding)
+    "isa",
+    "time",  # seconds; NaN until Rows.with_times computes it (cruise rows carry theirs)
+)
+INT_COLUMNS = ("flight", "phase", "schedule", "kind", "step")
+COLUMNS = INT_COLUMNS + FLOAT_COLUMNS
+
+
+@dataclass
+class Rows:
+    """Rows of the log, one array per column, grouped by flight in flown order."""
+
+    cols: dict[str, np.ndarray]
+
+    def __len__(self) -> int:
+        return len(self.cols["flight"])
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.cols[name]
+
+    def select(self, keep: np.ndarray) -> Rows:
+        """The rows where `keep` is True (a boolean array) or at these indices."""
+        return Rows({k: v[keep] for k, v in self.cols.items()})
+
+    @staticmethod
+    def concat(parts: list[Rows]) -> Rows:
+        """Rows of several logs, regrouped by flight; within a flight, in the parts' order."""
+        parts = [p for p in parts if len(p)]
+        if not parts:
+            return empty_rows()
+        cols = {k: np.concatenate([p.cols[k] for p in parts]) for k in COLUMNS}
+        order = np.argsort(cols["flight"], kind="stable")
+        return Rows({k: v[order] for k, v in cols.items()})
+
+
+def empty_rows() -> Rows:
+    return Rows(
+        {
+            **{k: np.zeros(0, dtype=np.intp) for k in INT_COLUMNS},
+            **{k: np.zeros(0) for k in FLOAT_COLUMNS},
+        }
+    )
+
+
+class Log:
+    """Blocks of rows appended as flights fly them."""
+
+    def __init__(self) -> None:
+        self._blocks: list[Rows] = []
+
+    def add(self, mask: np.ndarray, **cols: object) -> None:
+        """Rows for the flights (and bands) where `mask` is True.
+
+        `mask` is (flights,) for one step or (bands, flights) for a walk; every column is an
+        array of that shape or a scalar. Rows are kept flight by flight, then band by band.
+        """
+        mask = np.asarray(mask, dtype=bool)
+        if not mask.any():
+            return
+        flat = mask.T if mask.ndim == 2 else mask
+        m = mask.shape[-1]
+        flight = np.broadcast_to(np.arange(m), mask.shape)
+        out: dict[str, np.ndarray] = {"flight": (flight.T if mask.ndim == 2 else flight)[flat]}
+        for k in COLUMNS[1:]:
+            v = np.broadcast_to(np.asarray(cols[k] if k in cols else _DEFAULTS[k]), mask.shape)
+            out[k] = (v.T if mask.ndim == 2 else v)[flat]
+        self._blocks.append(Rows(out))
+
+    def add_rows(self, rows: Rows) -> None:
+        """Rows already made (e.g. the part of the cruise before a TOD)."""
+        if len(rows):
+            self._blocks.append(rows)
+
+    def rows(self) -> Rows:
+        return Rows.concat(self._blocks)
+
+
+_DEFAULTS: dict[str, object] = {"step": -1, "time": np.nan, "kind": BAND}

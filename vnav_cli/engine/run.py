@@ -1,0 +1,103 @@
+"""What every phase needs: the PDB, the flights' inputs and status, and lookups that flag.
+
+A lookup outside a table's grid, a weight below the OEW or a speed pair with no crossover
+does not raise half way through an array: the flight it concerns is failed with the error a
+user would read (`Status.fail`) and the others fly on.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any
+
+import numpy as np
+
+from vnav_cli import atmosphere as atm
+from vnav_cli.engine.inputs import FlightInputs
+from vnav_cli.engine.state import Status
+from vnav_cli.errors import VnavError
+from vnav_cli.pdb.table import Table
+
+#: Altitudes closer than this are the same altitude (ft): float round-off, not a band.
+ALT_EPS_FT = 1e-6
+BAND_FT = 1000.0
+START_ALTITUDE_FT = 2000.0  # the method starts and ends at 2,000 ft (method.md 5.1)
+SPEED_LIMIT_ALTITUDE_FT = 10000.0  # 250 kt below it
+
+
+@dataclass(frozen=True)
+class Run:
+    """The PDB and the flights being costed together (all of one aircraft)."""
+
+    pdb: Any  # vnav_cli.pdb.format.Pdb
+    inputs: FlightInputs
+    status: Status
+
+    @property
+    def m(self) -> int:
+        return self.inputs.m
+
+    @property
+    def oew_kg(self) -> float:
+        return float(self.pdb.aircraft.oew_kg)
+
+    def with_status(self, status: Status) -> Run:
+        return replace(self, status=status)
+
+    def isa_at(self, distance_nm: np.ndarray) -> np.ndarray:
+        return self.inputs.isa.at(distance_nm)
+
+    def lookup(self, table: Table, coords: list[np.ndarray], mask: np.ndarray) -> tuple[Any, ...]:
+        """Every output of a table for every flight; flights in mask outside the grid fail."""
+        values, outside = table.lookup_all_masked(*coords)
+        bad = mask & outside
+        if bad.any():
+            for i in np.flatnonzero(bad):
+                self.status.fail(int(i), table.range_error(*(float(c[i]) for c in coords)))
+        return values
+
+    def speed_change(
+        self,
+        table: Table,
+        weight_kg: np.ndarray,
+        ias_kt: np.ndarray,
+        delta_ias_kt: np.ndarray,
+        isa_dev_c: np.ndarray,
+        mask: np.ndarray,
+    ) -> tuple[Any, ...]:
+        """A Climb acceleration or Deceleration row at 10,000 ft; the ISA axis is optional."""
+        coords = [weight_kg, ias_kt, np.full(self.m, SPEED_LIMIT_ALTITUDE_FT), delta_ias_kt]
+        if table.has_axis("isa_dev_c"):
+            coords.append(isa_dev_c)
+        return self.lookup(table, coords, mask)
+
+    def check_weight(self, weight_kg: np.ndarray, mask: np.ndarray) -> None:
+        """A weight below the OEW: the plan's weight cannot carry the fuel the route burns."""
+        low = mask & (weight_kg < self.oew_kg)
+        if not low.any():
+            return
+        for i in np.flatnonzero(low):
+            plan = self.inputs.plans[i]
+            self.status.fail(
+                int(i),
+                VnavError(
+                    f"{plan.source}: the weight falls to {weight_kg[i]:.0f} kg, below the "
+                    f"aircraft's OEW {self.oew_kg:.0f} kg, before the flight ends: weight_kg "
+                    f"{plan.weight_kg:g} cannot carry the fuel this route burns"
+                ),
+            )
+
+    def crossover_ft(self, ias_kt: np.ndarray, mach: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """Crossover altitudes; a flight in mask whose pair has none in the atmosphere fails."""
+        safe_ias = np.where(mask, ias_kt, 250.0)
+        safe_mach = np.where(mask, mach, 0.78)
+        try:
+            return np.asarray(atm.crossover_altitude_ft(safe_ias, safe_mach), dtype=float)
+        except VnavError:
+            out = np.full(self.m, SPEED_LIMIT_ALTITUDE_FT)
+            for i in np.flatnonzero(mask):
+                try:
+                    out[i] = atm.crossover_altitude_ft(safe_ias[i : i + 1], safe_mach[i : i + 1])[0]
+                except VnavError as exc:
+                    self.status.fail(int(i), exc)
+            return out

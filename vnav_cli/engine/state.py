@@ -1,0 +1,49 @@
+"""Where each flight of a batch is, and what has gone wrong or is worth a warning."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from vnav_cli.errors import VnavError
+
+
+@dataclass(frozen=True)
+class FlightState:
+    """Along-track distance, pressure altitude and gross weight of every flight."""
+
+    distance_nm: np.ndarray
+    altitude_ft: np.ndarray
+    weight_kg: np.ndarray
+
+    def where(self, mask: np.ndarray, other: FlightState) -> FlightState:
+        """`other` for the flights in mask, this state for the rest."""
+        return FlightState(
+            np.where(mask, other.distance_nm, self.distance_nm),
+            np.where(mask, other.altitude_ft, self.altitude_ft),
+            np.where(mask, other.weight_kg, self.weight_kg),
+        )
+
+    def take(self, rows: np.ndarray) -> FlightState:
+        return FlightState(self.distance_nm[rows], self.altitude_ft[rows], self.weight_kg[rows])
+
+
+class Status:
+    """Per flight: the first error met (the flight is then dead) and the warnings, in order."""
+
+    def __init__(self, m: int) -> None:
+        self.alive = np.ones(m, dtype=bool)
+        self.errors: list[VnavError | None] = [None] * m
+        self.warnings: list[list[str]] = [[] for _ in range(m)]
+
+    def fail(self, i: int, error: VnavError) -> None:
+        """Record a flight's error unless it already has one; it flies on, ignored."""
+        if self.alive[i]:
+            self.alive[i] = False
+            self.errors[i] = error
+
+    def warn(self, i: int, message: str) -> None:
+        """Record a warning once."""
+        if message not in self.warnings[i]:
+            self.warnings[i].append(message)
