@@ -57,9 +57,7 @@ def walk(
     )
     fractions = np.abs(ends - starts) / BAND_FT
     d, w = state.distance_nm, state.weight_kg
-    cols: dict[str, list[np.ndarray]] = {
-        k: [] for k in ("start_nm", "start_w", "isa", "fuel", "dist")
-    }
+    start_nm, start_w, isas, fuels, dists = (np.empty_like(starts) for _ in range(5))
     used = 0
     for k in range(n_bands):
         v = valid[k]
@@ -71,17 +69,16 @@ def walk(
         fuel, dist = run.lookup(table, [speed, w, isa, lowers[k]], v)
         fuel = fuel * fractions[k]
         dist = dist * fractions[k]
-        for name, value in (
-            ("start_nm", d),
-            ("start_w", w),
-            ("isa", isa),
-            ("fuel", fuel),
-            ("dist", dist),
-        ):
-            cols[name].append(value)
+        start_nm[k], start_w[k], isas[k], fuels[k], dists[k] = d, w, isa, fuel, dist
         d = np.where(v, d + dist, d)
         w = np.where(v, w - fuel, w)
-    block = {name: np.vstack(values) for name, values in cols.items()}
+    block = {
+        "start_nm": start_nm[:used],
+        "start_w": start_w[:used],
+        "isa": isas[:used],
+        "fuel": fuels[:used],
+        "dist": dists[:used],
+    }
     log.add(
         valid[:used],
         phase=PHASE[phase],

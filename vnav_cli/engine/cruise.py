@@ -19,18 +19,48 @@ from vnav_cli.engine.state import FlightState, Status
 
 
 def cruise_leg(
-    run: Run, start: FlightState, end_nm: np.ndarray, mask: np.ndarray, log: Log
-) -> FlightState:
-    """One cruise leg per flight in mask: fuel = fuel flow (start weight) x distance / TAS."""
+    run: Run,
+    start: FlightState,
+    end_nm: np.ndarray,
+    mask: np.ndarray,
+    tas_kt: np.ndarray | None = None,
+) -> tuple[dict[str, np.ndarray], FlightState]:
+    """One cruise leg per flight in mask: fuel = fuel flow (start weight) x distance / TAS.
+
+    Returns the leg's log columns and the states at its end. `tas_kt`, when given, is the
+    TAS at the start state (the same altitude and deviation give the same TAS).
+    """
     inp = run.inputs
     isa = run.isa_at(start.distance_nm)
     w, alt, mach = start.weight_kg, start.altitude_ft, inp.cruise_mach
     run.check_weight(w, mask)
     (ff_kg_h,) = run.lookup(run.pdb.cruise_mach, [mach, w, isa, alt], mask)
-    tas = atm.mach_to_tas_kt(mach, alt, isa)
+    tas = atm.mach_to_tas_kt(mach, alt, isa) if tas_kt is None else tas_kt
     dist = end_nm - start.distance_nm
     time_s = dist / tas * 3600.0
     fuel = ff_kg_h * time_s / 3600.0
+    cols = {
+        "start_nm": start.distance_nm,
+        "end_nm": end_nm,
+        "dist": dist,
+        "start_alt": alt,
+        "start_w": w,
+        "fuel": fuel,
+        "isa": isa,
+        "time": time_s,
+    }
+    end = FlightState(np.where(mask, end_nm, start.distance_nm), alt, np.where(mask, w - fuel, w))
+    return cols, end
+
+
+def log_legs(
+    log: Log, masks: list[np.ndarray], legs: list[dict[str, np.ndarray]], mach: np.ndarray
+) -> None:
+    """Cruise legs flown one after the other (a mask and the columns of each), as one block."""
+    if not masks:
+        return
+    mask = np.vstack(masks) if len(masks) > 1 else masks[0]
+    cols = {k: np.vstack([c[k] for c in legs]) if len(legs) > 1 else legs[0][k] for k in legs[0]}
     log.add(
         mask,
         phase=PHASE["cruise"],
@@ -38,17 +68,9 @@ def cruise_leg(
         kind=CRUISE,
         speed0=mach,
         speed1=mach,
-        start_nm=start.distance_nm,
-        end_nm=end_nm,
-        dist=dist,
-        start_alt=alt,
-        end_alt=alt,
-        start_w=w,
-        fuel=fuel,
-        isa=isa,
-        time=time_s,
+        end_alt=cols["start_alt"],
+        **cols,
     )
-    return start.where(mask, FlightState(end_nm, alt, w - fuel))
 
 
 class Enroute:
@@ -81,21 +103,32 @@ class Enroute:
         n_steps = inp.step_at_nm.shape[1]
         rows = np.arange(run.m)
         max_alt = float(run.pdb.aircraft.max_altitude_ft)
+        mach, spacing = inp.cruise_mach, inp.spacing_nm
+        # with one deviation per flight, the TAS changes only with the altitude
+        fixed_tas = inp.isa.constant
+        tas = (
+            atm.mach_to_tas_kt(mach, self._state.altitude_ft, inp.isa.at(rows))
+            if fixed_tas
+            else None
+        )
+        masks: list[np.ndarray] = []
+        legs: list[dict[str, np.ndarray]] = []
+        st = self._state
         while True:
-            st = self._state
             need = self._active & run.status.alive & (st.distance_nm < target_nm)
             if not need.any():
                 break
-            has_step = self._next < n_steps
-            nxt = np.minimum(self._next, max(n_steps - 1, 0))
-            next_at = (
-                np.where(has_step, inp.step_at_nm[rows, nxt], np.inf)
-                if n_steps
-                else (np.full(run.m, np.inf))
-            )
-            due = need & has_step & (st.distance_nm >= next_at - 1e-9)
             alive_before = run.status.alive.copy()
-            if due.any():
+            if n_steps:
+                has_step = self._next < n_steps
+                nxt = np.minimum(self._next, n_steps - 1)
+                next_at = np.where(has_step, inp.step_at_nm[rows, nxt], np.inf)
+                due = need & has_step & (st.distance_nm >= next_at - 1e-9)
+            else:
+                next_at, due = inp.length_nm, None
+            if due is not None and due.any():
+                log_legs(self._log, masks, legs, mach)
+                masks, legs = [], []
                 target_alt = np.minimum(inp.step_altitude_ft[rows, nxt], max_alt)
                 st = walk(
                     run,
@@ -111,21 +144,30 @@ class Enroute:
                 )
                 self._next = np.where(due, self._next + 1, self._next)
                 self._leg_start_nm = np.where(due, st.distance_nm, self._leg_start_nm)
-            leg = need & ~due
+                if tas is not None:
+                    tas = np.where(
+                        due, atm.mach_to_tas_kt(mach, st.altitude_ft, inp.isa.at(rows)), tas
+                    )
+                leg = need & ~due
+            else:
+                leg = need
             if leg.any():
                 # Waypoints are equidistant from where this run of cruise started (TOC or the
                 # end of a step climb); the leg before a step climb is whatever remains.
-                spacing = inp.spacing_nm
                 k = np.round((st.distance_nm - self._leg_start_nm) / spacing)
                 end = self._leg_start_nm + (k + 1.0) * spacing
                 end = np.minimum(np.minimum(end, next_at), inp.length_nm)
                 # past the route's end (a step climb can end there): only for the TOD search
                 end = np.where(end <= st.distance_nm + 1e-9, st.distance_nm + spacing, end)
-                st = cruise_leg(run, st, end, leg, self._log)
+                cols, st = cruise_leg(run, st, end, leg, tas)
+                masks.append(leg)
+                legs.append(cols)
             failed = alive_before & ~run.status.alive
-            self._error_nm = np.where(failed, self._state.distance_nm, self._error_nm)
+            if failed.any():
+                self._error_nm = np.where(failed, self._state.distance_nm, self._error_nm)
             self._state = st
-            self._rows = None
+        log_legs(self._log, masks, legs, mach)
+        self._rows = None
 
     def cut(self, tod_nm: np.ndarray, mask: np.ndarray, log: Log) -> FlightState:
         """The en-route part up to each flight's TOD (mask), appended to log; the TOD states.
@@ -160,9 +202,12 @@ class Enroute:
             at_end = FlightState(rows["end_nm"][lr], rows["end_alt"][lr], end_w)
             start = start.where(mask & (last > first), at_end.where(has_cut, at_cut))
         partial = mask & (tod_nm > start.distance_nm + 1e-9)
-        return cruise_leg(
-            self._main, start, np.where(partial, tod_nm, start.distance_nm), partial, log
-        )
+        if not partial.any():
+            return start
+        end_nm = np.where(partial, tod_nm, start.distance_nm)
+        cols, end = cruise_leg(self._main, start, end_nm, partial)
+        log_legs(log, [partial], [cols], self._main.inputs.cruise_mach)
+        return end
 
 
 def _first_of_run(flight: np.ndarray, step: np.ndarray) -> np.ndarray:

@@ -9,6 +9,7 @@ and a batch's come from the same place.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -78,22 +79,29 @@ class Log:
     def __init__(self) -> None:
         self._blocks: list[Rows] = []
 
-    def add(self, mask: np.ndarray, **cols: object) -> None:
+    def add(self, mask: np.ndarray, **cols: Any) -> None:
         """Rows for the flights (and bands) where `mask` is True.
 
-        `mask` is (flights,) for one step or (bands, flights) for a walk; every column is an
-        array of that shape or a scalar. Rows are kept flight by flight, then band by band.
+        `mask` is (flights,) for one step or (bands, flights) for a walk; a column is a scalar,
+        a (flights,) array or an array of the mask's shape. Rows are kept flight by flight,
+        then band by band.
         """
-        mask = np.asarray(mask, dtype=bool)
-        if not mask.any():
+        if mask.ndim == 1:
+            (flight,) = np.nonzero(mask)
+            band = None
+        else:
+            flight, band = np.nonzero(mask.T)
+        if not len(flight):
             return
-        flat = mask.T if mask.ndim == 2 else mask
-        m = mask.shape[-1]
-        flight = np.broadcast_to(np.arange(m), mask.shape)
-        out: dict[str, np.ndarray] = {"flight": (flight.T if mask.ndim == 2 else flight)[flat]}
+        out: dict[str, np.ndarray] = {"flight": flight}
         for k in COLUMNS[1:]:
-            v = np.broadcast_to(np.asarray(cols[k] if k in cols else _DEFAULTS[k]), mask.shape)
-            out[k] = (v.T if mask.ndim == 2 else v)[flat]
+            v = cols[k] if k in cols else _DEFAULTS[k]
+            if np.ndim(v) == 0:
+                out[k] = np.full(len(flight), v, dtype=np.intp if k in INT_COLUMNS else float)
+            elif band is None or np.ndim(v) == 1:
+                out[k] = np.asarray(v)[flight]
+            else:
+                out[k] = np.asarray(v)[band, flight]
         self._blocks.append(Rows(out))
 
     def add_rows(self, rows: Rows) -> None:
@@ -105,4 +113,4 @@ class Log:
         return Rows.concat(self._blocks)
 
 
-_DEFAULTS: dict[str, object] = {"step": -1, "time": np.nan, "kind": BAND}
+_DEFAULTS: dict[str, Any] = {"step": -1, "time": np.nan, "kind": BAND}
