@@ -67,22 +67,21 @@ def warn_slow_climbs(rows: Rows, status: Status, flights: np.ndarray) -> None:
 
 
 def warn_skipped_steps(rows: Rows, inputs: Any, status: Status, flights: np.ndarray) -> None:
-    """Warn about planned step climbs a closed flight did not fly (beyond its top of descent)."""
+    """Warn about planned step climbs after the TOC that a closed flight did not fly."""
     c = rows.cols
-    f, phase = c["flight"], c["phase"]
-    step_phase = PHASE["step_climb"]
-    entering = (phase == step_phase) & np.r_[True, (phase[:-1] != step_phase) | (f[:-1] != f[1:])]
-    flown = np.bincount(f[entering], minlength=len(flights))
+    f, phase, step = c["flight"], c["phase"], c["step"]
+    flown = {(int(a), int(b)) for a, b in zip(f[step >= 0], step[step >= 0], strict=True)}
     is_climb = np.isin(phase, _CLIMB_PHASES)
     toc_nm = np.zeros(len(flights))
     np.maximum.at(toc_nm, f[is_climb], c["end_nm"][is_climb])
     for k in range(len(flights)):
-        after_toc = [a for a in inputs.step_at_nm[k] if np.isfinite(a) and a > toc_nm[k]]
-        for at_nm in after_toc[flown[k] :]:
-            status.warn(
-                int(flights[k]),
-                f"step climb at {at_nm:g} nm skipped: it would not end before the top of descent",
-            )
+        for j, at_nm in enumerate(inputs.step_at_nm[k]):
+            if np.isfinite(at_nm) and at_nm > toc_nm[k] and (k, j) not in flown:
+                status.warn(
+                    int(flights[k]),
+                    f"step climb at {at_nm:g} nm skipped: it would not end before the top of "
+                    "descent",
+                )
 
 
 def results(

@@ -101,12 +101,15 @@ def _close(
     closed = np.zeros(run.m, dtype=bool)
     no_room = np.zeros(run.m, dtype=bool)
     kept: list[Rows] = []
+    last_flown = np.full(run.m, -1)
+    last_error = np.zeros(run.m)
     for _ in range(MAX_TOD_ITERATIONS):
         if not open_.any():
             break
         log = Log()
         cruising = open_ & (tod > toc.distance_nm + 1e-9)
-        tod_state = toc.where(cruising, enroute.cut(tod, cruising, log))
+        cut_state, flown = enroute.cut(tod, cruising, log)
+        tod_state = toc.where(cruising, cut_state)
         end = descend(run, tod_state, open_, log)
         error_nm = end.distance_nm - length  # > 0: past the destination
         ok = open_ & status.alive & (error_nm >= -tol) & (error_nm <= 1e-6)
@@ -118,6 +121,22 @@ def _close(
         closed |= ok
         no_room |= stuck
         open_ &= status.alive & ~ok & ~stuck
+        # A step climb so near the TOD that with it the descent ends past the destination
+        # and without it short of it: no TOD closes around it, so it is left out (and warned
+        # about as skipped) rather than flown one pass and dropped the next.
+        short = error_nm < -tol
+        toggles = (
+            open_
+            & (last_flown >= 0)
+            & (
+                ((flown > last_flown) & past & (last_error < -tol))
+                | ((flown < last_flown) & short & (last_error > 1e-6))
+            )
+        )
+        if toggles.any():
+            enroute.drop_steps(toggles, np.minimum(flown, last_flown))
+        last_flown = np.where(open_, flown, last_flown)
+        last_error = np.where(open_, error_nm, last_error)
         tod = np.where(
             open_, np.maximum(tod_state.distance_nm - error_nm - 0.5 * tol, toc.distance_nm), tod
         )

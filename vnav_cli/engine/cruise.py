@@ -87,6 +87,10 @@ class Enroute:
         self._leg_start_nm = toc.distance_nm.copy()
         before_toc = inp.step_at_nm <= toc.distance_nm[:, None]
         self._next = np.sum(before_toc, axis=1)
+        self._first_step = self._next.copy()  # the first step after the TOC
+        # the waypoint grid's origin when each step climb began (to go back to if it is dropped)
+        self._leg_before = np.zeros(inp.step_at_nm.shape)
+        self._n_steps = np.full(run.m, inp.step_at_nm.shape[1])  # steps not dropped
         for i, j in zip(*np.nonzero(before_toc & active[:, None]), strict=True):
             run.status.warn(
                 int(i),
@@ -120,7 +124,7 @@ class Enroute:
                 break
             alive_before = run.status.alive.copy()
             if n_steps:
-                has_step = self._next < n_steps
+                has_step = self._next < self._n_steps
                 nxt = np.minimum(self._next, n_steps - 1)
                 next_at = np.where(has_step, inp.step_at_nm[rows, nxt], np.inf)
                 due = need & has_step & (st.distance_nm >= next_at - 1e-9)
@@ -142,6 +146,7 @@ class Enroute:
                     self._log,
                     step=self._next.copy(),
                 )
+                self._leg_before[rows[due], nxt[due]] = self._leg_start_nm[due]
                 self._next = np.where(due, self._next + 1, self._next)
                 self._leg_start_nm = np.where(due, st.distance_nm, self._leg_start_nm)
                 if tas is not None:
@@ -169,8 +174,42 @@ class Enroute:
         log_legs(self._log, masks, legs, mach)
         self._rows = None
 
-    def cut(self, tod_nm: np.ndarray, mask: np.ndarray, log: Log) -> FlightState:
-        """The en-route part up to each flight's TOD (mask), appended to log; the TOD states.
+    def drop_steps(self, mask: np.ndarray, from_step: np.ndarray) -> None:
+        """Leave out step climbs `from_step` on, for the flights in mask: they cruise on at the
+        altitude before it, from where it began."""
+        rows = self._rows if self._rows is not None else self._log.rows()
+        flight, step = rows["flight"], rows["step"]
+        at = np.full(self._main.m, len(rows))
+        hit = mask[flight] & (step == from_step[flight])
+        np.minimum.at(at, flight[hit], np.flatnonzero(hit))
+        drop = mask & (at < len(rows))
+        if not drop.any():
+            return
+        keep = ~drop[flight] | (np.arange(len(rows)) < at[flight])
+        p = at[drop]
+        back = FlightState(rows["start_nm"][p], rows["start_alt"][p], rows["start_w"][p])
+        idx = np.flatnonzero(drop)
+        st = self._state
+        self._state = FlightState(
+            _put(st.distance_nm, idx, back.distance_nm),
+            _put(st.altitude_ft, idx, back.altitude_ft),
+            _put(st.weight_kg, idx, back.weight_kg),
+        )
+        self._leg_start_nm[idx] = self._leg_before[idx, from_step[idx]]
+        self._next[idx] = from_step[idx]
+        self._n_steps[idx] = from_step[idx]
+        revived = drop & (self._error_nm >= back_nm_all(self._main.m, idx, back.distance_nm))
+        for i in np.flatnonzero(revived):
+            self._run.status.alive[i] = True
+            self._run.status.errors[i] = None
+            self._error_nm[i] = np.inf
+        self._log = Log()
+        self._rows = rows.select(keep)
+        self._log.add_rows(self._rows)
+
+    def cut(self, tod_nm: np.ndarray, mask: np.ndarray, log: Log) -> tuple[FlightState, np.ndarray]:
+        """The en-route part up to each flight's TOD (mask), appended to log; the TOD states,
+        and how many step climbs (counted from the plan's first) each flight flew before it.
 
         A step climb that would not end before the TOD is left out, and the cruise goes on at
         the altitude before it. Flights outside mask stay at the TOC.
@@ -183,6 +222,7 @@ class Enroute:
             self._rows = self._log.rows()
         start = self._toc
         rows = self._rows
+        flown = self._first_step.copy()
         if len(rows):
             flight, step = rows["flight"], rows["step"]
             flights = np.arange(self._main.m)
@@ -195,7 +235,10 @@ class Enroute:
             # a step climb cut short is dropped whole: back to the first row of that step
             r = np.where(has_cut & (step[r] >= 0), _first_of_run(flight, step)[r], r)
             keep_to = np.where(has_cut, r, np.where(mask, last, first))
-            log.add_rows(rows.select(np.arange(len(rows)) < keep_to[flight]))
+            kept = rows.select(np.arange(len(rows)) < keep_to[flight])
+            log.add_rows(kept)
+            steps = kept["step"] >= 0
+            np.maximum.at(flown, kept["flight"][steps], kept["step"][steps] + 1)
             at_cut = FlightState(rows["start_nm"][r], rows["start_alt"][r], rows["start_w"][r])
             lr = np.maximum(last - 1, 0)
             end_w = rows["start_w"][lr] - rows["fuel"][lr]
@@ -203,11 +246,24 @@ class Enroute:
             start = start.where(mask & (last > first), at_end.where(has_cut, at_cut))
         partial = mask & (tod_nm > start.distance_nm + 1e-9)
         if not partial.any():
-            return start
+            return start, flown
         end_nm = np.where(partial, tod_nm, start.distance_nm)
         cols, end = cruise_leg(self._main, start, end_nm, partial)
         log_legs(log, [partial], [cols], self._main.inputs.cruise_mach)
-        return end
+        return end, flown
+
+
+def _put(a: np.ndarray, idx: np.ndarray, values: np.ndarray) -> np.ndarray:
+    out = a.copy()
+    out[idx] = values
+    return out
+
+
+def back_nm_all(m: int, idx: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """A per-flight array holding `values` at idx and +inf elsewhere."""
+    out = np.full(m, np.inf)
+    out[idx] = values
+    return out
 
 
 def _first_of_run(flight: np.ndarray, step: np.ndarray) -> np.ndarray:

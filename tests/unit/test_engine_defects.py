@@ -1,0 +1,50 @@
+"""Defects that odd plans exposed (issue "One costing engine"), each pinned by a test."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+
+from vnav_cli.engine.api import cost_flight
+from vnav_cli.plan import StepClimb, read_plan
+from vnav_cli.route import build_route
+
+ROOT = Path(__file__).resolve().parents[2]
+E190, E190_PDB = read_plan(ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml")
+CYUL_CYVR = build_route(E190.places())
+
+
+def e190(**changes: object):  # type: ignore[no-untyped-def]
+    return cost_flight(E190_PDB, dataclasses.replace(E190, **changes), CYUL_CYVR)
+
+
+@pytest.mark.parametrize("at_nm", [1867.0, 1868.5, 1870.0, 1871.5])
+def test_a_step_climb_just_before_the_tod_is_dropped_not_a_failure(at_nm: float) -> None:
+    """With the step the descent ends past CYVR, without it short: no TOD closes around it.
+
+    The step is left out with a warning, every time, and the flight is costed as one that
+    never planned it (to the TOD's tolerance).
+    """
+    base = {"weight_kg": 45000.0, "cruise_altitude_ft": 35000.0}
+    step = (StepClimb(at_nm, 37000.0, 1),)
+    r = e190(**base, step_climbs=step)
+    assert "step_climb" not in [p.phase for p in r.phases]
+    assert r.warnings == (
+        f"step climb at {at_nm:g} nm skipped: it would not end before the top of descent",
+    )
+    plain = e190(**base)
+    assert r.totals.fuel_kg == pytest.approx(plain.totals.fuel_kg, abs=2.0)
+    assert CYUL_CYVR.length_nm - E190.tolerance_nm <= r.totals.distance_nm <= CYUL_CYVR.length_nm
+
+
+def test_back_to_back_step_climbs_are_both_flown_without_a_warning() -> None:
+    steps = (StepClimb(153.0, 35000.0, 1), StepClimb(168.0, 37000.0, 2))
+    r = e190(cruise_altitude_ft=33000.0, step_climbs=steps)
+    names = [p.phase for p in r.phases]
+    assert names.count("step_climb") == 1  # the two run into one another
+    step = r.phases[names.index("step_climb")]
+    assert (step.start_altitude_ft, step.end_altitude_ft) == (33000.0, 37000.0)
+    assert {s.end_altitude_ft for s in r.segments if s.phase == "step_climb"} >= {35000.0, 37000.0}
+    assert r.warnings == ()
