@@ -9,7 +9,7 @@ import pytest
 
 from vnav_cli.engine.api import cost_flight
 from vnav_cli.plan import StepClimb, read_plan
-from vnav_cli.route import build_route
+from vnav_cli.route import build_route, find_airport
 
 ROOT = Path(__file__).resolve().parents[2]
 E190, E190_PDB = read_plan(ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml")
@@ -48,3 +48,28 @@ def test_back_to_back_step_climbs_are_both_flown_without_a_warning() -> None:
     assert (step.start_altitude_ft, step.end_altitude_ft) == (33000.0, 37000.0)
     assert {s.end_altitude_ft for s in r.segments if s.phase == "step_climb"} >= {35000.0, 37000.0}
     assert r.warnings == ()
+
+
+def test_a_landing_weight_above_the_mlw_is_warned_about() -> None:
+    """Montreal - Quebec (about 130 nm) at the E190's MTOW lands some 6 t above its MLW."""
+    ac = E190_PDB.aircraft
+    route = build_route((find_airport("CYUL"), find_airport("CYQB")))
+    r = cost_flight(E190_PDB, dataclasses.replace(E190, weight_kg=ac.mtow_kg), route)
+    lw = r.totals.landing_weight_kg
+    assert lw > ac.mlw_kg + 5000.0
+    assert r.warnings[-1] == (
+        f"the landing weight {lw:.0f} kg (at 2,000 ft) is above the aircraft's MLW "
+        f"{ac.mlw_kg:.0f} kg"
+    )
+    below = e190(weight_kg=ac.mlw_kg + 500.0)  # the long route burns it off
+    assert not any("MLW" in w for w in below.warnings)
+
+
+def test_below_the_oew_says_how_short_the_flight_is() -> None:
+    from vnav_cli.errors import VnavError
+
+    with pytest.raises(VnavError) as caught:
+        e190(weight_kg=E190_PDB.aircraft.oew_kg + 3000.0)
+    message = str(caught.value)
+    assert "below the aircraft's OEW" in message
+    assert message.endswith("kg of fuel short)") and " of 1994 nm it is already " in message

@@ -112,10 +112,9 @@ def cost_many(
         steps = rows.select(rows["phase"] == PHASE["step_climb"])
         warn_slow_climbs(steps, status, np.arange(len(done)))
         warn_skipped_steps(rows, final, status, np.arange(len(done)))
-        aircraft = str(pdb.aircraft.name)
         for i, result in zip(
             done,
-            results(rows, final, [routes[i] for i in done], aircraft, status.warnings),
+            results(rows, final, [routes[i] for i in done], pdb.aircraft, status.warnings),
             strict=True,
         ):
             outcome[i] = result

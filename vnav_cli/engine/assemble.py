@@ -85,9 +85,16 @@ def warn_skipped_steps(rows: Rows, inputs: Any, status: Status, flights: np.ndar
 
 
 def results(
-    rows: Rows, inputs: Any, routes: Sequence[Any], aircraft: str, warnings: list[list[str]]
+    rows: Rows,
+    inputs: Any,
+    routes: Sequence[Any],
+    aircraft: Any,
+    warnings: list[list[str]],
 ) -> list[FlightResult]:
-    """One FlightResult per flight of `inputs`, every one of which has rows (closed flights)."""
+    """One FlightResult per flight of `inputs`, every one of which has rows (closed flights).
+
+    A landing weight above the aircraft's MLW (when its PDB gives one) is warned about.
+    """
     from vnav_cli.route import positions_many
 
     c = rows.cols
@@ -163,10 +170,17 @@ def results(
             if len(in_descent)
             else float(c["end_nm"][hi]),
         )
+        notes = list(warnings[i])
+        mlw_kg = getattr(aircraft, "mlw_kg", None)
+        if mlw_kg is not None and totals.landing_weight_kg > mlw_kg:
+            notes.append(
+                f"the landing weight {totals.landing_weight_kg:.0f} kg (at 2,000 ft) is above "
+                f"the aircraft's MLW {mlw_kg:.0f} kg"
+            )
         out.append(
             FlightResult(
                 name=inputs.plans[i].name,
-                aircraft=aircraft,
+                aircraft=str(aircraft.name),
                 cruise_altitude_ft=float(inputs.cruise_altitude_ft[i]),
                 cost_index_kg_h=ci,
                 segments=SegmentView(
@@ -174,7 +188,7 @@ def results(
                 ),
                 phases=tuple(phases),
                 totals=totals,
-                warnings=tuple(warnings[i]),
+                warnings=tuple(notes),
             )
         )
     return out

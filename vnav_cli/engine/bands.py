@@ -65,13 +65,13 @@ def walk(
             break
         used += 1
         isa = run.isa_at(d)
-        run.check_weight(w, v)
         fuel, dist = run.lookup(table, [speed, w, isa, lowers[k]], v)
         fuel = fuel * fractions[k]
         dist = dist * fractions[k]
         start_nm[k], start_w[k], isas[k], fuels[k], dists[k] = d, w, isa, fuel, dist
         d = np.where(v, d + dist, d)
         w = np.where(v, w - fuel, w)
+        run.check_weight(w, d, v)
     block = {
         "start_nm": start_nm[:used],
         "start_w": start_w[:used],

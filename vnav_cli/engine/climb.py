@@ -94,4 +94,5 @@ def _accelerate(
         isa=isa,
     )
     after = FlightState(state.distance_nm + dist, end_alt, state.weight_kg - fuel)
+    run.check_weight(after.weight_kg, after.distance_nm, mask)
     return state.where(mask, after)

@@ -33,7 +33,6 @@ def cruise_leg(
     inp = run.inputs
     isa = run.isa_at(start.distance_nm)
     w, alt, mach = start.weight_kg, start.altitude_ft, inp.cruise_mach
-    run.check_weight(w, mask)
     (ff_kg_h,) = run.lookup(run.pdb.cruise_mach, [mach, w, isa, alt], mask)
     tas = atm.mach_to_tas_kt(mach, alt, isa) if tas_kt is None else tas_kt
     dist = end_nm - start.distance_nm
@@ -50,6 +49,7 @@ def cruise_leg(
         "time": time_s,
     }
     end = FlightState(np.where(mask, end_nm, start.distance_nm), alt, np.where(mask, w - fuel, w))
+    run.check_weight(end.weight_kg, end.distance_nm, mask)
     return cols, end
 
 

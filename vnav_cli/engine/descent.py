@@ -95,4 +95,5 @@ def _descend_and_decelerate(
         np.full(run.m, SPEED_LIMIT_ALTITUDE_FT),
         state.weight_kg - fuel,
     )
+    run.check_weight(after.weight_kg, after.distance_nm, mask)
     return state.where(mask, after)

@@ -71,19 +71,25 @@ class Run:
             coords.append(isa_dev_c)
         return self.lookup(table, coords, mask)
 
-    def check_weight(self, weight_kg: np.ndarray, mask: np.ndarray) -> None:
-        """A weight below the OEW: the plan's weight cannot carry the fuel the route burns."""
+    def check_weight(
+        self, weight_kg: np.ndarray, distance_nm: np.ndarray, mask: np.ndarray
+    ) -> None:
+        """A weight below the OEW (after a band, leg or speed change): the plan's weight cannot
+        carry the fuel the route burns. The message says how short the flight is at least."""
         low = mask & (weight_kg < self.oew_kg)
         if not low.any():
             return
         for i in np.flatnonzero(low):
             plan = self.inputs.plans[i]
+            short_kg = self.oew_kg - float(weight_kg[i])
             self.status.fail(
                 int(i),
                 VnavError(
                     f"{plan.source}: the weight falls to {weight_kg[i]:.0f} kg, below the "
                     f"aircraft's OEW {self.oew_kg:.0f} kg, before the flight ends: weight_kg "
-                    f"{plan.weight_kg:g} cannot carry the fuel this route burns"
+                    f"{plan.weight_kg:g} cannot carry the fuel this route burns (at "
+                    f"{distance_nm[i]:.0f} of {self.inputs.length_nm[i]:.0f} nm it is already "
+                    f"{max(short_kg, 1.0):.0f} kg of fuel short)"
                 ),
             )
 
