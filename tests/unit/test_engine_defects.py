@@ -73,3 +73,20 @@ def test_below_the_oew_says_how_short_the_flight_is() -> None:
     message = str(caught.value)
     assert "below the aircraft's OEW" in message
     assert message.endswith("kg of fuel short)") and " of 1994 nm it is already " in message
+
+
+def test_an_acceleration_cut_short_by_the_cruise_altitude_is_charged_the_part_flown() -> None:
+    """Synthetic PDB: 250 -> 300 kt costs 50 kg and 5 nm and gains 500 ft; cruising at
+    10,200 ft flies 200 of those 500 ft, so 2/5 of it, and leaves the flight at 270 kt."""
+    from tests.unit.test_engine import FlatRoute, phase, synthetic_pdb, synthetic_plan
+
+    r = cost_flight(synthetic_pdb(), synthetic_plan(cruise_altitude_ft=10200.0), FlatRoute(300.0))
+    acc = phase(r, "acceleration")
+    assert (acc.fuel_kg, acc.distance_nm, acc.end_altitude_ft) == pytest.approx((20, 2, 10200))
+    assert acc.speed == "250 kt-270 kt"
+    # the descent from 10,200 ft is 2/5 of the 300 -> 250 kt deceleration (25 kg, 10 nm)
+    dec = phase(r, "deceleration")
+    assert (dec.fuel_kg, dec.distance_nm, dec.start_altitude_ft) == pytest.approx((10, 4, 10200))
+    assert dec.speed == "270 kt-250 kt"
+    full = cost_flight(synthetic_pdb(), synthetic_plan(), FlatRoute(500.0))
+    assert phase(full, "acceleration").fuel_kg == pytest.approx(50.0)

@@ -77,13 +77,20 @@ def _accelerate(
         run.pdb.climb_accel, state.weight_kg, low, ias - low, isa, mask
     )
     end_alt = np.minimum(state.altitude_ft + gain, top_altitude_ft)
+    # A cruise altitude inside the acceleration cuts it short: the part flown is charged, in
+    # proportion to the altitude gained, and ends at the speed reached by then.
+    part = np.where(
+        gain > 0.0, (end_alt - state.altitude_ft) / np.where(gain > 0.0, gain, 1.0), 1.0
+    )
+    part = np.minimum(part, 1.0)
+    fuel, dist = fuel * part, dist * part
     log.add(
         mask,
         phase=PHASE["acceleration"],
         schedule=int(Schedule.IAS),
         kind=SPEED_CHANGE,
         speed0=low,
-        speed1=ias,
+        speed1=np.where(part < 1.0, low + (ias - low) * part, ias),
         start_nm=state.distance_nm,
         end_nm=state.distance_nm + dist,
         dist=dist,

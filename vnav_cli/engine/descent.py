@@ -74,12 +74,19 @@ def _descend_and_decelerate(
     )
     isa = run.isa_at(state.distance_nm)
     fuel, dist, _loss = run.speed_change(pdb.descent_decel, state.weight_kg, ias, delta, isa, mask)
+    # A TOD inside the deceleration (a cruise just above 10,000 ft) cuts it short: the part
+    # flown is charged, in proportion to the altitude lost, from the speed it starts at.
+    part = np.where(
+        loss > 0.0, (start_alt - SPEED_LIMIT_ALTITUDE_FT) / np.where(loss > 0.0, loss, 1.0), 1.0
+    )
+    part = np.clip(part, 0.0, 1.0)
+    fuel, dist = fuel * part, dist * part
     log.add(
         mask,
         phase=PHASE["deceleration"],
         schedule=int(Schedule.IAS),
         kind=SPEED_CHANGE,
-        speed0=ias,
+        speed0=np.where(part < 1.0, low + delta * part, ias),
         speed1=low,
         start_nm=state.distance_nm,
         end_nm=state.distance_nm + dist,
