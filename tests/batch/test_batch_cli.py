@@ -369,8 +369,10 @@ def test_killed_process_leaves_no_target_and_resumes(tmp_path: Path) -> None:
     assert target.read_bytes() == reference.read_bytes()
 
 
+@pytest.mark.needs_extra("dask")
 def test_dask_local_cluster_gives_the_same_bytes(tmp_path: Path) -> None:
-    distributed = pytest.importorskip("distributed")
+    import distributed
+
     routes = _many_routes(tmp_path, copies=2)
     local = tmp_path / "local.csv"
     run("batch", str(routes), "-o", str(local), "--jobs", "1", "--chunk-rows", "3")
@@ -390,10 +392,10 @@ def test_dask_local_cluster_gives_the_same_bytes(tmp_path: Path) -> None:
         assert target.read_bytes() == local.read_bytes()
 
 
+@pytest.mark.needs_extra("dask")
 def test_dask_scheduler_unreachable_is_one_line(
     mixed: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    pytest.importorskip("distributed")
     from vnav_cli.batch import runner
 
     monkeypatch.setattr(runner, "DASK_CONNECT_TIMEOUT_S", 0.5)

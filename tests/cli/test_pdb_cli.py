@@ -64,8 +64,8 @@ def test_check_valid_and_broken(tmp_path: Path) -> None:
     assert "3 problem(s)" in err
 
 
+@pytest.mark.needs_extra("model")
 def test_build_small(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    pytest.importorskip("openap")
     import dataclasses
 
     from vnav_cli.model import builder
@@ -88,7 +88,7 @@ def test_build_small(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     assert code == 0
 
 
+@pytest.mark.needs_extra("model")
 def test_build_unknown_aircraft(tmp_path: Path) -> None:
-    pytest.importorskip("openap")
     code, _, err = run("pdb", "build", "--aircraft", "ZZZZ", "-o", str(tmp_path / "x"))
     assert code == 1 and "ZZZZ" in err and "Traceback" not in err

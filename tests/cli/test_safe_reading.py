@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
+from tests.conftest import skip_unless_ci
 from tests.pdbfactory import write_tiny_pdb
 from vnav_cli.cli.main import cli
 from vnav_cli.pdb import search
@@ -43,8 +44,9 @@ def test_the_reading_bounds() -> None:
     assert MAX_TABLE_BYTES == 64 << 20
 
 
-@pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
 def test_an_endless_file_is_read_no_further_than_the_bound(tmp_path: Path) -> None:
+    if not Path("/dev/zero").exists():
+        skip_unless_ci("needs /dev/zero")
     result = CliRunner().invoke(cli, ["cost", "/dev/zero"])
     assert result.exit_code == 1 and result.stderr == (
         "Error: /dev/zero: larger than 1 MiB; is it a flight plan?\n"

@@ -11,7 +11,7 @@ from click.testing import CliRunner
 
 from vnav_cli.cli.main import cli
 
-pytest.importorskip("openap")
+pytestmark = pytest.mark.needs_extra("model")
 
 ROOT = Path(__file__).resolve().parents[2]
 PLAN = str(ROOT / "flightplans" / "a333-cyul-cyyz-1.yaml")

@@ -8,10 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("openap")
-
 from vnav_cli.model import builder, physics
 from vnav_cli.pdb import load_pdb, read_pdb
+
+pytestmark = pytest.mark.needs_extra("model")
 
 
 @pytest.fixture(scope="module")
@@ -60,9 +60,7 @@ def test_substeps_converged(e190: physics.AircraftModel) -> None:
         np.testing.assert_allclose(coarse.values[out], fine.values[out], rtol=5e-4)
 
 
-def test_build_writes_a_valid_pdb(
-    tmp_path: Path, e190: physics.AircraftModel, monkeypatch: pytest.MonkeyPatch
-) -> None:
+def test_build_writes_a_valid_pdb(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(builder, "default_grid", small_grid)
     steps: list[str] = []
     out, report = builder.build_pdb("E190", tmp_path / "E190", steps.append)

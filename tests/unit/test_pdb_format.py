@@ -377,7 +377,13 @@ def test_negative_fuel_distance_or_fuel_flow(tiny: Path, table: str, column: str
 
 def test_negative_altitude_gain_is_allowed(tiny: Path) -> None:
     edit_cell(tiny, "climb_accel", 8, "altitude_gain_ft", "-20")
-    read_pdb(tiny)
+    assert check_pdb(tiny) == []
+    row = read_lines(tiny / "climb_accel.csv")[8 - 1].split(",")
+    weight_kg, ias_kt, altitude_ft, delta_ias_kt = (float(cell) for cell in row[:4])
+    table = read_pdb(tiny).climb_accel
+    assert table.axes == ("weight_kg", "ias_kt", "altitude_ft", "delta_ias_kt")
+    got = table.lookup("altitude_gain_ft", weight_kg, ias_kt, altitude_ft, delta_ias_kt)
+    assert got == -20.0
 
 
 def combination(line: str, axes: tuple[str, ...]) -> str:

@@ -311,11 +311,16 @@ def test_tables_are_frozen() -> None:
 
 
 def test_the_callers_arrays_are_left_writable() -> None:
+    """The table freezes copies: the caller's arrays stay writable, and its own stay put."""
     grid = np.array([0.0, 1.0])
     values = np.array([1.0, 2.0])
-    Table("t", ("x",), (grid,), ("y",), {"y": values})
+    table = Table("t", ("x",), (grid,), ("y",), {"y": values})
+    assert grid.flags.writeable and values.flags.writeable
     grid[0] = -1.0
     values[0] = 0.0
+    assert list(grid) == [-1.0, 1.0] and list(values) == [0.0, 2.0]
+    assert list(table.grids[0]) == [0.0, 1.0] and list(table.values["y"]) == [1.0, 2.0]
+    assert table.lookup("y", 0.0) == 1.0
 
 
 @pytest.mark.parametrize(

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -349,15 +348,17 @@ def test_malformed_files_name_the_line(text: str, line: int, fragment: str) -> N
     assert fragment in message
 
 
-def test_an_alias_bomb_fails_fast() -> None:
+def test_an_alias_bomb_is_refused_at_its_first_anchor() -> None:
+    """Refused before any alias is expanded (how fast: benchmarks/bench_plan.py)."""
     bomb = ['a: &a ["lol","lol","lol","lol","lol","lol","lol","lol","lol"]']
     for level in "bcdefghi":
         previous = chr(ord(level) - 1)
         bomb.append(f"{level}: &{level} [" + ",".join([f"*{previous}"] * 9) + "]")
-    start = time.perf_counter()
     message = error_of("\n".join(bomb) + "\n")
-    assert time.perf_counter() - start < 0.5
-    assert message.startswith(f"{SOURCE}:1: YAML anchors and aliases")
+    assert message == (
+        f"{SOURCE}:1: YAML anchors and aliases (&name, *name) are not allowed in a flight plan; "
+        "write each value out"
+    )
 
 
 # --- the route -------------------------------------------------------------------------------

@@ -2,17 +2,18 @@
 
 from __future__ import annotations
 
+import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-pytest.importorskip("openap")
-
 from vnav_cli.model.physics import load_openap_model
 from vnav_cli.plan import read_plan
 from vnav_cli.reference.simulate import DEFAULT_STEP_S, simulate
 from vnav_cli.route import build_route
+
+pytestmark = pytest.mark.needs_extra("model")
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -58,4 +59,53 @@ def test_reference_does_not_read_the_pdb(monkeypatch: pytest.MonkeyPatch) -> Non
         monkeypatch.setattr(Table, name, refuse)
     ref = simulate(load_openap_model("A333"), plan, route.length_nm)
     assert ref.fuel_kg > 0
-    assert "vnav_cli.engine.flight" not in {m for m in sys.modules if "reference" in m}
+
+
+# In a fresh interpreter, with the costing engine made unimportable before anything is imported:
+# importing the module given, and flying a plan with the reference, must not reach for it.
+_WITHOUT_THE_ENGINE = """
+import sys
+from pathlib import Path
+
+
+class RefuseTheEngine:
+    def find_spec(self, name, path=None, target=None):
+        if name == "vnav_cli.engine" or name.startswith("vnav_cli.engine."):
+            raise ImportError(f"the reference imported {{name}}")
+        return None
+
+
+sys.meta_path.insert(0, RefuseTheEngine())
+import {module}
+from vnav_cli.model.physics import load_openap_model
+from vnav_cli.plan import read_plan
+from vnav_cli.reference.simulate import simulate
+from vnav_cli.route import build_route
+
+plan, _pdb = read_plan(Path(sys.argv[1]))
+ref = simulate(load_openap_model("E190"), plan, build_route(plan.places()).length_nm)
+print(f"{{ref.fuel_kg:.1f}}")
+"""
+
+
+def _fly_without_the_engine(module: str) -> subprocess.CompletedProcess[str]:
+    script = _WITHOUT_THE_ENGINE.format(module=module)
+    plan = ROOT / "flightplans" / "e190-klax-kmsp-1.yaml"
+    return subprocess.run(
+        [sys.executable, "-c", script, str(plan)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+
+
+def test_the_reference_never_imports_the_costing_engine() -> None:
+    """The reference stands apart from the method it checks: it must not import vnav_cli.engine."""
+    done = _fly_without_the_engine("vnav_cli.reference.simulate")
+    assert done.returncode == 0, done.stderr
+    assert float(done.stdout) > 1000.0
+    # The check can fail: the comparison module, which runs both, does import the engine.
+    done = _fly_without_the_engine("vnav_cli.reference.compare")
+    assert done.returncode == 1
+    assert done.stderr.endswith("ImportError: the reference imported vnav_cli.engine\n")

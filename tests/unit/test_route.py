@@ -5,7 +5,6 @@ from __future__ import annotations
 import itertools
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -114,18 +113,6 @@ def test_a_distance_within_the_slack_is_clipped_to_the_route() -> None:
     route = build_route([origin, destination])
     assert route.position(-1e-7) == (origin.lat, origin.lon)
     assert route.position(route.length_nm + 1e-7) == (destination.lat, destination.lon)
-
-
-def test_two_hundred_positions_take_well_under_a_millisecond() -> None:
-    route = build_route([find_airport("CYUL"), find_airport("CYWG"), find_airport("CYVR")])
-    distances_nm = np.linspace(0.0, route.length_nm, 200)
-    route.positions(distances_nm)
-    best_s = float("inf")
-    for _ in range(20):
-        start = time.perf_counter()
-        route.positions(distances_nm)
-        best_s = min(best_s, time.perf_counter() - start)
-    assert best_s < 1e-3
 
 
 # --- waypoints -------------------------------------------------------------------------------

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("openap")
-
 from vnav_cli.reference.compare import validate_plan_text
+
+pytestmark = pytest.mark.needs_extra("model")
 
 ROOT = Path(__file__).resolve().parents[2]
 PLANS = sorted(

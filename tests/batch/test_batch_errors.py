@@ -1,0 +1,151 @@
+"""`vnav batch` when something goes wrong: a bug on one route, and route files it cannot read."""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import pytest
+from click.testing import CliRunner
+
+from vnav_cli.batch import costing
+from vnav_cli.batch.routes import MAX_YAML_BYTES
+from vnav_cli.cli.main import cli
+
+ROUTES = """\
+name,origin,destination,aircraft,weight_kg
+first,CYUL,CYYZ,E190,45000
+boom,LFPG,LEMD,A320,70000
+last,KJFK,KMIA,B738,70000
+"""
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    result = CliRunner().invoke(cli, list(args))
+    return result.exit_code, result.stdout, result.stderr
+
+
+def rows_of(text: str) -> list[dict[str, str]]:
+    return list(csv.DictReader(io.StringIO(text)))
+
+
+@pytest.fixture
+def routes(tmp_path: Path) -> Path:
+    path = tmp_path / "routes.csv"
+    path.write_text(ROUTES, encoding="utf-8")
+    return path
+
+
+def assert_only_boom_failed(routes: Path, message: str) -> None:
+    """Run the batch: the `boom` row holds the message, the others are as in a run without it."""
+    code, out, err = run("batch", str(routes), "--jobs", "1")
+    assert code == 1
+    rows = rows_of(out)
+    assert [(r["name"], r["status"], r["error"]) for r in rows] == [
+        ("first", "ok", ""),
+        ("boom", "error", f"{routes}:3: {message}"),
+        ("last", "ok", ""),
+    ]
+    assert rows[1]["fuel_kg"] == ""
+    assert err.splitlines()[1:] == [f"  row 2: {routes}:3: {message}"]
+    assert err.startswith("3 routes: 2 ok, 1 error (")
+    assert "Traceback" not in err
+
+
+def costed_without_boom(routes: Path) -> list[dict[str, str]]:
+    _code, out, _err = run("batch", str(routes), "--jobs", "1")
+    return [r for r in rows_of(out) if r["name"] != "boom"]
+
+
+def test_a_bug_while_reading_one_route_gives_an_error_row(
+    routes: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import vnav_cli.plan
+
+    expected = costed_without_boom(routes)
+    original = vnav_cli.plan.plan_from_mapping
+
+    def plan_from_mapping(mapping: dict[str, Any], *args: Any, **kwargs: Any) -> Any:
+        if mapping.get("name") == "boom":
+            raise KeyError("cruise_mach")
+        return original(mapping, *args, **kwargs)
+
+    monkeypatch.setattr(vnav_cli.plan, "plan_from_mapping", plan_from_mapping)
+    assert_only_boom_failed(routes, "internal error (KeyError: 'cruise_mach'); please report it")
+    assert costed_without_boom(routes) == expected
+
+
+def test_a_bug_while_costing_one_flight_gives_an_error_row(
+    routes: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The batch costs its flights in groups: when a group raises, each flight is costed alone,
+    and only the one that raises again gets the error."""
+    expected = costed_without_boom(routes)
+    original = costing._cost_plans
+    calls: list[list[str]] = []
+
+    def cost_plans(items: Sequence[tuple[Any, Any, Any]]) -> list[Any]:
+        names = [plan.name for plan, _pdb, _route in items]
+        calls.append(names)
+        if "boom" in names:
+            raise ZeroDivisionError("float division by zero")
+        return original(items)
+
+    monkeypatch.setattr(costing, "_cost_plans", cost_plans)
+    assert_only_boom_failed(
+        routes, "internal error (ZeroDivisionError: float division by zero); please report it"
+    )
+    assert calls == [["first", "boom", "last"], ["first"], ["boom"], ["last"]]
+    assert costed_without_boom(routes) == expected
+
+
+# --- YAML route files that cannot be read ---------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("data", "line", "reason"),
+    [
+        (b"# routes\n\norigin: CYUL\ndestination: CYYZ\n", 3, "a YAML route file is a list of "
+         "flight plans"),
+        (b"", 1, "a YAML route file is a list of flight plans"),
+        (b"# nothing yet\n", 1, "a YAML route file is a list of flight plans"),
+        (b"- origin: CYUL\n  destination: CYYZ\n bad: indent\n", 3, "malformed YAML: expected "
+         "<block end>, but found '<block mapping start>' (while parsing a block collection from "
+         "line 1)"),
+        (b"- {origin: CYUL, destination: CYYZ}\n- {origin: [CYUL, destination: CYYZ}\n", 2,
+         "malformed YAML: expected ',' or ']', but got '}' (while parsing a flow sequence from "
+         "line 2)"),
+        (b"- origin: CYUL\n\tdestination: CYYZ\n", 2, "malformed YAML: found character '\\t' that "
+         "cannot start any token (while scanning for the next token)"),
+        (b"- origin: CYUL: CYYZ\n", 1, "malformed YAML: mapping values are not allowed here"),
+        (b"- {origin: CYUL}\n- {origin: \x00}\n", 2, "malformed YAML: character #x0000 is not "
+         "allowed"),
+        (b"- {origin: CYUL}\n- {origin: \xe9}\n", 2, "not UTF-8 text (byte 28)"),
+        (b"- origin: CYUL\n  destination: CYYZ\n  origin: KJFK\n", 3, "origin: duplicate key "
+         "(first given at line 1); give each key once"),
+        (b"- &first {origin: CYUL, destination: CYYZ}\n- *first\n", 1, "YAML anchors and aliases "
+         "(&name, *name) are not allowed in a flight plan; write each value out"),
+        (b"- !!python/object/apply:os.system [ls]\n", 1, "unsupported YAML tag "
+         "!!python/object/apply:os.system"),
+    ],
+    ids=["mapping", "empty", "only-comments", "indent", "flow", "tab", "colon", "nul", "latin-1",
+         "duplicate-key", "alias", "python-tag"],
+)  # fmt: skip
+def test_a_route_file_that_cannot_be_read_names_the_file_and_line(
+    tmp_path: Path, data: bytes, line: int, reason: str
+) -> None:
+    path = tmp_path / "routes.yaml"
+    path.write_bytes(data)
+    code, out, err = run("batch", str(path), "--jobs", "1")
+    assert (code, out, err) == (1, "", f"Error: {path}:{line}: {reason}\n")
+
+
+def test_a_route_file_too_large_to_read_whole(tmp_path: Path) -> None:
+    path = tmp_path / "routes.yml"
+    with path.open("wb") as stream:
+        stream.truncate(MAX_YAML_BYTES + 1)  # sparse: nothing is written
+    code, out, err = run("batch", str(path), "--jobs", "1")
+    assert (code, out, err) == (1, "", f"Error: {path}: larger than 64 MiB; use a CSV route file\n")
