@@ -201,10 +201,17 @@ def test_no_flight_lands_below_the_oew() -> None:
         assert result.totals.landing_weight_kg >= E190_OEW_KG
 
 
-def test_below_the_oew_at_the_deceleration_is_the_oew_error() -> None:
+def test_below_the_oew_in_the_descent_is_the_oew_error_where_it_happens() -> None:
+    """A flight that reaches the OEW in its descent: the OEW error (not a PDB grid error), at a
+    distance on the route and after the TOD (not in a pass that placed the TOD too late, nor in
+    the first estimate of the TOD, which once gave "at 2 of 1994 nm")."""
     plan = (
-        "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 36000\n"
-        "cruise_altitude_ft: 33000\nstep_climbs: [{at_nm: 300, altitude_ft: 39000}]\n"
+        "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: {w}\n"
+        "cruise_altitude_ft: 33000\nstep_climbs: [{{at_nm: 300, altitude_ft: 39000}}]\n"
     )
-    with pytest.raises(VnavError, match="below the aircraft's OEW 27753 kg"):
-        cost_plan_text(plan, "light.yaml")
+    with pytest.raises(VnavError, match="below the aircraft's OEW 27753 kg") as caught:
+        cost_plan_text(plan.format(w=35300), "light.yaml")
+    at = re.search(r"\(at (\d+) of 1994 nm", str(caught.value))
+    assert at and 1890 < int(at.group(1)) <= 1994, str(caught.value)
+    fine = cost_plan_text(plan.format(w=35400), "light.yaml")  # 100 kg more lands above it
+    assert E190_OEW_KG < fine.totals.landing_weight_kg < E190_OEW_KG + 100.0

@@ -14,7 +14,7 @@ from vnav_cli.engine.cruise import Enroute
 from vnav_cli.engine.descent import descend
 from vnav_cli.engine.log import Log, Rows
 from vnav_cli.engine.run import BAND_FT, START_ALTITUDE_FT, Run
-from vnav_cli.engine.state import FlightState
+from vnav_cli.engine.state import FlightState, Status
 from vnav_cli.errors import VnavError
 
 MAX_TOD_ITERATIONS = 30
@@ -48,7 +48,9 @@ def fly(run: Run) -> Attempt:
     climb_rows = climb_log.rows()
     tod_w = _estimate_tod_weight_kg(run, toc)
     est = FlightState(np.zeros(m), toc.altitude_ft, tod_w)
-    est_end = descend(run, est, run.status.alive.copy(), Log())
+    # Only a guess of where the TOD lies: what goes wrong in it (a weight below the OEW from a
+    # floored estimate) is found, at its real place, by the descents that close the flight.
+    est_end = descend(run.with_status(Status(m)), est, run.status.alive.copy(), Log())
     needed = toc.distance_nm + est_end.distance_nm
     fits = run.status.alive & (needed <= inp.length_nm)
     before = [list(w) for w in run.status.warnings]
@@ -102,17 +104,29 @@ def _close(
     no_room = np.zeros(run.m, dtype=bool)
     kept: list[Rows] = []
     last_flown = np.full(run.m, -1)
+    pending: list[VnavError | None] = [None] * run.m  # what went wrong in a flight's last pass
     last_error = np.zeros(run.m)
     for _ in range(MAX_TOD_ITERATIONS):
         if not open_.any():
             break
         log = Log()
+        # What goes wrong in a pass (a weight below the OEW past a TOD placed too late)
+        # fails the flight only if that pass is the one that closes it.
+        this_pass = run.with_status(Status(run.m))
         cruising = open_ & (tod > toc.distance_nm + 1e-9)
-        cut_state, flown = enroute.cut(tod, cruising, log)
+        cut_state, flown = enroute.cut(tod, cruising, log, this_pass.status)
         tod_state = toc.where(cruising, cut_state)
-        end = descend(run, tod_state, open_, log)
+        end = descend(this_pass, tod_state, open_, log)
         error_nm = end.distance_nm - length  # > 0: past the destination
         ok = open_ & status.alive & (error_nm >= -tol) & (error_nm <= 1e-6)
+        went_wrong = open_ & ~this_pass.status.alive
+        for i in np.flatnonzero(went_wrong):
+            pending[i] = this_pass.status.errors[i]
+            if ok[i]:
+                status.fail(int(i), pending[i])  # type: ignore[arg-type]
+        ok &= ~went_wrong
+        for i in np.flatnonzero(open_ & ~went_wrong):
+            pending[i] = None
         past = open_ & status.alive & ~ok & (error_nm > 1e-6)
         stuck = past & (tod_state.distance_nm <= toc.distance_nm + 1e-9)
         if ok.any():
@@ -143,7 +157,8 @@ def _close(
     for i in np.flatnonzero(open_ & status.alive):
         status.fail(
             int(i),
-            VnavError(
+            pending[i]
+            or VnavError(
                 f"{inp.plans[i].source}: the top-of-descent iteration did not close on the "
                 f"destination within {tol[i]:g} nm after {MAX_TOD_ITERATIONS} passes"
             ),

@@ -207,17 +207,19 @@ class Enroute:
         self._rows = rows.select(keep)
         self._log.add_rows(self._rows)
 
-    def cut(self, tod_nm: np.ndarray, mask: np.ndarray, log: Log) -> tuple[FlightState, np.ndarray]:
+    def cut(
+        self, tod_nm: np.ndarray, mask: np.ndarray, log: Log, status: Status
+    ) -> tuple[FlightState, np.ndarray]:
         """The en-route part up to each flight's TOD (mask), appended to log; the TOD states,
         and how many step climbs (counted from the plan's first) each flight flew before it.
 
         A step climb that would not end before the TOD is left out, and the cruise goes on at
-        the altitude before it. Flights outside mask stay at the TOC.
+        the altitude before it. Flights outside mask stay at the TOC. What goes wrong before
+        the TOD fails the flight in `status` (the pass's own).
         """
         self._fly_to(np.where(mask, tod_nm, -np.inf))
-        main = self._main.status
         for i in np.flatnonzero(mask & (tod_nm > self._error_nm)):
-            main.fail(int(i), self._run.status.errors[i])  # type: ignore[arg-type]
+            status.fail(int(i), self._run.status.errors[i])  # type: ignore[arg-type]
         if self._rows is None:
             self._rows = self._log.rows()
         start = self._toc
@@ -248,7 +250,7 @@ class Enroute:
         if not partial.any():
             return start, flown
         end_nm = np.where(partial, tod_nm, start.distance_nm)
-        cols, end = cruise_leg(self._main, start, end_nm, partial)
+        cols, end = cruise_leg(self._main.with_status(status), start, end_nm, partial)
         log_legs(log, [partial], [cols], self._main.inputs.cruise_mach)
         return end, flown
 

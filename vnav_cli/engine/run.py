@@ -7,6 +7,7 @@ user would read (`Status.fail`) and the others fly on.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -82,10 +83,11 @@ class Run:
         for i in np.flatnonzero(low):
             plan = self.inputs.plans[i]
             short_kg = self.oew_kg - float(weight_kg[i])
+            fell_to = math.floor(weight_kg[i])  # never shown as equal to the OEW
             self.status.fail(
                 int(i),
                 VnavError(
-                    f"{plan.source}: the weight falls to {weight_kg[i]:.0f} kg, below the "
+                    f"{plan.source}: the weight falls to {fell_to:.0f} kg, below the "
                     f"aircraft's OEW {self.oew_kg:.0f} kg, before the flight ends: weight_kg "
                     f"{plan.weight_kg:g} cannot carry the fuel this route burns (at "
                     f"{distance_nm[i]:.0f} of {self.inputs.length_nm[i]:.0f} nm it is already "

@@ -327,14 +327,20 @@ class Table:
         kn = self._kernel
         n_pts = len(coords[0])
         if n_pts == 1:
+            point = [float(c[0]) for c in coords]
+            off_grid = False
             try:
-                at, fractions = kn.bracket([float(c[0]) for c in coords])
-            except PdbRangeError:
-                zeros = tuple(np.zeros(1) for _ in kn.flat_all)
-                return zeros, np.ones(1, dtype=bool)
+                at, fractions = kn.bracket(point)
+            except PdbRangeError:  # clamped onto the grid, as below
+                off_grid = True
+                point = [
+                    g[0] if x != x else min(max(x, g[0]), g[-1])  # NaN onto the first node
+                    for x, g in zip(point, kn.grids, strict=True)
+                ]
+                at, fractions = kn.bracket(point)
             combine = kn.combine
             single = tuple(np.array([combine(f, at, fractions)]) for f in kn.flat_all)
-            return single, np.zeros(1, dtype=bool)
+            return single, np.array([off_grid])
         fast = self._fast_array()
         base = np.zeros(n_pts, dtype=np.intp)
         outside = np.zeros(n_pts, dtype=bool)
@@ -345,7 +351,7 @@ class Table:
             x = np.asarray(x, dtype=np.float64)
             bad = ~((x >= lo - tol) & (x <= hi + tol))
             outside |= bad
-            x = np.clip(np.where(bad, lo, x), lo, hi)
+            x = np.clip(np.where(np.isnan(x), lo, x), lo, hi)  # onto the nearest bound
             i = np.searchsorted(g, x, side="right") - 1
             np.clip(i, 0, g.size - 2, out=i)
             lo_i = g[i]
