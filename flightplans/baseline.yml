@@ -9,17 +9,17 @@ plans:
     - {cost_kg: 120.97, distance_nm: 7.29, fuel_kg: 120.3, phase: acceleration, time_min: 1.342}
     - {cost_kg: 1375.95, distance_nm: 130.82, fuel_kg: 1366.62, phase: climb_ias, time_min: 18.653}
     - {cost_kg: 390.04, distance_nm: 48.99, fuel_kg: 386.9, phase: climb_mach, time_min: 6.291}
-    - {cost_kg: 276.39, distance_nm: 45.71, fuel_kg: 273.42, phase: cruise, time_min: 5.939}
-    - {cost_kg: 172.56, distance_nm: 23.49, fuel_kg: 171.02, phase: step_climb, time_min: 3.063}
-    - {cost_kg: 938.97, distance_nm: 158.79, fuel_kg: 928.6, phase: cruise, time_min: 20.729}
+    - {cost_kg: 276.2, distance_nm: 45.71, fuel_kg: 273.23, phase: cruise, time_min: 5.939}
+    - {cost_kg: 172.56, distance_nm: 23.49, fuel_kg: 171.03, phase: step_climb, time_min: 3.063}
+    - {cost_kg: 938.21, distance_nm: 158.79, fuel_kg: 927.85, phase: cruise, time_min: 20.729}
     - {cost_kg: 27.86, distance_nm: 18.23, fuel_kg: 26.68, phase: descent_mach, time_min: 2.359}
     - {cost_kg: 156.4, distance_nm: 79.15, fuel_kg: 150.47, phase: descent_ias, time_min: 11.87}
     - {cost_kg: 20.76, distance_nm: 7.39, fuel_kg: 20.06, phase: deceleration, time_min: 1.386}
     - {cost_kg: 127.28, distance_nm: 36.65, fuel_kg: 123.33, phase: descent_ias_250, time_min: 7.913}
     totals:
-      cost_kg: 3987.03
+      cost_kg: 3986.08
       distance_nm: 573.71
-      fuel_kg: 3945.4
+      fuel_kg: 3944.46
       time_min: 83.244
       toc_nm: 204.29
       tod_nm: 432.28
@@ -29,14 +29,14 @@ plans:
     - {cost_kg: 825.55, distance_nm: 15.21, fuel_kg: 825.55, phase: climb_ias_250, time_min: 3.341}
     - {cost_kg: 190.7, distance_nm: 4.9, fuel_kg: 190.7, phase: acceleration, time_min: 0.94}
     - {cost_kg: 2803.13, distance_nm: 123.69, fuel_kg: 2803.13, phase: climb_ias, time_min: 18.649}
-    - {cost_kg: 539.3, distance_nm: 40.59, fuel_kg: 539.3, phase: cruise, time_min: 5.275}
+    - {cost_kg: 539.09, distance_nm: 40.59, fuel_kg: 539.09, phase: cruise, time_min: 5.275}
     - {cost_kg: 150.12, distance_nm: 55.63, fuel_kg: 150.12, phase: descent_ias, time_min: 8.658}
     - {cost_kg: 20.99, distance_nm: 5.52, fuel_kg: 20.99, phase: deceleration, time_min: 1.058}
     - {cost_kg: 136.89, distance_nm: 28.9, fuel_kg: 136.89, phase: descent_ias_250, time_min: 6.373}
     totals:
-      cost_kg: 4666.68
+      cost_kg: 4666.47
       distance_nm: 274.44
-      fuel_kg: 4666.68
+      fuel_kg: 4666.47
       time_min: 44.295
       toc_nm: 143.8
       tod_nm: 184.39
@@ -46,14 +46,14 @@ plans:
     - {cost_kg: 971.6, distance_nm: 18.1, fuel_kg: 971.6, phase: climb_ias_250, time_min: 3.975}
     - {cost_kg: 294.33, distance_nm: 7.84, fuel_kg: 294.33, phase: acceleration, time_min: 1.475}
     - {cost_kg: 3410.64, distance_nm: 152.5, fuel_kg: 3410.64, phase: climb_ias, time_min: 22.634}
-    - {cost_kg: 141.5, distance_nm: 9.47, fuel_kg: 141.5, phase: cruise, time_min: 1.19}
+    - {cost_kg: 141.47, distance_nm: 9.47, fuel_kg: 141.47, phase: cruise, time_min: 1.19}
     - {cost_kg: 133.03, distance_nm: 49.97, fuel_kg: 133.03, phase: descent_ias, time_min: 7.63}
     - {cost_kg: 26.6, distance_nm: 7.14, fuel_kg: 26.6, phase: deceleration, time_min: 1.344}
     - {cost_kg: 139.33, distance_nm: 29.42, fuel_kg: 139.33, phase: descent_ias_250, time_min: 6.487}
     totals:
-      cost_kg: 5117.03
+      cost_kg: 5117.01
       distance_nm: 274.45
-      fuel_kg: 5117.03
+      fuel_kg: 5117.01
       time_min: 44.736
       toc_nm: 178.44
       tod_nm: 187.91
@@ -63,14 +63,14 @@ plans:
     - {cost_kg: 1142.57, distance_nm: 21.49, fuel_kg: 1142.57, phase: climb_ias_250, time_min: 4.718}
     - {cost_kg: 193.98, distance_nm: 4.82, fuel_kg: 193.98, phase: acceleration, time_min: 0.942}
     - {cost_kg: 2935.33, distance_nm: 111.32, fuel_kg: 2935.33, phase: climb_ias, time_min: 18.1}
-    - {cost_kg: 865.19, distance_nm: 53.51, fuel_kg: 865.19, phase: cruise, time_min: 7.018}
+    - {cost_kg: 864.79, distance_nm: 53.51, fuel_kg: 864.79, phase: cruise, time_min: 7.018}
     - {cost_kg: 145.5, distance_nm: 49.3, fuel_kg: 145.5, phase: descent_ias, time_min: 8.185}
     - {cost_kg: 17.06, distance_nm: 4.39, fuel_kg: 17.06, phase: deceleration, time_min: 0.859}
     - {cost_kg: 140.28, distance_nm: 29.62, fuel_kg: 140.28, phase: descent_ias_250, time_min: 6.532}
     totals:
-      cost_kg: 5439.91
+      cost_kg: 5439.51
       distance_nm: 274.44
-      fuel_kg: 5439.91
+      fuel_kg: 5439.51
       time_min: 46.354
       toc_nm: 137.62
       tod_nm: 191.13
@@ -81,15 +81,15 @@ plans:
     - {cost_kg: 258.95, distance_nm: 6.9, fuel_kg: 258.95, phase: acceleration, time_min: 1.298}
     - {cost_kg: 3878.54, distance_nm: 191.39, fuel_kg: 3878.54, phase: climb_ias, time_min: 27.292}
     - {cost_kg: 867.55, distance_nm: 59.5, fuel_kg: 867.55, phase: climb_mach, time_min: 7.669}
-    - {cost_kg: 10968.28, distance_nm: 958.13, fuel_kg: 10968.28, phase: cruise, time_min: 121.625}
+    - {cost_kg: 10963.13, distance_nm: 958.13, fuel_kg: 10963.13, phase: cruise, time_min: 121.625}
     - {cost_kg: 13.18, distance_nm: 6.87, fuel_kg: 13.18, phase: descent_mach, time_min: 0.866}
     - {cost_kg: 151.11, distance_nm: 60.19, fuel_kg: 151.11, phase: descent_ias, time_min: 8.865}
     - {cost_kg: 25.05, distance_nm: 6.72, fuel_kg: 25.05, phase: deceleration, time_min: 1.265}
     - {cost_kg: 135.33, distance_nm: 28.57, fuel_kg: 135.33, phase: descent_ias_250, time_min: 6.3}
     totals:
-      cost_kg: 17158.06
+      cost_kg: 17152.91
       distance_nm: 1334.16
-      fuel_kg: 17158.06
+      fuel_kg: 17152.91
       time_min: 178.67
       toc_nm: 273.68
       tod_nm: 1231.81
@@ -100,15 +100,15 @@ plans:
     - {cost_kg: 281.76, distance_nm: 7.5, fuel_kg: 281.76, phase: acceleration, time_min: 1.412}
     - {cost_kg: 4507.74, distance_nm: 224.98, fuel_kg: 4507.74, phase: climb_ias, time_min: 31.974}
     - {cost_kg: 570.92, distance_nm: 37.95, fuel_kg: 570.92, phase: climb_mach, time_min: 4.868}
-    - {cost_kg: 11629.81, distance_nm: 944.2, fuel_kg: 11629.81, phase: cruise, time_min: 121.756}
+    - {cost_kg: 11624.17, distance_nm: 944.2, fuel_kg: 11624.17, phase: cruise, time_min: 121.756}
     - {cost_kg: 3.84, distance_nm: 1.95, fuel_kg: 3.84, phase: descent_mach, time_min: 0.251}
-    - {cost_kg: 170.91, distance_nm: 65.78, fuel_kg: 170.91, phase: descent_ias, time_min: 10.0}
+    - {cost_kg: 170.92, distance_nm: 65.78, fuel_kg: 170.92, phase: descent_ias, time_min: 10.0}
     - {cost_kg: 21.05, distance_nm: 5.53, fuel_kg: 21.05, phase: deceleration, time_min: 1.061}
-    - {cost_kg: 137.09, distance_nm: 28.95, fuel_kg: 137.09, phase: descent_ias_250, time_min: 6.382}
+    - {cost_kg: 137.09, distance_nm: 28.95, fuel_kg: 137.09, phase: descent_ias_250, time_min: 6.383}
     totals:
-      cost_kg: 18256.13
-      distance_nm: 1334.18
-      fuel_kg: 18256.13
+      cost_kg: 18250.5
+      distance_nm: 1334.19
+      fuel_kg: 18250.5
       time_min: 181.512
       toc_nm: 287.77
       tod_nm: 1231.98
@@ -119,20 +119,20 @@ plans:
     - {cost_kg: 99.15, distance_nm: 5.21, fuel_kg: 99.15, phase: acceleration, time_min: 1.008}
     - {cost_kg: 1598.06, distance_nm: 137.76, fuel_kg: 1598.06, phase: climb_ias, time_min: 20.61}
     - {cost_kg: 160.14, distance_nm: 18.65, fuel_kg: 160.14, phase: climb_mach, time_min: 2.464}
-    - {cost_kg: 783.52, distance_nm: 120.95, fuel_kg: 783.52, phase: cruise, time_min: 15.91}
-    - {cost_kg: 163.55, distance_nm: 20.16, fuel_kg: 163.55, phase: step_climb, time_min: 2.673}
-    - {cost_kg: 1742.55, distance_nm: 279.84, fuel_kg: 1742.55, phase: cruise, time_min: 36.77}
-    - {cost_kg: 180.89, distance_nm: 23.94, fuel_kg: 180.89, phase: step_climb, time_min: 3.152}
-    - {cost_kg: 1417.5, distance_nm: 238.9, fuel_kg: 1417.5, phase: cruise, time_min: 31.073}
+    - {cost_kg: 782.46, distance_nm: 120.95, fuel_kg: 782.46, phase: cruise, time_min: 15.902}
+    - {cost_kg: 163.56, distance_nm: 20.17, fuel_kg: 163.56, phase: step_climb, time_min: 2.673}
+    - {cost_kg: 1740.0, distance_nm: 279.83, fuel_kg: 1740.0, phase: cruise, time_min: 36.748}
+    - {cost_kg: 180.94, distance_nm: 23.95, fuel_kg: 180.94, phase: step_climb, time_min: 3.153}
+    - {cost_kg: 1415.24, distance_nm: 238.89, fuel_kg: 1415.24, phase: cruise, time_min: 31.051}
     - {cost_kg: 15.6, distance_nm: 12.94, fuel_kg: 15.6, phase: descent_mach, time_min: 1.671}
-    - {cost_kg: 134.76, distance_nm: 83.8, fuel_kg: 134.76, phase: descent_ias, time_min: 12.784}
+    - {cost_kg: 134.76, distance_nm: 83.8, fuel_kg: 134.76, phase: descent_ias, time_min: 12.785}
     - {cost_kg: 12.09, distance_nm: 5.22, fuel_kg: 12.09, phase: deceleration, time_min: 0.993}
-    - {cost_kg: 95.1, distance_nm: 33.71, fuel_kg: 95.1, phase: descent_ias_250, time_min: 7.24}
+    - {cost_kg: 95.09, distance_nm: 33.71, fuel_kg: 95.09, phase: descent_ias_250, time_min: 7.24}
     totals:
-      cost_kg: 6831.68
+      cost_kg: 6825.88
       distance_nm: 998.51
-      fuel_kg: 6831.68
-      time_min: 140.216
+      fuel_kg: 6825.88
+      time_min: 140.164
       toc_nm: 179.05
       tod_nm: 862.84
   e190-cyul-cyvr-4.yaml:
@@ -142,16 +142,16 @@ plans:
     - {cost_kg: 59.96, distance_nm: 4.83, fuel_kg: 59.96, phase: acceleration, time_min: 0.926}
     - {cost_kg: 889.85, distance_nm: 108.87, fuel_kg: 889.85, phase: climb_ias, time_min: 16.418}
     - {cost_kg: 241.4, distance_nm: 38.68, fuel_kg: 241.4, phase: climb_mach, time_min: 5.236}
-    - {cost_kg: 7596.86, distance_nm: 1711.51, fuel_kg: 7596.86, phase: cruise, time_min: 228.4}
+    - {cost_kg: 7591.56, distance_nm: 1711.51, fuel_kg: 7591.56, phase: cruise, time_min: 228.4}
     - {cost_kg: 11.6, distance_nm: 10.32, fuel_kg: 11.6, phase: descent_mach, time_min: 1.365}
-    - {cost_kg: 95.82, distance_nm: 65.85, fuel_kg: 95.82, phase: descent_ias, time_min: 10.111}
+    - {cost_kg: 95.83, distance_nm: 65.85, fuel_kg: 95.83, phase: descent_ias, time_min: 10.112}
     - {cost_kg: 12.5, distance_nm: 6.03, fuel_kg: 12.5, phase: deceleration, time_min: 1.157}
-    - {cost_kg: 82.46, distance_nm: 32.22, fuel_kg: 82.46, phase: descent_ias_250, time_min: 7.105}
+    - {cost_kg: 82.47, distance_nm: 32.22, fuel_kg: 82.47, phase: descent_ias_250, time_min: 7.105}
     totals:
-      cost_kg: 9240.33
-      distance_nm: 1993.92
-      fuel_kg: 9240.33
-      time_min: 274.151
+      cost_kg: 9235.03
+      distance_nm: 1993.93
+      fuel_kg: 9235.03
+      time_min: 274.152
       toc_nm: 168.0
       tod_nm: 1879.5
   e190-cyul-cyvr-5.yaml:
@@ -161,16 +161,16 @@ plans:
     - {cost_kg: 75.09, distance_nm: 6.23, fuel_kg: 75.09, phase: acceleration, time_min: 1.172}
     - {cost_kg: 891.58, distance_nm: 113.49, fuel_kg: 891.58, phase: climb_ias, time_min: 16.597}
     - {cost_kg: 354.39, distance_nm: 59.71, fuel_kg: 354.39, phase: climb_mach, time_min: 7.91}
-    - {cost_kg: 7129.27, distance_nm: 1682.71, fuel_kg: 7129.27, phase: cruise, time_min: 220.031}
+    - {cost_kg: 7124.23, distance_nm: 1682.71, fuel_kg: 7124.23, phase: cruise, time_min: 220.031}
     - {cost_kg: 17.38, distance_nm: 15.87, fuel_kg: 17.38, phase: descent_mach, time_min: 2.055}
-    - {cost_kg: 86.15, distance_nm: 61.28, fuel_kg: 86.15, phase: descent_ias, time_min: 9.115}
+    - {cost_kg: 86.16, distance_nm: 61.29, fuel_kg: 86.16, phase: descent_ias, time_min: 9.115}
     - {cost_kg: 15.09, distance_nm: 7.43, fuel_kg: 15.09, phase: deceleration, time_min: 1.398}
-    - {cost_kg: 82.15, distance_nm: 32.09, fuel_kg: 82.15, phase: descent_ias_250, time_min: 7.078}
+    - {cost_kg: 82.16, distance_nm: 32.09, fuel_kg: 82.16, phase: descent_ias_250, time_min: 7.078}
     totals:
-      cost_kg: 8892.76
+      cost_kg: 8887.73
       distance_nm: 1993.9
-      fuel_kg: 8892.76
-      time_min: 268.67
+      fuel_kg: 8887.73
+      time_min: 268.671
       toc_nm: 194.51
       tod_nm: 1877.22
   e190-klax-kmsp-1.yaml:
@@ -180,16 +180,16 @@ plans:
     - {cost_kg: 54.2, distance_nm: 4.36, fuel_kg: 54.2, phase: acceleration, time_min: 0.837}
     - {cost_kg: 780.98, distance_nm: 95.06, fuel_kg: 780.98, phase: climb_ias, time_min: 14.355}
     - {cost_kg: 203.47, distance_nm: 32.58, fuel_kg: 203.47, phase: climb_mach, time_min: 4.411}
-    - {cost_kg: 4680.96, distance_nm: 1073.6, fuel_kg: 4680.96, phase: cruise, time_min: 143.273}
+    - {cost_kg: 4677.71, distance_nm: 1073.6, fuel_kg: 4677.71, phase: cruise, time_min: 143.273}
     - {cost_kg: 11.62, distance_nm: 10.33, fuel_kg: 11.62, phase: descent_mach, time_min: 1.367}
-    - {cost_kg: 95.95, distance_nm: 65.93, fuel_kg: 95.95, phase: descent_ias, time_min: 10.124}
+    - {cost_kg: 95.95, distance_nm: 65.94, fuel_kg: 95.95, phase: descent_ias, time_min: 10.124}
     - {cost_kg: 12.52, distance_nm: 6.04, fuel_kg: 12.52, phase: deceleration, time_min: 1.158}
     - {cost_kg: 82.5, distance_nm: 32.23, fuel_kg: 82.5, phase: descent_ias_250, time_min: 7.108}
     totals:
-      cost_kg: 6148.15
-      distance_nm: 1334.21
-      fuel_kg: 6148.15
-      time_min: 185.722
+      cost_kg: 6144.91
+      distance_nm: 1334.22
+      fuel_kg: 6144.91
+      time_min: 185.723
       toc_nm: 146.07
       tod_nm: 1219.68
   e190-klax-kmsp-2.yaml:
@@ -199,16 +199,16 @@ plans:
     - {cost_kg: 36.86, distance_nm: 2.88, fuel_kg: 36.86, phase: acceleration, time_min: 0.564}
     - {cost_kg: 755.26, distance_nm: 90.01, fuel_kg: 755.26, phase: climb_ias, time_min: 13.866}
     - {cost_kg: 208.94, distance_nm: 34.61, fuel_kg: 208.94, phase: climb_mach, time_min: 4.723}
-    - {cost_kg: 4440.25, distance_nm: 1072.75, fuel_kg: 4440.25, phase: cruise, time_min: 143.869}
+    - {cost_kg: 4436.96, distance_nm: 1072.75, fuel_kg: 4436.96, phase: cruise, time_min: 143.869}
     - {cost_kg: 13.23, distance_nm: 11.77, fuel_kg: 13.23, phase: descent_mach, time_min: 1.569}
-    - {cost_kg: 108.13, distance_nm: 72.77, fuel_kg: 108.13, phase: descent_ias, time_min: 11.436}
+    - {cost_kg: 108.13, distance_nm: 72.77, fuel_kg: 108.13, phase: descent_ias, time_min: 11.437}
     - {cost_kg: 9.48, distance_nm: 4.48, fuel_kg: 9.48, phase: deceleration, time_min: 0.875}
-    - {cost_kg: 81.56, distance_nm: 31.86, fuel_kg: 81.56, phase: descent_ias_250, time_min: 7.027}
+    - {cost_kg: 81.57, distance_nm: 31.86, fuel_kg: 81.57, phase: descent_ias_250, time_min: 7.027}
     totals:
-      cost_kg: 5864.82
-      distance_nm: 1334.22
-      fuel_kg: 5864.82
-      time_min: 186.807
+      cost_kg: 5861.54
+      distance_nm: 1334.23
+      fuel_kg: 5861.54
+      time_min: 186.808
       toc_nm: 140.6
       tod_nm: 1213.34
   e190-klax-kmsp-3.yaml:
@@ -218,15 +218,15 @@ plans:
     - {cost_kg: 28.26, distance_nm: 2.15, fuel_kg: 28.26, phase: acceleration, time_min: 0.428}
     - {cost_kg: 848.81, distance_nm: 95.49, fuel_kg: 848.81, phase: climb_ias, time_min: 15.367}
     - {cost_kg: 115.15, distance_nm: 17.05, fuel_kg: 115.15, phase: climb_mach, time_min: 2.428}
-    - {cost_kg: 5124.98, distance_nm: 1087.62, fuel_kg: 5124.98, phase: cruise, time_min: 151.621}
+    - {cost_kg: 5121.0, distance_nm: 1087.61, fuel_kg: 5121.0, phase: cruise, time_min: 151.621}
     - {cost_kg: 4.79, distance_nm: 4.03, fuel_kg: 4.79, phase: descent_mach, time_min: 0.561}
-    - {cost_kg: 119.64, distance_nm: 76.48, fuel_kg: 119.64, phase: descent_ias, time_min: 12.555}
+    - {cost_kg: 119.65, distance_nm: 76.48, fuel_kg: 119.65, phase: descent_ias, time_min: 12.555}
     - {cost_kg: 6.75, distance_nm: 3.12, fuel_kg: 6.75, phase: deceleration, time_min: 0.622}
     - {cost_kg: 83.51, distance_nm: 32.63, fuel_kg: 83.51, phase: descent_ias_250, time_min: 7.195}
     totals:
-      cost_kg: 6581.74
+      cost_kg: 6577.77
       distance_nm: 1334.18
-      fuel_kg: 6581.74
+      fuel_kg: 6577.77
       time_min: 194.21
       toc_nm: 130.3
-      tod_nm: 1217.92
+      tod_nm: 1217.91

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import itertools
 from pathlib import Path
 
 from hypothesis import given, settings
@@ -43,19 +42,12 @@ SPACINGS_NM = (5.0, 10.0, 25.0, 50.0, 100.0)
 
 @settings(max_examples=10, deadline=None)
 @given(st.floats(36000, 48000), st.floats(-15, 15))
-def test_coarser_spacing_burns_more_in_proportion(weight_kg: float, isa_c: float) -> None:
-    """Weight updated less often burns more (the paper's main error), to first order in spacing.
-
-    The cruise takes each segment's fuel flow at its start weight, so the excess over a fine
-    spacing grows with the spacing and nearly in proportion to it.
-    """
+def test_the_spacing_no_longer_moves_the_fuel(weight_kg: float, isa_c: float) -> None:
+    """The paper's start-weight fuel flow made coarser spacings burn more, in proportion to the
+    spacing (+0.2 % at 100 nm on this flight). With the flow at the mid-segment weight the error
+    is of the spacing squared: from 5 to 100 nm the fuel moves by less than 0.002 %."""
     fuel = [
         cost(weight_kg=weight_kg, isa_dev_c=isa_c, waypoint_spacing_nm=s).totals.fuel_kg
         for s in SPACINGS_NM
     ]
-    assert all(b > a for a, b in itertools.pairwise(fuel)), fuel
-    # first order: the excess over 5 nm at 100 nm is about (100 - 5) / (25 - 5) = 4.75 times
-    # the excess at 25 nm (waypoints that fall differently make it not exactly so)
-    ratio = (fuel[4] - fuel[0]) / (fuel[2] - fuel[0])
-    assert 3.0 < ratio < 6.5, (ratio, fuel)
-    assert (fuel[-1] - fuel[0]) / fuel[0] < 0.005
+    assert (max(fuel) - min(fuel)) / fuel[0] < 2e-5, fuel

@@ -335,8 +335,18 @@ def test_climb_phases_by_hand(flight) -> None:  # type: ignore[no-untyped-def]
     assert r.totals.toc_nm == pytest.approx(sum(v[1] for v in hand.values()), rel=1e-12)
 
 
+def cruise_leg_by_hand(plan, w: float, d: float, length: float, alt: float):  # type: ignore[no-untyped-def]
+    """Fuel (kg) and time (s) of a cruise leg: the deviation at mid-leg, the fuel flow at the
+    mid-leg weight estimated with the start-weight flow (method.md section 7)."""
+    isa = isa_at(d + 0.5 * length)
+    tas = atm.mach_to_tas_kt(plan.cruise_mach, alt, isa)
+    time_s = length / tas * 3600.0
+    mid = w - 0.5 * cruise_ff(plan.cruise_mach, w, isa, alt) * time_s / 3600.0
+    return cruise_ff(plan.cruise_mach, mid, isa, alt) * time_s / 3600.0, time_s
+
+
 def test_cruise_is_the_sum_of_its_segments_by_hand(flight) -> None:  # type: ignore[no-untyped-def]
-    """Each segment: fuel flow at its start weight, ISA at its start, x distance / TAS."""
+    """Each segment as cruise_leg_by_hand, the weight carried from one to the next."""
     plan, r = flight
     segs = [s for s in r.segments if s.phase == "cruise"]
     toc_nm, toc_w = r.totals.toc_nm, phase(r, "climb_mach").end_weight_kg
@@ -345,15 +355,12 @@ def test_cruise_is_the_sum_of_its_segments_by_hand(flight) -> None:  # type: ign
     for k, s in enumerate(segs):
         assert s.start_nm == pytest.approx(d, rel=1e-12)
         assert s.start_weight_kg == pytest.approx(w, rel=1e-12)
-        isa = isa_at(d)
-        tas = atm.mach_to_tas_kt(plan.cruise_mach, plan.cruise_altitude_ft, isa)
         length = s.end_nm - d
         if k < len(segs) - 1:  # equidistant waypoints from the TOC; the last is what remains
             assert length == pytest.approx(plan.waypoint_spacing_nm, rel=1e-9)
         else:
             assert 0.0 < length <= plan.waypoint_spacing_nm + 1e-9
-        time_s = length / tas * 3600.0
-        fuel = cruise_ff(plan.cruise_mach, w, isa, plan.cruise_altitude_ft) * time_s / 3600.0
+        fuel, time_s = cruise_leg_by_hand(plan, w, d, length, plan.cruise_altitude_ft)
         assert s.time_s == pytest.approx(time_s, rel=1e-12)
         assert s.fuel_kg == pytest.approx(fuel, rel=1e-12)
         w, d = w - fuel, d + length
@@ -417,8 +424,10 @@ def test_step_climb_by_hand() -> None:
         assert a.end_nm - a.start_nm == pytest.approx(plan.waypoint_spacing_nm)
         assert b.start_weight_kg == pytest.approx(a.end_weight_kg, rel=1e-12)
     for s in cruise2:
-        ff = cruise_ff(plan.cruise_mach, s.start_weight_kg, isa_at(s.start_nm), 39000.0)
-        assert s.fuel_kg == pytest.approx(ff * s.time_s / 3600.0, rel=1e-12)
+        fuel, time_s = cruise_leg_by_hand(
+            plan, s.start_weight_kg, s.start_nm, s.distance_nm, 39000.0
+        )
+        assert (s.fuel_kg, s.time_s) == pytest.approx((fuel, time_s), rel=1e-12)
     hand = hand_descent(plan, second.end_nm, 39000.0, second.end_weight_kg)
     assert_phases(r, hand, second.end_weight_kg)
 

@@ -1,7 +1,8 @@
 """Accuracy targets of the PDB method against the reference simulation, on every sample flight.
 
 At 25 nm waypoint spacing: total fuel within 0.5 %, total time within 0.3 %, each phase's fuel
-within 2 % (issue 4; the paper itself reached 1-3 %).
+within 2 % (issue 4; the paper itself reached 1-3 %). With the second-order weight update in
+cruise, the total fuel stays within 0.05 % of the reference at every spacing from 5 to 100 nm.
 """
 
 from __future__ import annotations
@@ -20,10 +21,13 @@ PLANS = sorted(
 )
 
 
+SPACINGS_NM = (5.0, 25.0, 50.0, 100.0)
+
+
 @pytest.fixture(scope="module", params=PLANS, ids=lambda p: p.stem)
 def validation(request: pytest.FixtureRequest):  # type: ignore[no-untyped-def]
     path: Path = request.param
-    return validate_plan_text(path.read_text(), str(path.relative_to(ROOT)))
+    return validate_plan_text(path.read_text(), str(path.relative_to(ROOT)), SPACINGS_NM)
 
 
 def test_total_fuel_within_half_a_percent(validation) -> None:  # type: ignore[no-untyped-def]
@@ -47,3 +51,14 @@ def test_same_phases_in_both(validation) -> None:  # type: ignore[no-untyped-def
 
 def test_reference_closes_on_the_destination(validation) -> None:  # type: ignore[no-untyped-def]
     assert abs(validation.reference.distance_nm - validation.distance_nm) < 0.011
+
+
+def test_the_spacing_costs_no_accuracy(validation) -> None:  # type: ignore[no-untyped-def]
+    """The spacing study: with the weight (and deviation) taken at mid-segment, the total fuel
+    is the same at every spacing from 5 to 100 nm to 0.005 % and within 0.06 % of the
+    reference. (The remaining 0.015-0.053 % is the climbs' interpolation, not the spacing: it is
+    the same at every spacing; the B738 and the heavy A333 flight 5 sit at 0.05 %.)"""
+    assert [p.spacing_nm for p in validation.spacing] == list(SPACINGS_NM)
+    diffs = [p.fuel_diff_pct for p in validation.spacing]
+    assert max(diffs) - min(diffs) < 0.005, validation.spacing
+    assert max(abs(d) for d in diffs) < 0.06, validation.spacing

@@ -25,18 +25,27 @@ def cruise_leg(
     mask: np.ndarray,
     tas_kt: np.ndarray | None = None,
 ) -> tuple[dict[str, np.ndarray], FlightState]:
-    """One cruise leg per flight in mask: fuel = fuel flow (start weight) x distance / TAS.
+    """One cruise leg per flight in mask: fuel = fuel flow (mid-leg weight) x distance / TAS.
 
     Returns the leg's log columns and the states at its end. `tas_kt`, when given, is the
-    TAS at the start state (the same altitude and deviation give the same TAS).
+    TAS of the leg (with one deviation per flight, the TAS at its altitude).
     """
     inp = run.inputs
-    isa = run.isa_at(start.distance_nm)
-    w, alt, mach = start.weight_kg, start.altitude_ft, inp.cruise_mach
-    (ff_kg_h,) = run.lookup(run.pdb.cruise_mach, [mach, w, isa, alt], mask)
-    tas = atm.mach_to_tas_kt(mach, alt, isa) if tas_kt is None else tas_kt
     dist = end_nm - start.distance_nm
+    # The deviation at mid-leg, for the same reason as the weight below (with one deviation
+    # for the whole route it is that deviation).
+    isa = run.isa_at(start.distance_nm + 0.5 * dist)
+    w, alt, mach = start.weight_kg, start.altitude_ft, inp.cruise_mach
+    table = run.pdb.cruise_mach
+    tas = atm.mach_to_tas_kt(mach, alt, isa) if tas_kt is None else tas_kt
     time_s = dist / tas * 3600.0
+    # Second order in the weight (method.md section 7): the flow at the mid-leg weight, that
+    # weight estimated with the flow at the start. The paper's start-weight flow overestimates
+    # the fuel in proportion to the spacing; this leaves an error of the spacing squared.
+    (ff_start_kg_h,) = run.lookup(table, [mach, w, isa, alt], mask)
+    mid_kg = w - 0.5 * ff_start_kg_h * time_s / 3600.0
+    run.check_weight(mid_kg, start.distance_nm + 0.5 * dist, mask)  # before it leaves the grid
+    (ff_kg_h,) = run.lookup(table, [mach, mid_kg, isa, alt], mask)
     fuel = ff_kg_h * time_s / 3600.0
     cols = {
         "start_nm": start.distance_nm,
@@ -111,7 +120,7 @@ class Enroute:
         # with one deviation per flight, the TAS changes only with the altitude
         fixed_tas = inp.isa.constant
         tas = (
-            atm.mach_to_tas_kt(mach, self._state.altitude_ft, inp.isa.at(rows))
+            atm.mach_to_tas_kt(mach, self._state.altitude_ft, inp.isa.at(self._state.distance_nm))
             if fixed_tas
             else None
         )
@@ -151,7 +160,9 @@ class Enroute:
                 self._leg_start_nm = np.where(due, st.distance_nm, self._leg_start_nm)
                 if tas is not None:
                     tas = np.where(
-                        due, atm.mach_to_tas_kt(mach, st.altitude_ft, inp.isa.at(rows)), tas
+                        due,
+                        atm.mach_to_tas_kt(mach, st.altitude_ft, inp.isa.at(st.distance_nm)),
+                        tas,
                     )
                 leg = need & ~due
             else:

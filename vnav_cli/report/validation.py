@@ -237,11 +237,13 @@ def to_markdown(results: Sequence[Validation], command: str) -> str:
 DISCUSSION = """## Where the remaining error comes from
 
 - **Cruise, weight update every waypoint.** The paper traces most of its error to updating the
-  weight only every 25 nm. vnav's Cruise Mach lookup uses the weight at the start of each 25 nm
-  segment, as the paper does, so every segment burns slightly more than with the weight updated
-  continuously: a bias of about half a segment's burn times the fuel flow's sensitivity to
-  weight, a few hundredths of a percent. The spacing tables above show the trade-off: fuel
-  converges as the spacing shrinks, at a proportional cost in engine time.
+  weight only every 25 nm: its Cruise Mach lookup takes the weight at the start of each segment,
+  so every segment burns a little more than with the weight updated continuously, an error that
+  grows with the spacing (in vnav, +0.03 % at 5 nm to +0.25 % at 100 nm and +1.1 % at 500 nm on
+  the E190 flights). vnav takes the fuel flow at the mid-segment weight instead, estimated from
+  the start-weight flow (a second-order update, two lookups a segment), which leaves an error of
+  the order of the spacing squared: the spacing tables above show the fuel no longer moving with
+  the spacing, so a coarse spacing costs no accuracy, only the segment output.
 - **Climb near the ceiling: interpolation in weight.** A band's fuel grows sharply with weight as
   the rate of climb tends to zero, so linear interpolation between weights overestimates it. With
   8 weights from OEW to MTOW the A330-300's heavy climbs came out up to 3 % high (and the short
