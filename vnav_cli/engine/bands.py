@@ -58,12 +58,9 @@ def walk(
     fractions = np.abs(ends - starts) / BAND_FT
     d, w = state.distance_nm, state.weight_kg
     start_nm, start_w, isas, fuels, dists = (np.empty_like(starts) for _ in range(5))
-    used = 0
-    for k in range(n_bands):
+    used = int(np.count_nonzero(valid.any(axis=1)))  # valid is a prefix of the bands
+    for k in range(used):
         v = valid[k]
-        if not v.any():
-            break
-        used += 1
         isa = run.isa_at(d)
         fuel, dist = run.lookup(table, [speed, w, isa, lowers[k]], v)
         fuel = fuel * fractions[k]

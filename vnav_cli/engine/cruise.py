@@ -43,8 +43,9 @@ def cruise_leg(
     # weight estimated with the flow at the start. The paper's start-weight flow overestimates
     # the fuel in proportion to the spacing; this leaves an error of the spacing squared.
     (ff_start_kg_h,) = run.lookup(table, [mach, w, isa, alt], mask)
-    mid_kg = w - 0.5 * ff_start_kg_h * time_s / 3600.0
-    run.check_weight(mid_kg, start.distance_nm + 0.5 * dist, mask)  # before it leaves the grid
+    # (held at the OEW, which a flight below it fails at the leg's end, so that it meets the
+    # OEW error rather than the edge of the table's grid)
+    mid_kg = np.maximum(w - 0.5 * ff_start_kg_h * time_s / 3600.0, run.oew_kg)
     (ff_kg_h,) = run.lookup(table, [mach, mid_kg, isa, alt], mask)
     fuel = ff_kg_h * time_s / 3600.0
     cols = {
@@ -116,7 +117,7 @@ class Enroute:
         n_steps = inp.step_at_nm.shape[1]
         rows = np.arange(run.m)
         max_alt = float(run.pdb.aircraft.max_altitude_ft)
-        mach, spacing = inp.cruise_mach, inp.spacing_nm
+        mach = inp.cruise_mach
         # with one deviation per flight, the TAS changes only with the altitude
         fixed_tas = inp.isa.constant
         tas = (
@@ -131,7 +132,6 @@ class Enroute:
             need = self._active & run.status.alive & (st.distance_nm < target_nm)
             if not need.any():
                 break
-            alive_before = run.status.alive.copy()
             if n_steps:
                 has_step = self._next < self._n_steps
                 nxt = np.minimum(self._next, n_steps - 1)
@@ -143,6 +143,7 @@ class Enroute:
                 log_legs(self._log, masks, legs, mach)
                 masks, legs = [], []
                 target_alt = np.minimum(inp.step_altitude_ft[rows, nxt], max_alt)
+                failures, step_start_nm = run.status.n_failed, st.distance_nm
                 st = walk(
                     run,
                     run.pdb.climb_mach,
@@ -155,6 +156,9 @@ class Enroute:
                     self._log,
                     step=self._next.copy(),
                 )
+                if run.status.n_failed != failures:  # the step climb went wrong
+                    failed = due & ~run.status.alive
+                    self._error_nm = np.where(failed, step_start_nm, self._error_nm)
                 self._leg_before[rows[due], nxt[due]] = self._leg_start_nm[due]
                 self._next = np.where(due, self._next + 1, self._next)
                 self._leg_start_nm = np.where(due, st.distance_nm, self._leg_start_nm)
@@ -168,22 +172,52 @@ class Enroute:
             else:
                 leg = need
             if leg.any():
-                # Waypoints are equidistant from where this run of cruise started (TOC or the
-                # end of a step climb); the leg before a step climb is whatever remains.
-                k = np.round((st.distance_nm - self._leg_start_nm) / spacing)
-                end = self._leg_start_nm + (k + 1.0) * spacing
-                end = np.minimum(np.minimum(end, next_at), inp.length_nm)
-                # past the route's end (a step climb can end there): only for the TOD search
-                end = np.where(end <= st.distance_nm + 1e-9, st.distance_nm + spacing, end)
-                cols, st = cruise_leg(run, st, end, leg, tas)
-                masks.append(leg)
-                legs.append(cols)
-            failed = alive_before & ~run.status.alive
-            if failed.any():
-                self._error_nm = np.where(failed, self._state.distance_nm, self._error_nm)
+                st = self._legs(st, leg, next_at, tas, masks, legs)
             self._state = st
         log_legs(self._log, masks, legs, mach)
         self._rows = None
+
+    def _legs(
+        self,
+        st: FlightState,
+        leg: np.ndarray,
+        next_at: np.ndarray,
+        tas: np.ndarray | None,
+        masks: list[np.ndarray],
+        legs: list[dict[str, np.ndarray]],
+    ) -> FlightState:
+        """Cruise the flights in `leg` waypoint by waypoint up to their next step climb or the
+        route's end. Waypoints are equidistant from where this run of cruise started (the TOC
+        or the end of a step climb); the leg before a step climb is whatever remains. Which
+        legs a flight flies does not depend on its weight, so they are laid out first."""
+        run, inp = self._run, self._run.inputs
+        spacing, start = inp.spacing_nm, self._leg_start_nm
+        d = st.distance_nm
+        stop_nm = np.minimum(next_at, inp.length_nm)
+        # Past the route's end (a step climb can end there), one leg at a time: only for the
+        # TOD search.
+        beyond = leg & (d >= stop_nm - 1e-9)
+        k0 = np.round((d - start) / spacing)
+        n_legs = np.where(leg & ~beyond, np.ceil((stop_nm - d) / spacing) + 1.0, 0.0)
+        j = np.arange(int(np.max(n_legs, initial=0.0)) + 1, dtype=np.float64)[:, None]
+        ends = np.minimum(start + (k0 + j + 1.0) * spacing, stop_nm)
+        starts = np.vstack([d[None, :], ends[:-1]])
+        valid = leg & ~beyond & (starts < stop_nm - 1e-9)
+        ends = np.where(beyond, d + spacing, ends)
+        valid[0] |= beyond
+        status = run.status
+        for k in range(int(np.count_nonzero(valid.any(axis=1)))):
+            v = valid[k] & status.alive
+            if not v.any():
+                break
+            failures = status.n_failed
+            cols, st = cruise_leg(run, st, ends[k], v, tas)
+            masks.append(v)
+            legs.append(cols)
+            if status.n_failed != failures:  # where this flight's en-route part went wrong
+                failed = v & ~status.alive
+                self._error_nm = np.where(failed, cols["start_nm"], self._error_nm)
+        return st
 
     def drop_steps(self, mask: np.ndarray, from_step: np.ndarray) -> None:
         """Leave out step climbs `from_step` on, for the flights in mask: they cruise on at the

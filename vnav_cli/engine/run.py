@@ -51,9 +51,8 @@ class Run:
     def lookup(self, table: Table, coords: list[np.ndarray], mask: np.ndarray) -> tuple[Any, ...]:
         """Every output of a table for every flight; flights in mask outside the grid fail."""
         values, outside = table.lookup_all_masked(*coords)
-        bad = mask & outside
-        if bad.any():
-            for i in np.flatnonzero(bad):
+        if outside.any():
+            for i in np.flatnonzero(mask & outside):
                 self.status.fail(int(i), table.range_error(*(float(c[i]) for c in coords)))
         return values
 
@@ -77,9 +76,10 @@ class Run:
     ) -> None:
         """A weight below the OEW (after a band, leg or speed change): the plan's weight cannot
         carry the fuel the route burns. The message says how short the flight is at least."""
-        low = mask & (weight_kg < self.oew_kg)
-        if not low.any():
+        below = weight_kg < self.oew_kg
+        if not below.any():
             return
+        low = mask & below
         for i in np.flatnonzero(low):
             plan = self.inputs.plans[i]
             short_kg = self.oew_kg - float(weight_kg[i])

@@ -36,12 +36,14 @@ class Status:
         self.alive = np.ones(m, dtype=bool)
         self.errors: list[VnavError | None] = [None] * m
         self.warnings: list[list[str]] = [[] for _ in range(m)]
+        self.n_failed = 0  # how many flights have failed (cheap to watch in a loop)
 
     def fail(self, i: int, error: VnavError) -> None:
         """Record a flight's error unless it already has one; it flies on, ignored."""
         if self.alive[i]:
             self.alive[i] = False
             self.errors[i] = error
+            self.n_failed += 1
 
     def warn(self, i: int, message: str) -> None:
         """Record a warning once."""
