@@ -198,15 +198,16 @@ class _Checker:
             self.fail(
                 node.line, key, f"{str(value)[:20]}... is too large; allowed: {allowed.allowed()}"
             )
-        shown = _fmt(x) + note
         if not math.isfinite(x):
             self.fail(
-                node.line, key, f"{shown} is not a finite number; allowed: {allowed.allowed()}"
+                node.line,
+                key,
+                f"{_fmt(x)}{note} is not a finite number; allowed: {allowed.allowed()}",
             )
         if x < allowed.low:
-            self.fail(node.line, key, f"{shown} is below {allowed.low_name}")
+            self.fail(node.line, key, f"{_fmt(x)}{note} is below {allowed.low_name}")
         if allowed.high is not None and x > allowed.high:
-            self.fail(node.line, key, f"{shown} is above {allowed.high_name}")
+            self.fail(node.line, key, f"{_fmt(x)}{note} is above {allowed.high_name}")
         return x
 
     def text(self, node: _Node, key: str, what: str) -> str:

@@ -22,7 +22,7 @@ from vnav_cli.batch.routes import BatchError, RouteRow
 #: small one (groups of 25 flights of one aircraft cost 3 times as much per flight as groups of
 #: 500), so a chunk holds at least MIN_CHUNK_ROWS unless each worker's share is smaller; and
 #: up to MAX_CHUNK_ROWS, so that each worker has CHUNKS_PER_WORKER chunks to keep it busy.
-MIN_CHUNK_ROWS, MAX_CHUNK_ROWS = 500, 2000
+MIN_CHUNK_ROWS, MAX_CHUNK_ROWS = 500, 4000
 CHUNKS_PER_WORKER = 3
 #: Chunks in flight per worker: one being costed, one waiting, so that no worker idles.
 IN_FLIGHT_PER_WORKER = 2

@@ -59,6 +59,7 @@ def cost_many(
         attempt = fly(run)
         climb_warnings = Status(len(flights))
         warn_slow_climbs(with_times(attempt.climb_rows), climb_warnings, np.arange(len(flights)))
+        own = _by_flight(attempt.rows, len(flights))
         next_tries: dict[int, list[float]] = {}
         for r, i in enumerate(flights.tolist()):
             if outcome[i] is not None or i in chosen:
@@ -80,8 +81,7 @@ def cost_many(
                         ],
                     )
                 warnings = _merge(warnings, attempt.enroute_warnings[r])
-                own = attempt.rows.select(attempt.rows["flight"] == r)
-                chosen[i] = (float(alts[r]), own, warnings)
+                chosen[i] = (float(alts[r]), own(r), warnings)
             else:
                 if attempt.fits[r]:  # no room to cruise: its en-route warnings stay
                     carried[i] = _merge(carried[i], attempt.enroute_warnings[r])
@@ -119,6 +119,16 @@ def cost_many(
         ):
             outcome[i] = result
     return [r for r in outcome if r is not None]
+
+
+def _by_flight(rows: Rows, m: int) -> Any:
+    """A function giving the rows of one flight (rows are grouped by flight)."""
+    bounds = np.searchsorted(rows["flight"], np.arange(m + 1), side="left")
+
+    def of(r: int) -> Rows:
+        return Rows({k: v[bounds[r] : bounds[r + 1]] for k, v in rows.cols.items()})
+
+    return of
 
 
 def _candidates(altitude_ft: float) -> list[float]:

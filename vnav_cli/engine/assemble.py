@@ -101,77 +101,88 @@ def results(
     m = inputs.m
     f, phase = c["flight"], c["phase"]
     n = len(f)
-    first = np.searchsorted(f, np.arange(m), side="left")
-    last = np.searchsorted(f, np.arange(m), side="right") - 1
-    run_start = np.r_[True, (f[1:] != f[:-1]) | (phase[1:] != phase[:-1])]
-    starts = np.flatnonzero(run_start)
+    flights = np.arange(m)
+    first = np.searchsorted(f, flights, side="left")
+    last = np.searchsorted(f, flights, side="right") - 1
+    starts = np.flatnonzero(np.r_[True, (f[1:] != f[:-1]) | (phase[1:] != phase[:-1])])
     ends = np.r_[starts[1:], n] - 1
-    phase_fuel = np.add.reduceat(c["fuel"], starts)
-    phase_time = np.add.reduceat(c["time"], starts)
+    end_w = c["start_w"] - c["fuel"]
     fuel = np.add.reduceat(c["fuel"], first)
     time_s = np.add.reduceat(c["time"], first)
-    end_w = c["start_w"] - c["fuel"]
-    labels = _labels(c)
-    run_flight = f[starts]
-    runs_of = np.searchsorted(run_flight, np.arange(m + 1), side="left")
+    runs_of = np.searchsorted(f[starts], np.arange(m + 1), side="left").tolist()
+    toc_nm = np.zeros(m)
+    climbing = np.isin(phase, _CLIMB_PHASES)
+    np.maximum.at(toc_nm, f[climbing], c["end_nm"][climbing])
+    tod_nm = c["end_nm"][last].copy()
+    descending = np.isin(phase, _DESCENTS)
+    np.minimum.at(tod_nm, f[descending], c["start_nm"][descending])
+    # every phase boundary of every flight, positioned in one geodesic call
+    cut = np.split(c["end_nm"][ends], runs_of[1:-1])
     bounds = [
-        np.clip(
-            np.r_[c["start_nm"][first[i]], c["end_nm"][ends[runs_of[i] : runs_of[i + 1]]]],
-            0.0,
-            inputs.length_nm[i],
-        )
-        for i in range(m)
+        np.clip(np.r_[c["start_nm"][first[i]], cut[i]], 0.0, inputs.length_nm[i]) for i in range(m)
     ]
     positions = positions_many(routes, bounds)
-    climb_rows = np.isin(phase, _CLIMB_PHASES)
-    descent_rows = np.isin(phase, _DESCENTS)
+    # per phase (run of rows), as Python lists: cheap to index in the loop below
+    labels_a = _labels({k: v[starts] for k, v in c.items()})
+    labels_b = _labels({k: v[ends] for k, v in c.items()})
+    run = {
+        "phase": [PHASE_NAMES[p] for p in phase[starts].tolist()],
+        "start_nm": c["start_nm"][starts].tolist(),
+        "end_nm": c["end_nm"][ends].tolist(),
+        "start_alt": c["start_alt"][starts].tolist(),
+        "end_alt": c["end_alt"][ends].tolist(),
+        "start_tas": c["start_tas"][starts].tolist(),
+        "end_tas": c["end_tas"][ends].tolist(),
+        "start_w": c["start_w"][starts].tolist(),
+        "end_w": end_w[ends].tolist(),
+        "fuel": np.add.reduceat(c["fuel"], starts).tolist(),
+        "time": np.add.reduceat(c["time"], starts).tolist(),
+        "n": (ends - starts + 1).tolist(),
+    }
+    mlw_kg = getattr(aircraft, "mlw_kg", None)
+    name = str(aircraft.name)
+    ci_all = inputs.cost_index_kg_h.tolist()
+    fuel_l, time_l = fuel.tolist(), time_s.tolist()
+    dist_l = (c["end_nm"][last] - c["start_nm"][first]).tolist()
+    land_l, toc_l, tod_l = end_w[last].tolist(), toc_nm.tolist(), tod_nm.tolist()
     out = []
     for i in range(m):
-        lats, lons = positions[i]
+        lats, lons = (v.tolist() for v in positions[i])
         phases = []
-        for k, (a, b) in enumerate(
-            zip(starts[runs_of[i] : runs_of[i + 1]], ends[runs_of[i] : runs_of[i + 1]], strict=True)
-        ):
-            ra = runs_of[i] + k
-            la, lb = labels[a], labels[b]
+        for k, r in enumerate(range(runs_of[i], runs_of[i + 1])):
+            la, lb = labels_a[r], labels_b[r]
             phases.append(
                 Phase(
-                    phase=PHASE_NAMES[phase[a]],
-                    start_nm=float(c["start_nm"][a]),
-                    end_nm=float(c["end_nm"][b]),
-                    start_altitude_ft=float(c["start_alt"][a]),
-                    end_altitude_ft=float(c["end_alt"][b]),
-                    start_tas_kt=float(c["start_tas"][a]),
-                    end_tas_kt=float(c["end_tas"][b]),
+                    phase=run["phase"][r],
+                    start_nm=run["start_nm"][r],
+                    end_nm=run["end_nm"][r],
+                    start_altitude_ft=run["start_alt"][r],
+                    end_altitude_ft=run["end_alt"][r],
+                    start_tas_kt=run["start_tas"][r],
+                    end_tas_kt=run["end_tas"][r],
                     speed=la if la == lb else f"{la}-{lb}",
-                    start_weight_kg=float(c["start_w"][a]),
-                    end_weight_kg=float(end_w[b]),
-                    fuel_kg=float(phase_fuel[ra]),
-                    time_s=float(phase_time[ra]),
-                    n_segments=int(b - a + 1),
-                    start_lat=float(lats[k]),
-                    start_lon=float(lons[k]),
-                    end_lat=float(lats[k + 1]),
-                    end_lon=float(lons[k + 1]),
+                    start_weight_kg=run["start_w"][r],
+                    end_weight_kg=run["end_w"][r],
+                    fuel_kg=run["fuel"][r],
+                    time_s=run["time"][r],
+                    n_segments=run["n"][r],
+                    start_lat=lats[k],
+                    start_lon=lons[k],
+                    end_lat=lats[k + 1],
+                    end_lon=lons[k + 1],
                 )
             )
-        lo, hi = first[i], last[i]
-        in_climb = np.flatnonzero(climb_rows[lo : hi + 1])
-        in_descent = np.flatnonzero(descent_rows[lo : hi + 1])
-        ci = float(inputs.cost_index_kg_h[i])
+        ci = ci_all[i]
         totals = Totals(
-            fuel_kg=float(fuel[i]),
-            time_min=float(time_s[i]) / 60.0,
-            cost_kg=float(fuel[i]) + ci * float(time_s[i]) / 3600.0,
-            distance_nm=float(c["end_nm"][hi] - c["start_nm"][lo]),
-            landing_weight_kg=float(end_w[hi]),
-            toc_nm=float(c["end_nm"][lo + in_climb[-1]]) if len(in_climb) else 0.0,
-            tod_nm=float(c["start_nm"][lo + in_descent[0]])
-            if len(in_descent)
-            else float(c["end_nm"][hi]),
+            fuel_kg=fuel_l[i],
+            time_min=time_l[i] / 60.0,
+            cost_kg=fuel_l[i] + ci * time_l[i] / 3600.0,
+            distance_nm=dist_l[i],
+            landing_weight_kg=land_l[i],
+            toc_nm=toc_l[i],
+            tod_nm=tod_l[i],
         )
         notes = list(warnings[i])
-        mlw_kg = getattr(aircraft, "mlw_kg", None)
         if mlw_kg is not None and totals.landing_weight_kg > mlw_kg:
             notes.append(
                 f"the landing weight {totals.landing_weight_kg:.0f} kg (at 2,000 ft) is above "
@@ -180,11 +191,11 @@ def results(
         out.append(
             FlightResult(
                 name=inputs.plans[i].name,
-                aircraft=str(aircraft.name),
+                aircraft=name,
                 cruise_altitude_ft=float(inputs.cruise_altitude_ft[i]),
                 cost_index_kg_h=ci,
                 segments=SegmentView(
-                    rows, labels, int(lo), int(hi) + 1, routes[i], float(inputs.length_nm[i])
+                    rows, int(first[i]), int(last[i]) + 1, routes[i], float(inputs.length_nm[i])
                 ),
                 phases=tuple(phases),
                 totals=totals,
@@ -220,15 +231,14 @@ def _labels(c: dict[str, np.ndarray]) -> list[str]:
 class SegmentView(Sequence[Segment]):
     """One flight's rows of the log as Segment objects, made (with positions) when first read."""
 
-    def __init__(
-        self, rows: Rows, labels: list[str], lo: int, hi: int, route: Any, length_nm: float
-    ) -> None:
-        self._args = (rows, labels, lo, hi, route, length_nm)
+    def __init__(self, rows: Rows, lo: int, hi: int, route: Any, length_nm: float) -> None:
+        self._args = (rows, lo, hi, route, length_nm)
         self._segments: tuple[Segment, ...] | None = None
 
     def _all(self) -> tuple[Segment, ...]:
         if self._segments is None:
-            rows, labels, lo, hi, route, length_nm = self._args
+            rows, lo, hi, route, length_nm = self._args
+            labels = _labels({k: v[lo:hi] for k, v in rows.cols.items()})
             c = {k: v[lo:hi].tolist() for k, v in rows.cols.items()}
             bounds = np.clip(np.r_[c["start_nm"][:1], c["end_nm"]], 0.0, length_nm)
             lats, lons = route.positions(bounds)
@@ -242,7 +252,7 @@ class SegmentView(Sequence[Segment]):
                     c["end_alt"][k],
                     c["start_tas"][k],
                     c["end_tas"][k],
-                    labels[lo + k],
+                    labels[k],
                     c["start_w"][k],
                     c["fuel"][k],
                     c["time"][k],
@@ -257,7 +267,7 @@ class SegmentView(Sequence[Segment]):
         return self._segments
 
     def __len__(self) -> int:
-        return self._args[3] - self._args[2]
+        return self._args[2] - self._args[1]
 
     @overload
     def __getitem__(self, index: int) -> Segment: ...

@@ -351,9 +351,12 @@ class Table:
             x = np.asarray(x, dtype=np.float64)
             bad = ~((x >= lo - tol) & (x <= hi + tol))
             outside |= bad
-            x = np.clip(np.where(np.isnan(x), lo, x), lo, hi)  # onto the nearest bound
+            if bad.any():
+                x = np.minimum(np.maximum(np.where(np.isnan(x), lo, x), lo), hi)  # nearest bound
+            else:
+                x = np.minimum(np.maximum(x, lo), hi)  # within the rounding tolerance
             i = np.searchsorted(g, x, side="right") - 1
-            np.clip(i, 0, g.size - 2, out=i)
+            np.minimum(np.maximum(i, 0, out=i), g.size - 2, out=i)
             lo_i = g[i]
             t = (x - lo_i) / (g[i + 1] - lo_i)
             base += i * kn.strides[k]
