@@ -29,15 +29,15 @@ plans:
     - {cost_kg: 825.55, distance_nm: 15.21, fuel_kg: 825.55, phase: climb_ias_250, time_min: 3.341}
     - {cost_kg: 190.7, distance_nm: 4.9, fuel_kg: 190.7, phase: acceleration, time_min: 0.94}
     - {cost_kg: 2803.13, distance_nm: 123.69, fuel_kg: 2803.13, phase: climb_ias, time_min: 18.649}
-    - {cost_kg: 539.09, distance_nm: 40.59, fuel_kg: 539.09, phase: cruise, time_min: 5.275}
-    - {cost_kg: 150.12, distance_nm: 55.63, fuel_kg: 150.12, phase: descent_ias, time_min: 8.658}
+    - {cost_kg: 531.02, distance_nm: 40.59, fuel_kg: 531.02, phase: cruise, time_min: 5.476}
+    - {cost_kg: 150.13, distance_nm: 55.64, fuel_kg: 150.13, phase: descent_ias, time_min: 8.659}
     - {cost_kg: 20.99, distance_nm: 5.52, fuel_kg: 20.99, phase: deceleration, time_min: 1.058}
     - {cost_kg: 136.89, distance_nm: 28.9, fuel_kg: 136.89, phase: descent_ias_250, time_min: 6.373}
     totals:
-      cost_kg: 4666.47
+      cost_kg: 4658.41
       distance_nm: 274.44
-      fuel_kg: 4666.47
-      time_min: 44.295
+      fuel_kg: 4658.41
+      time_min: 44.496
       toc_nm: 143.8
       tod_nm: 184.39
   a333-cyul-cyyz-2.yaml:
@@ -46,15 +46,15 @@ plans:
     - {cost_kg: 971.6, distance_nm: 18.1, fuel_kg: 971.6, phase: climb_ias_250, time_min: 3.975}
     - {cost_kg: 294.33, distance_nm: 7.84, fuel_kg: 294.33, phase: acceleration, time_min: 1.475}
     - {cost_kg: 3410.64, distance_nm: 152.5, fuel_kg: 3410.64, phase: climb_ias, time_min: 22.634}
-    - {cost_kg: 141.47, distance_nm: 9.47, fuel_kg: 141.47, phase: cruise, time_min: 1.19}
-    - {cost_kg: 133.03, distance_nm: 49.97, fuel_kg: 133.03, phase: descent_ias, time_min: 7.63}
+    - {cost_kg: 137.35, distance_nm: 9.47, fuel_kg: 137.35, phase: cruise, time_min: 1.277}
+    - {cost_kg: 133.03, distance_nm: 49.97, fuel_kg: 133.03, phase: descent_ias, time_min: 7.631}
     - {cost_kg: 26.6, distance_nm: 7.14, fuel_kg: 26.6, phase: deceleration, time_min: 1.344}
     - {cost_kg: 139.33, distance_nm: 29.42, fuel_kg: 139.33, phase: descent_ias_250, time_min: 6.487}
     totals:
-      cost_kg: 5117.01
+      cost_kg: 5112.88
       distance_nm: 274.45
-      fuel_kg: 5117.01
-      time_min: 44.736
+      fuel_kg: 5112.88
+      time_min: 44.823
       toc_nm: 178.44
       tod_nm: 187.91
   a333-cyul-cyyz-3.yaml:
@@ -63,15 +63,15 @@ plans:
     - {cost_kg: 1142.57, distance_nm: 21.49, fuel_kg: 1142.57, phase: climb_ias_250, time_min: 4.718}
     - {cost_kg: 193.98, distance_nm: 4.82, fuel_kg: 193.98, phase: acceleration, time_min: 0.942}
     - {cost_kg: 2935.33, distance_nm: 111.32, fuel_kg: 2935.33, phase: climb_ias, time_min: 18.1}
-    - {cost_kg: 864.79, distance_nm: 53.51, fuel_kg: 864.79, phase: cruise, time_min: 7.018}
-    - {cost_kg: 145.5, distance_nm: 49.3, fuel_kg: 145.5, phase: descent_ias, time_min: 8.185}
+    - {cost_kg: 850.42, distance_nm: 53.51, fuel_kg: 850.42, phase: cruise, time_min: 7.937}
+    - {cost_kg: 145.51, distance_nm: 49.3, fuel_kg: 145.51, phase: descent_ias, time_min: 8.186}
     - {cost_kg: 17.06, distance_nm: 4.39, fuel_kg: 17.06, phase: deceleration, time_min: 0.859}
     - {cost_kg: 140.28, distance_nm: 29.62, fuel_kg: 140.28, phase: descent_ias_250, time_min: 6.532}
     totals:
-      cost_kg: 5439.51
+      cost_kg: 5425.15
       distance_nm: 274.44
-      fuel_kg: 5439.51
-      time_min: 46.354
+      fuel_kg: 5425.15
+      time_min: 47.274
       toc_nm: 137.62
       tod_nm: 191.13
   a333-klax-kmsp-4.yaml:

@@ -64,7 +64,9 @@ def _speed_change(
 def synthetic_pdb() -> SimpleNamespace:
     cruise_shape = (len(MACH), len(WEIGHTS), len(ISA), len(CRUISE_ALTS))
     return SimpleNamespace(
-        aircraft=SimpleNamespace(name="SYNTH", max_altitude_ft=41000.0, oew_kg=40000.0),
+        aircraft=SimpleNamespace(
+            name="SYNTH", max_altitude_ft=41000.0, oew_kg=40000.0, vmo_kt=340.0
+        ),
         climb_ias=_band("climb_ias", "ias_kt", IAS, 100.0, 2.0),
         climb_mach=_band("climb_mach", "mach", MACH, 80.0, 3.0),
         descent_mach=_band("descent_mach", "mach", MACH, 10.0, 4.0),

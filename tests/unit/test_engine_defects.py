@@ -90,3 +90,42 @@ def test_an_acceleration_cut_short_by_the_cruise_altitude_is_charged_the_part_fl
     assert dec.speed == "270 kt-250 kt"
     full = cost_flight(synthetic_pdb(), synthetic_plan(), FlatRoute(500.0))
     assert phase(full, "acceleration").fuel_kg == pytest.approx(50.0)
+
+
+@pytest.mark.parametrize(("length_nm", "ias_kt"), [(50.0, 250.0), (60.0, 290.0)])
+def test_a_low_cruise_flies_a_legal_indicated_speed(length_nm: float, ias_kt: float) -> None:
+    """A 50 nm route cruises at 10,000 ft: at 250 kt IAS, not at M0.78 (437 kt there,
+    above the E190's VMO of 320 kt and the 250 kt limit); 60 nm, at 11,000 ft, at the climb
+    IAS of 290 kt. The cruise table is entered at the Mach of that IAS."""
+    from tests.unit.test_engine_failures import due_east
+    from vnav_cli import atmosphere as atm
+    from vnav_cli.costing import cost_plan_text
+
+    r = cost_plan_text(due_east(length_nm, 40000.0), "low.yaml")
+    cruise = next(p for p in r.phases if p.phase == "cruise")
+    alt = cruise.start_altitude_ft
+    assert (alt <= 10000.0) == (ias_kt == 250.0)
+    isa = 0.0
+    assert atm.tas_to_ias_kt(cruise.start_tas_kt, alt, isa) == pytest.approx(ias_kt)
+    assert cruise.speed == f"{ias_kt:g} kt"
+    assert ias_kt <= E190_PDB.aircraft.vmo_kt
+    assert any(
+        w.startswith(f"the cruise at {alt:.0f} ft flies {ias_kt:g} kt IAS") for w in r.warnings
+    )
+
+
+def test_the_cruise_speed_rule() -> None:
+    """speeds.cruise_mach: the plan's Mach above the crossover; below it the climb IAS, capped
+    by VMO, and 250 kt at or below 10,000 ft."""
+    from vnav_cli import atmosphere as atm
+    from vnav_cli.speeds import cruise_mach
+
+    mach, cap, by_ias = cruise_mach(0.78, 290.0, 250.0, 320.0, 37000.0)
+    assert (float(mach), bool(by_ias)) == (0.78, False)
+    mach, cap, by_ias = cruise_mach(0.78, 290.0, 250.0, 320.0, 20000.0)
+    assert bool(by_ias) and float(cap) == 290.0
+    assert float(mach) == pytest.approx(atm.ias_to_mach(290.0, 20000.0))
+    mach, cap, by_ias = cruise_mach(0.78, 340.0, 250.0, 320.0, 20000.0)
+    assert float(cap) == 320.0  # VMO
+    mach, cap, by_ias = cruise_mach(0.78, 290.0, 250.0, 320.0, 10000.0)
+    assert float(cap) == 250.0 and float(mach) == pytest.approx(atm.ias_to_mach(250.0, 10000.0))

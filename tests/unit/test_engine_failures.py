@@ -73,6 +73,8 @@ def test_no_room_to_cruise_after_the_estimate_fitted_climbs_lower() -> None:
     assert result.warnings == (
         "the route of 157.0 nm is too short for the planned cruise altitude 36000 ft: "
         "the flight climbs only to 23000 ft",
+        "the cruise at 23000 ft flies 290 kt IAS, not M0.78: below their crossover it holds the "
+        "climb IAS 290 kt",
     )
     assert NO_ROOM_NM - TOLERANCE_NM <= result.totals.distance_nm <= NO_ROOM_NM + 1e-6
     assert result.phases[-1].end_altitude_ft == 2000.0
@@ -81,6 +83,8 @@ def test_no_room_to_cruise_after_the_estimate_fitted_climbs_lower() -> None:
     assert longer.warnings == (
         "the route of 157.0 nm is too short for the planned cruise altitude 36000 ft: "
         "the flight climbs only to 24000 ft",
+        "the cruise at 24000 ft flies 290 kt IAS, not M0.78: below their crossover it holds the "
+        "climb IAS 290 kt",
     )
 
 

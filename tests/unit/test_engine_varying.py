@@ -92,7 +92,9 @@ def varying_pdb() -> SimpleNamespace:
     speed_change_axes = ("weight_kg", "ias_kt", "altitude_ft", "delta_ias_kt", "isa_dev_c")
     fd = ("fuel_kg", "distance_nm")
     return SimpleNamespace(
-        aircraft=SimpleNamespace(name="VARY", max_altitude_ft=41000.0, oew_kg=30000.0),
+        aircraft=SimpleNamespace(
+            name="VARY", max_altitude_ft=41000.0, oew_kg=30000.0, vmo_kt=340.0
+        ),
         climb_ias=_grid_table(
             "climb_ias", ("ias_kt", *band), (IAS, WEIGHTS, ISA, ALTS), fd, climb_ias_band
         ),

@@ -13,7 +13,13 @@ from typing import Any
 
 import numpy as np
 
-from vnav_cli.engine.assemble import results, warn_skipped_steps, warn_slow_climbs, with_times
+from vnav_cli.engine.assemble import (
+    results,
+    warn_ias_cruise,
+    warn_skipped_steps,
+    warn_slow_climbs,
+    with_times,
+)
 from vnav_cli.engine.closing import fly
 from vnav_cli.engine.inputs import flight_inputs
 from vnav_cli.engine.log import PHASE, Rows
@@ -112,6 +118,7 @@ def cost_many(
         steps = rows.select(rows["phase"] == PHASE["step_climb"])
         warn_slow_climbs(steps, status, np.arange(len(done)))
         warn_skipped_steps(rows, final, status, np.arange(len(done)))
+        warn_ias_cruise(rows, final, float(pdb.aircraft.vmo_kt), status)
         for i, result in zip(
             done,
             results(rows, final, [routes[i] for i in done], pdb.aircraft, status.warnings),

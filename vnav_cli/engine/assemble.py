@@ -18,6 +18,7 @@ from vnav_cli.engine.result import PHASE_NAMES, FlightResult, Phase, Segment, To
 from vnav_cli.engine.run import BAND_FT
 from vnav_cli.engine.schedule import Schedule, tas_kt
 from vnav_cli.engine.state import Status
+from vnav_cli.speeds import SPEED_LIMIT_ALTITUDE_FT
 
 #: A climb band flown slower than this is beyond the aircraft's climb capability (ft/min).
 MIN_USEFUL_ROC_FPM = 300.0
@@ -82,6 +83,31 @@ def warn_skipped_steps(rows: Rows, inputs: Any, status: Status, flights: np.ndar
                     f"step climb at {at_nm:g} nm skipped: it would not end before the top of "
                     "descent",
                 )
+
+
+def warn_ias_cruise(rows: Rows, inputs: Any, vmo_kt: float, status: Status) -> None:
+    """Say what speed a cruise below its crossover flew (Run.cruise_speed), once per altitude."""
+    c = rows.cols
+    held = np.flatnonzero((c["phase"] == PHASE["cruise"]) & (c["schedule"] == int(Schedule.IAS)))
+    seen: set[tuple[int, float]] = set()
+    for r in held.tolist():
+        i, alt = int(c["flight"][r]), float(c["start_alt"][r])
+        if (i, alt) in seen:
+            continue
+        seen.add((i, alt))
+        ias = float(c["speed0"][r])
+        mach = float(inputs.cruise_mach[i])
+        if alt <= SPEED_LIMIT_ALTITUDE_FT and ias < min(float(inputs.climb_ias_kt[i]), vmo_kt):
+            why = f"the {ias:g} kt limit at and below 10,000 ft"
+        elif ias >= vmo_kt:
+            why = f"VMO {vmo_kt:g} kt"
+        else:
+            why = f"the climb IAS {ias:g} kt"
+        status.warn(
+            i,
+            f"the cruise at {alt:.0f} ft flies {ias:g} kt IAS, not M{mach:g}: below their "
+            f"crossover it holds {why}",
+        )
 
 
 def results(

@@ -75,7 +75,8 @@ def _estimate_tod_weight_kg(run: Run, toc: FlightState) -> np.ndarray:
     usually closes on the destination at the first pass and saves one descent computation.
     """
     inp, table = run.inputs, run.pdb.cruise_mach
-    alt, mach = toc.altitude_ft, inp.cruise_mach
+    alt = toc.altitude_ft
+    mach, _shown, _schedule = run.cruise_speed(alt)
     guess_nm = (alt - START_ALTITUDE_FT) / BAND_FT * _DESCENT_NM_PER_1000_FT
     cruise_nm = inp.length_nm - toc.distance_nm - guess_nm
     cruising = run.status.alive & (cruise_nm > 0.0)

@@ -23,19 +23,20 @@ def cruise_leg(
     start: FlightState,
     end_nm: np.ndarray,
     mask: np.ndarray,
+    mach: np.ndarray,
     tas_kt: np.ndarray | None = None,
 ) -> tuple[dict[str, np.ndarray], FlightState]:
     """One cruise leg per flight in mask: fuel = fuel flow (mid-leg weight) x distance / TAS.
 
+    `mach` is the Mach number flown (Run.cruise_speed at the leg's altitude).
     Returns the leg's log columns and the states at its end. `tas_kt`, when given, is the
     TAS of the leg (with one deviation per flight, the TAS at its altitude).
     """
-    inp = run.inputs
     dist = end_nm - start.distance_nm
     # The deviation at mid-leg, for the same reason as the weight below (with one deviation
     # for the whole route it is that deviation).
     isa = run.isa_at(start.distance_nm + 0.5 * dist)
-    w, alt, mach = start.weight_kg, start.altitude_ft, inp.cruise_mach
+    w, alt = start.weight_kg, start.altitude_ft
     table = run.pdb.cruise_mach
     tas = atm.mach_to_tas_kt(mach, alt, isa) if tas_kt is None else tas_kt
     time_s = dist / tas * 3600.0
@@ -64,20 +65,27 @@ def cruise_leg(
 
 
 def log_legs(
-    log: Log, masks: list[np.ndarray], legs: list[dict[str, np.ndarray]], mach: np.ndarray
+    log: Log,
+    masks: list[np.ndarray],
+    legs: list[dict[str, np.ndarray]],
+    shown: list[tuple[np.ndarray, np.ndarray]],
 ) -> None:
-    """Cruise legs flown one after the other (a mask and the columns of each), as one block."""
+    """Cruise legs flown one after the other (a mask, the columns and the speed shown, with
+    its Schedule, of each), as one block."""
     if not masks:
         return
-    mask = np.vstack(masks) if len(masks) > 1 else masks[0]
-    cols = {k: np.vstack([c[k] for c in legs]) if len(legs) > 1 else legs[0][k] for k in legs[0]}
+    many = len(masks) > 1
+    mask = np.vstack(masks) if many else masks[0]
+    cols = {k: np.vstack([c[k] for c in legs]) if many else legs[0][k] for k in legs[0]}
+    speed = np.vstack([s for s, _ in shown]) if many else shown[0][0]
+    schedule = np.vstack([k for _, k in shown]) if many else shown[0][1]
     log.add(
         mask,
         phase=PHASE["cruise"],
-        schedule=int(Schedule.MACH),
+        schedule=schedule,
         kind=CRUISE,
-        speed0=mach,
-        speed1=mach,
+        speed0=speed,
+        speed1=speed,
         end_alt=cols["start_alt"],
         **cols,
     )
@@ -117,17 +125,19 @@ class Enroute:
         n_steps = inp.step_at_nm.shape[1]
         rows = np.arange(run.m)
         max_alt = float(run.pdb.aircraft.max_altitude_ft)
-        mach = inp.cruise_mach
-        # with one deviation per flight, the TAS changes only with the altitude
+        st = self._state
+        # the speed flown changes only with the altitude, and so does the TAS with one deviation
+        # per flight
         fixed_tas = inp.isa.constant
+        mach, shown, schedule = run.cruise_speed(st.altitude_ft)
         tas = (
-            atm.mach_to_tas_kt(mach, self._state.altitude_ft, inp.isa.at(self._state.distance_nm))
+            atm.mach_to_tas_kt(mach, st.altitude_ft, inp.isa.at(st.distance_nm))
             if fixed_tas
             else None
         )
         masks: list[np.ndarray] = []
         legs: list[dict[str, np.ndarray]] = []
-        st = self._state
+        speeds: list[tuple[np.ndarray, np.ndarray]] = []
         while True:
             need = self._active & run.status.alive & (st.distance_nm < target_nm)
             if not need.any():
@@ -140,8 +150,8 @@ class Enroute:
             else:
                 next_at, due = inp.length_nm, None
             if due is not None and due.any():
-                log_legs(self._log, masks, legs, mach)
-                masks, legs = [], []
+                log_legs(self._log, masks, legs, speeds)
+                masks, legs, speeds = [], [], []
                 target_alt = np.minimum(inp.step_altitude_ft[rows, nxt], max_alt)
                 failures, step_start_nm = run.status.n_failed, st.distance_nm
                 st = walk(
@@ -162,6 +172,10 @@ class Enroute:
                 self._leg_before[rows[due], nxt[due]] = self._leg_start_nm[due]
                 self._next = np.where(due, self._next + 1, self._next)
                 self._leg_start_nm = np.where(due, st.distance_nm, self._leg_start_nm)
+                new_mach, new_shown, new_schedule = run.cruise_speed(st.altitude_ft)
+                mach = np.where(due, new_mach, mach)
+                shown = np.where(due, new_shown, shown)
+                schedule = np.where(due, new_schedule, schedule)
                 if tas is not None:
                     tas = np.where(
                         due,
@@ -172,9 +186,11 @@ class Enroute:
             else:
                 leg = need
             if leg.any():
-                st = self._legs(st, leg, next_at, tas, masks, legs)
+                n_before = len(masks)
+                st = self._legs(st, leg, next_at, mach, tas, masks, legs)
+                speeds.extend([(shown, schedule)] * (len(masks) - n_before))
             self._state = st
-        log_legs(self._log, masks, legs, mach)
+        log_legs(self._log, masks, legs, speeds)
         self._rows = None
 
     def _legs(
@@ -182,6 +198,7 @@ class Enroute:
         st: FlightState,
         leg: np.ndarray,
         next_at: np.ndarray,
+        mach: np.ndarray,
         tas: np.ndarray | None,
         masks: list[np.ndarray],
         legs: list[dict[str, np.ndarray]],
@@ -211,7 +228,7 @@ class Enroute:
             if not v.any():
                 break
             failures = status.n_failed
-            cols, st = cruise_leg(run, st, ends[k], v, tas)
+            cols, st = cruise_leg(run, st, ends[k], v, mach, tas)
             masks.append(v)
             legs.append(cols)
             if status.n_failed != failures:  # where this flight's en-route part went wrong
@@ -295,8 +312,9 @@ class Enroute:
         if not partial.any():
             return start, flown
         end_nm = np.where(partial, tod_nm, start.distance_nm)
-        cols, end = cruise_leg(self._main.with_status(status), start, end_nm, partial)
-        log_legs(log, [partial], [cols], self._main.inputs.cruise_mach)
+        mach, shown, schedule = self._main.cruise_speed(start.altitude_ft)
+        cols, end = cruise_leg(self._main.with_status(status), start, end_nm, partial, mach)
+        log_legs(log, [partial], [cols], [(shown, schedule)])
         return end, flown
 
 

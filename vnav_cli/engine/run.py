@@ -15,15 +15,16 @@ import numpy as np
 
 from vnav_cli import atmosphere as atm
 from vnav_cli.engine.inputs import FlightInputs
+from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import Status
 from vnav_cli.errors import VnavError
 from vnav_cli.pdb.table import Table
+from vnav_cli.speeds import SPEED_LIMIT_ALTITUDE_FT, cruise_mach
 
 #: Altitudes closer than this are the same altitude (ft): float round-off, not a band.
 ALT_EPS_FT = 1e-6
 BAND_FT = 1000.0
 START_ALTITUDE_FT = 2000.0  # the method starts and ends at 2,000 ft (method.md 5.1)
-SPEED_LIMIT_ALTITUDE_FT = 10000.0  # 250 kt below it
 
 
 @dataclass(frozen=True)
@@ -44,6 +45,20 @@ class Run:
 
     def with_status(self, status: Status) -> Run:
         return replace(self, status=status)
+
+    def cruise_speed(self, altitude_ft: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The Mach number each flight cruises at at this altitude, the speed shown (kt or
+        Mach) and its Schedule: the cruise Mach, or below its crossover the capped IAS."""
+        inp = self.inputs
+        mach, cap_kt, by_ias = cruise_mach(
+            inp.cruise_mach,
+            inp.climb_ias_kt,
+            inp.low_climb_ias_kt,
+            float(self.pdb.aircraft.vmo_kt),
+            altitude_ft,
+        )
+        shown = np.where(by_ias, cap_kt, mach)
+        return mach, shown, np.where(by_ias, int(Schedule.IAS), int(Schedule.MACH))
 
     def isa_at(self, distance_nm: np.ndarray) -> np.ndarray:
         return self.inputs.isa.at(distance_nm)

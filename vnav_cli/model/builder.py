@@ -70,6 +70,9 @@ class BuildGrid:
     decel_ias_kt: tuple[float, ...] = tuple(float(v) for v in range(230, 360, 10))
     decel_altitude_ft: tuple[float, ...] = (8000.0, 10000.0, 12000.0)
     delta_ias_kt: tuple[float, ...] = tuple(float(v) for v in range(0, 130, 10))
+    #: Cruise Mach numbers, from lower down than the climb and descent tables: a cruise below
+    #: its crossover flies an IAS (vnav_cli/speeds.py), 250 kt at 3,000 ft being about M0.39.
+    cruise_mach: tuple[float, ...] = ()
 
 
 @dataclass
@@ -81,7 +84,8 @@ class BuildReport:
 
 
 def default_grid(model: phy.AircraftModel) -> BuildGrid:
-    """The grid vnav ships: IAS 220-340 kt, Mach 0.60-MMO, OEW-MTOW, ISA -20..+20 C, 2,000 ft up."""
+    """The grid vnav ships: IAS 220-340 kt, Mach 0.60-MMO (cruise from 0.32), OEW-MTOW, ISA
+    -20..+20 C, 2,000 ft up."""
     max_alt_ft = math.floor(model.ceiling_ft / 1000.0) * 1000.0
     machs = [round(0.60 + 0.02 * i, 2) for i in range(round((model.mmo - 0.60) / 0.02) + 1)]
     if machs[-1] < model.mmo - 1e-9:
@@ -91,6 +95,7 @@ def default_grid(model: phy.AircraftModel) -> BuildGrid:
     return BuildGrid(
         ias_kt=tuple(float(v) for v in range(220, 350, 10)),
         mach=tuple(machs),
+        cruise_mach=tuple(round(0.32 + 0.04 * i, 2) for i in range(7)) + tuple(machs),
         weight_kg=tuple(float(round(w)) for w in weights),
         climb_weight_kg=tuple(float(round(w)) for w in climb_weights),
         isa_dev_c=(-20.0, -10.0, 0.0, 10.0, 20.0),
@@ -271,7 +276,12 @@ def _decel_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport)
 
 def _cruise_table(model: phy.AircraftModel, grid: BuildGrid, report: BuildReport) -> Table:
     """Cruise: fuel flow at thrust = drag, level flight."""
-    axes_vals = (grid.mach, grid.weight_kg, grid.isa_dev_c, grid.cruise_altitude_ft)
+    axes_vals = (
+        grid.cruise_mach or grid.mach,
+        grid.weight_kg,
+        grid.isa_dev_c,
+        grid.cruise_altitude_ft,
+    )
     mach, w, isa, alt = np.meshgrid(*[np.array(v) for v in axes_vals], indexing="ij")
     tas = atm.mach_to_tas_kt(mach, alt, isa)
     drag = phy.drag_n(model, w, tas, alt, isa)

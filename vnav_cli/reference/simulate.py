@@ -24,6 +24,7 @@ from typing import Any
 from vnav_cli import atmosphere as atm
 from vnav_cli.errors import VnavError
 from vnav_cli.model import physics as phy
+from vnav_cli.speeds import cruise_mach
 
 START_ALTITUDE_FT = 2000.0
 SPEED_LIMIT_ALTITUDE_FT = 10000.0
@@ -247,8 +248,17 @@ class _Flight:
         return end
 
     def cruise_to(self, s: _State, d_nm: float) -> _State:
-        """Cruise at Cruise Mach to an along-track distance, logging the phase."""
-        end = self.integrate(s, self.level(self.plan.cruise_mach), lambda x: d_nm - x.d_nm)
+        """Cruise to an along-track distance, logging the phase: at Cruise Mach, or below its
+        crossover at the capped climb IAS (vnav_cli/speeds.py, the rule the engine flies)."""
+        plan = self.plan
+        mach, _cap, _by_ias = cruise_mach(
+            plan.cruise_mach,
+            plan.climb_ias_kt,
+            min(plan.low_ias_kt, plan.climb_ias_kt),
+            self.model.vmo_kt,
+            s.h_ft,
+        )
+        end = self.integrate(s, self.level(float(mach)), lambda x: d_nm - x.d_nm)
         self.log("cruise", s, end)
         return end
 
