@@ -8,12 +8,12 @@ when someone reads them).
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
-from typing import Any, overload
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
-from vnav_cli.engine.log import BAND, CRUISE, PHASE, SPEED_CHANGE, Rows
+from vnav_cli.engine.log import BAND, PHASE, SPEED_CHANGE, Rows
 from vnav_cli.engine.result import PHASE_NAMES, FlightResult, Phase, Segment, Totals
 from vnav_cli.engine.run import BAND_FT
 from vnav_cli.engine.schedule import Schedule, tas_kt
@@ -151,20 +151,23 @@ def results(
     # per phase (run of rows), as Python lists: cheap to index in the loop below
     labels_a = _labels({k: v[starts] for k, v in c.items()})
     labels_b = _labels({k: v[ends] for k, v in c.items()})
-    run = {
-        "phase": [PHASE_NAMES[p] for p in phase[starts].tolist()],
-        "start_nm": c["start_nm"][starts].tolist(),
-        "end_nm": c["end_nm"][ends].tolist(),
-        "start_alt": c["start_alt"][starts].tolist(),
-        "end_alt": c["end_alt"][ends].tolist(),
-        "start_tas": c["start_tas"][starts].tolist(),
-        "end_tas": c["end_tas"][ends].tolist(),
-        "start_w": c["start_w"][starts].tolist(),
-        "end_w": end_w[ends].tolist(),
-        "fuel": np.add.reduceat(c["fuel"], starts).tolist(),
-        "time": np.add.reduceat(c["time"], starts).tolist(),
-        "n": (ends - starts + 1).tolist(),
-    }
+    # per phase (run of rows), in the order of Phase's fields: cheap to index in the loop below
+    fields = [
+        [PHASE_NAMES[p] for p in phase[starts].tolist()],
+        c["start_nm"][starts].tolist(),
+        c["end_nm"][ends].tolist(),
+        c["start_alt"][starts].tolist(),
+        c["end_alt"][ends].tolist(),
+        c["start_tas"][starts].tolist(),
+        c["end_tas"][ends].tolist(),
+        [a if a == b else f"{a}-{b}" for a, b in zip(labels_a, labels_b, strict=True)],
+        c["start_w"][starts].tolist(),
+        end_w[ends].tolist(),
+        np.add.reduceat(c["fuel"], starts).tolist(),
+        np.add.reduceat(c["time"], starts).tolist(),
+        (ends - starts + 1).tolist(),
+    ]
+    per_run = list(zip(*fields, strict=True))
     mlw_kg = getattr(aircraft, "mlw_kg", None)
     name = str(aircraft.name)
     ci_all = inputs.cost_index_kg_h.tolist()
@@ -174,30 +177,10 @@ def results(
     out = []
     for i in range(m):
         lats, lons = (v.tolist() for v in positions[i])
-        phases = []
-        for k, r in enumerate(range(runs_of[i], runs_of[i + 1])):
-            la, lb = labels_a[r], labels_b[r]
-            phases.append(
-                Phase(
-                    phase=run["phase"][r],
-                    start_nm=run["start_nm"][r],
-                    end_nm=run["end_nm"][r],
-                    start_altitude_ft=run["start_alt"][r],
-                    end_altitude_ft=run["end_alt"][r],
-                    start_tas_kt=run["start_tas"][r],
-                    end_tas_kt=run["end_tas"][r],
-                    speed=la if la == lb else f"{la}-{lb}",
-                    start_weight_kg=run["start_w"][r],
-                    end_weight_kg=run["end_w"][r],
-                    fuel_kg=run["fuel"][r],
-                    time_s=run["time"][r],
-                    n_segments=run["n"][r],
-                    start_lat=lats[k],
-                    start_lon=lons[k],
-                    end_lat=lats[k + 1],
-                    end_lon=lons[k + 1],
-                )
-            )
+        phases = [
+            Phase(*per_run[r], lats[k], lons[k], lats[k + 1], lons[k + 1])  # type: ignore[call-arg]
+            for k, r in enumerate(range(runs_of[i], runs_of[i + 1]))
+        ]
         ci = ci_all[i]
         totals = Totals(
             fuel_kg=fuel_l[i],
@@ -295,33 +278,10 @@ class SegmentView(Sequence[Segment]):
     def __len__(self) -> int:
         return self._args[2] - self._args[1]
 
-    @overload
-    def __getitem__(self, index: int) -> Segment: ...
-    @overload
-    def __getitem__(self, index: slice) -> tuple[Segment, ...]: ...
-    def __getitem__(self, index: int | slice) -> Segment | tuple[Segment, ...]:
+    def __getitem__(self, index: Any) -> Any:
         return self._all()[index]
 
-    def __iter__(self) -> Iterator[Segment]:
-        return iter(self._all())
-
     def __eq__(self, other: object) -> bool:
-        if isinstance(other, Sequence):
-            return tuple(self) == tuple(other)
-        return NotImplemented
+        return isinstance(other, Sequence) and tuple(self) == tuple(other)
 
-    def __hash__(self) -> int:
-        return hash(self._all())
-
-    def __repr__(self) -> str:
-        return f"SegmentView({len(self)} segments)"
-
-
-__all__ = [
-    "CRUISE",
-    "SegmentView",
-    "results",
-    "warn_skipped_steps",
-    "warn_slow_climbs",
-    "with_times",
-]
+    __hash__ = None  # type: ignore[assignment]

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from vnav_cli.engine.log import BAND, PHASE, Log
+from vnav_cli.engine.log import BAND, PHASE, SPEED_CHANGE, Log
 from vnav_cli.engine.run import ALT_EPS_FT, BAND_FT, Run
 from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import FlightState
@@ -94,3 +94,48 @@ def walk(
         isa=block["isa"],
     )
     return FlightState(d, end_state.altitude_ft, w)
+
+
+def part_flown(done_ft: np.ndarray, whole_ft: np.ndarray) -> np.ndarray:
+    """The share of a speed change flown when a cruise altitude cuts it short (1 when not)."""
+    return np.where(
+        whole_ft > 0.0, np.clip(done_ft / np.where(whole_ft > 0.0, whole_ft, 1.0), 0.0, 1.0), 1.0
+    )
+
+
+def change_speed(
+    run: Run,
+    phase: str,
+    state: FlightState,
+    mask: np.ndarray,
+    ias_kt: tuple[np.ndarray, np.ndarray],
+    fuel_kg: np.ndarray,
+    dist_nm: np.ndarray,
+    altitude_ft: tuple[np.ndarray, np.ndarray],
+    isa_dev_c: np.ndarray,
+    log: Log,
+) -> FlightState:
+    """An acceleration or deceleration (a Climb acceleration or Deceleration row already
+    scaled to the part flown) from ias_kt[0] at altitude_ft[0] to ias_kt[1] at altitude_ft[1]:
+    logged, and applied to the flights in mask. Its time (assemble.with_times) uses the mean
+    of the initial and final TAS (method.md 5.2)."""
+    d, w = state.distance_nm, state.weight_kg
+    log.add(
+        mask,
+        phase=PHASE[phase],
+        schedule=int(Schedule.IAS),
+        kind=SPEED_CHANGE,
+        speed0=ias_kt[0],
+        speed1=ias_kt[1],
+        start_nm=d,
+        end_nm=d + dist_nm,
+        dist=dist_nm,
+        start_alt=altitude_ft[0],
+        end_alt=altitude_ft[1],
+        start_w=w,
+        fuel=fuel_kg,
+        isa=isa_dev_c,
+    )
+    after = FlightState(d + dist_nm, np.broadcast_to(altitude_ft[1], d.shape), w - fuel_kg)
+    run.check_weight(after.weight_kg, after.distance_nm, mask)
+    return state.where(mask, after)

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from vnav_cli.engine.bands import walk
-from vnav_cli.engine.log import PHASE, SPEED_CHANGE, Log
+from vnav_cli.engine.bands import change_speed, part_flown, walk
+from vnav_cli.engine.log import Log
 from vnav_cli.engine.run import SPEED_LIMIT_ALTITUDE_FT, START_ALTITUDE_FT, Run
 from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import FlightState
@@ -79,27 +79,17 @@ def _accelerate(
     end_alt = np.minimum(state.altitude_ft + gain, top_altitude_ft)
     # A cruise altitude inside the acceleration cuts it short: the part flown is charged, in
     # proportion to the altitude gained, and ends at the speed reached by then.
-    part = np.where(
-        gain > 0.0, (end_alt - state.altitude_ft) / np.where(gain > 0.0, gain, 1.0), 1.0
-    )
-    part = np.minimum(part, 1.0)
-    fuel, dist = fuel * part, dist * part
-    log.add(
+    part = part_flown(end_alt - state.altitude_ft, gain)
+    reached = np.where(part < 1.0, low + (ias - low) * part, ias)
+    return change_speed(
+        run,
+        "acceleration",
+        state,
         mask,
-        phase=PHASE["acceleration"],
-        schedule=int(Schedule.IAS),
-        kind=SPEED_CHANGE,
-        speed0=low,
-        speed1=np.where(part < 1.0, low + (ias - low) * part, ias),
-        start_nm=state.distance_nm,
-        end_nm=state.distance_nm + dist,
-        dist=dist,
-        start_alt=state.altitude_ft,
-        end_alt=end_alt,
-        start_w=state.weight_kg,
-        fuel=fuel,
-        isa=isa,
+        (low, reached),
+        fuel * part,
+        dist * part,
+        (state.altitude_ft, end_alt),
+        isa,
+        log,
     )
-    after = FlightState(state.distance_nm + dist, end_alt, state.weight_kg - fuel)
-    run.check_weight(after.weight_kg, after.distance_nm, mask)
-    return state.where(mask, after)

@@ -248,21 +248,14 @@ class Enroute:
         if not drop.any():
             return
         keep = ~drop[flight] | (np.arange(len(rows)) < at[flight])
-        p = at[drop]
+        p = np.minimum(at, len(rows) - 1)
         back = FlightState(rows["start_nm"][p], rows["start_alt"][p], rows["start_w"][p])
+        self._state = self._state.where(drop, back)
         idx = np.flatnonzero(drop)
-        st = self._state
-        self._state = FlightState(
-            _put(st.distance_nm, idx, back.distance_nm),
-            _put(st.altitude_ft, idx, back.altitude_ft),
-            _put(st.weight_kg, idx, back.weight_kg),
-        )
         self._leg_start_nm[idx] = self._leg_before[idx, from_step[idx]]
-        self._next[idx] = from_step[idx]
-        self._n_steps[idx] = from_step[idx]
-        revived = drop & (self._error_nm >= back_nm_all(self._main.m, idx, back.distance_nm))
-        for i in np.flatnonzero(revived):
-            self._run.status.alive[i] = True
+        self._next[idx] = self._n_steps[idx] = from_step[idx]
+        for i in np.flatnonzero(drop & (self._error_nm >= back.distance_nm)):
+            self._run.status.alive[i] = True  # what went wrong after the step is undone
             self._run.status.errors[i] = None
             self._error_nm[i] = np.inf
         self._log = Log()
@@ -316,19 +309,6 @@ class Enroute:
         cols, end = cruise_leg(self._main.with_status(status), start, end_nm, partial, mach)
         log_legs(log, [partial], [cols], [(shown, schedule)])
         return end, flown
-
-
-def _put(a: np.ndarray, idx: np.ndarray, values: np.ndarray) -> np.ndarray:
-    out = a.copy()
-    out[idx] = values
-    return out
-
-
-def back_nm_all(m: int, idx: np.ndarray, values: np.ndarray) -> np.ndarray:
-    """A per-flight array holding `values` at idx and +inf elsewhere."""
-    out = np.full(m, np.inf)
-    out[idx] = values
-    return out
 
 
 def _first_of_run(flight: np.ndarray, step: np.ndarray) -> np.ndarray:

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from vnav_cli.engine.bands import walk
-from vnav_cli.engine.log import PHASE, SPEED_CHANGE, Log
+from vnav_cli.engine.bands import change_speed, part_flown, walk
+from vnav_cli.engine.log import Log
 from vnav_cli.engine.run import SPEED_LIMIT_ALTITUDE_FT, START_ALTITUDE_FT, Run
 from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import FlightState
@@ -76,31 +76,17 @@ def _descend_and_decelerate(
     fuel, dist, _loss = run.speed_change(pdb.descent_decel, state.weight_kg, ias, delta, isa, mask)
     # A TOD inside the deceleration (a cruise just above 10,000 ft) cuts it short: the part
     # flown is charged, in proportion to the altitude lost, from the speed it starts at.
-    part = np.where(
-        loss > 0.0, (start_alt - SPEED_LIMIT_ALTITUDE_FT) / np.where(loss > 0.0, loss, 1.0), 1.0
-    )
-    part = np.clip(part, 0.0, 1.0)
-    fuel, dist = fuel * part, dist * part
-    log.add(
+    part = part_flown(start_alt - SPEED_LIMIT_ALTITUDE_FT, loss)
+    begun = np.where(part < 1.0, low + delta * part, ias)
+    return change_speed(
+        run,
+        "deceleration",
+        state,
         mask,
-        phase=PHASE["deceleration"],
-        schedule=int(Schedule.IAS),
-        kind=SPEED_CHANGE,
-        speed0=np.where(part < 1.0, low + delta * part, ias),
-        speed1=low,
-        start_nm=state.distance_nm,
-        end_nm=state.distance_nm + dist,
-        dist=dist,
-        start_alt=start_alt,
-        end_alt=SPEED_LIMIT_ALTITUDE_FT,
-        start_w=state.weight_kg,
-        fuel=fuel,
-        isa=isa,
+        (begun, low),
+        fuel * part,
+        dist * part,
+        (start_alt, np.full(run.m, SPEED_LIMIT_ALTITUDE_FT)),
+        isa,
+        log,
     )
-    after = FlightState(
-        state.distance_nm + dist,
-        np.full(run.m, SPEED_LIMIT_ALTITUDE_FT),
-        state.weight_kg - fuel,
-    )
-    run.check_weight(after.weight_kg, after.distance_nm, mask)
-    return state.where(mask, after)

@@ -104,21 +104,15 @@ def flight_inputs(plans: Sequence[Any], routes: Sequence[Any]) -> FlightInputs:
     for i, p in enumerate(plans):
         for j, s in enumerate(p.step_climbs):
             step_at[i, j], step_alt[i, j] = s.at_nm, s.altitude_ft
-    profiles = [tuple(getattr(p, "isa_profile", ()) or ()) for p in plans]
-    n_points = max((len(q) for q in profiles), default=1) or 1
+    # a constant deviation is a profile of one point
+    profiles = [getattr(p, "isa_profile", ()) or ((0.0, float(p.isa_dev_at(0.0))),) for p in plans]
+    n_points = max((len(q) for q in profiles), default=1)
     at = np.full((len(plans), n_points), np.inf)
     isa = np.zeros((len(plans), n_points))
-    for i, (p, q) in enumerate(zip(plans, profiles, strict=True)):
-        if not q:
-            at[i, 0], isa[i, :] = 0.0, float(p.isa_dev_at(0.0))
-            if n_points > 1:
-                at[i, 1:] = np.inf
-            continue
-        for j, (x, y) in enumerate(q):
-            at[i, j], isa[i, j] = x, y
-        isa[i, len(q) :] = q[-1][1]
-    if n_points == 1:
-        at[:, 0] = 0.0
+    for i, q in enumerate(profiles):
+        xs, ys = zip(*q, strict=True)
+        at[i, : len(q)], isa[i, :] = xs, ys[-1]
+        isa[i, : len(q)] = ys
     return FlightInputs(
         plans=tuple(plans),
         length_nm=np.array([float(r.length_nm) for r in routes], dtype=np.float64),
