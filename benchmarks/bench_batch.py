@@ -1,7 +1,8 @@
 """Batch speed and memory: `vnav batch` end to end on generated route files of growing size.
 
-Target (issue 5): at least 2,000 flights/s end to end for 10,000 routes on the 2-core machine,
-with memory flat in the number of routes. Each size runs `vnav batch --quiet` in a fresh process
+Targets (issue "One costing engine"): at least 8,000 flights/s end to end for 10,000 routes and
+10,000 flights/s for 100,000 on the 2-core machine, with memory flat in the number of routes.
+The routes are generated free of error rows (the last column says if any are left). Each size runs `vnav batch --quiet` in a fresh process
 and reports flights per second (wall, start-up included) and the peak resident memory of the
 largest process of the run (ru_maxrss of RUSAGE_CHILDREN, the main process or one worker).
 
@@ -63,11 +64,14 @@ def write_routes(path: Path, n: int, seed: int = 5) -> None:
             ]
         )  # fmt: skip
         for _ in range(n):
-            origin, destination, _distance = rng.choice(pairs)
+            origin, destination, distance_nm = rng.choice(pairs)
             name = rng.choice(AIRCRAFT)
             ac = limits[name]
             span = ac.mtow_kg - ac.oew_kg
-            weight_kg = round(rng.uniform(ac.oew_kg + 0.35 * span, ac.mtow_kg - 0.05 * span))
+            # enough fuel for the distance: a light E190 cannot fly 2,400 nm (the weight would
+            # fall below its OEW), and a benchmark of error rows would measure the wrong thing
+            low = ac.oew_kg + (0.35 + 0.35 * distance_nm / MAX_NM) * span
+            weight_kg = round(rng.uniform(low, ac.mtow_kg - 0.05 * span))
             top_ft = min(float(ac.max_altitude_ft), 39000.0)
             altitude_ft = rng.randrange(28000, int(top_ft) + 1, 1000)
             mach = round(rng.uniform(0.72, min(float(ac.mmo) - 0.02, 0.80)), 2)
@@ -110,7 +114,7 @@ def main() -> None:
             write_routes(routes, n)
             wall_s, peak_mib, errors = run_batch(routes, Path(tmp) / f"results-{n}.csv", args.jobs)
             print(f"{n:>8}  {wall_s:>9.2f}  {n / wall_s:>9.0f}  {peak_mib:>14.1f}  {errors}")
-    print("target: >= 2,000 flights/s for 10,000 routes, peak memory flat in the route count")
+    print("target: >= 8,000 flights/s for 10,000 routes and >= 10,000 for 100,000, memory flat")
 
 
 if __name__ == "__main__":

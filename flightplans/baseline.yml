@@ -81,7 +81,7 @@ plans:
     - {cost_kg: 258.95, distance_nm: 6.9, fuel_kg: 258.95, phase: acceleration, time_min: 1.298}
     - {cost_kg: 3878.54, distance_nm: 191.39, fuel_kg: 3878.54, phase: climb_ias, time_min: 27.292}
     - {cost_kg: 867.55, distance_nm: 59.5, fuel_kg: 867.55, phase: climb_mach, time_min: 7.669}
-    - {cost_kg: 10963.13, distance_nm: 958.13, fuel_kg: 10963.13, phase: cruise, time_min: 121.625}
+    - {cost_kg: 10963.12, distance_nm: 958.13, fuel_kg: 10963.12, phase: cruise, time_min: 121.625}
     - {cost_kg: 13.18, distance_nm: 6.87, fuel_kg: 13.18, phase: descent_mach, time_min: 0.866}
     - {cost_kg: 151.11, distance_nm: 60.19, fuel_kg: 151.11, phase: descent_ias, time_min: 8.865}
     - {cost_kg: 25.05, distance_nm: 6.72, fuel_kg: 25.05, phase: deceleration, time_min: 1.265}
@@ -106,9 +106,9 @@ plans:
     - {cost_kg: 21.05, distance_nm: 5.53, fuel_kg: 21.05, phase: deceleration, time_min: 1.061}
     - {cost_kg: 137.09, distance_nm: 28.95, fuel_kg: 137.09, phase: descent_ias_250, time_min: 6.383}
     totals:
-      cost_kg: 18250.5
+      cost_kg: 18250.49
       distance_nm: 1334.19
-      fuel_kg: 18250.5
+      fuel_kg: 18250.49
       time_min: 181.512
       toc_nm: 287.77
       tod_nm: 1231.98

@@ -337,14 +337,18 @@ def test_climb_phases_by_hand(flight) -> None:  # type: ignore[no-untyped-def]
     assert r.totals.toc_nm == pytest.approx(sum(v[1] for v in hand.values()), rel=1e-12)
 
 
-def cruise_leg_by_hand(plan, w: float, d: float, length: float, alt: float):  # type: ignore[no-untyped-def]
-    """Fuel (kg) and time (s) of a cruise leg: the deviation at mid-leg, the fuel flow at the
-    mid-leg weight estimated with the start-weight flow (method.md section 7)."""
+def cruise_leg_by_hand(plan, w: float, d: float, length: float, alt: float, flow=None):  # type: ignore[no-untyped-def]
+    """Fuel (kg), time (s) and fuel flow (kg/h) of a cruise leg: the deviation at mid-leg, the
+    flow at the mid-leg weight, that weight placed with the previous leg's flow (`flow`) or,
+    on the first leg after the TOC or a step, the flow at the start weight (method.md 7)."""
     isa = isa_at(d + 0.5 * length)
     tas = atm.mach_to_tas_kt(plan.cruise_mach, alt, isa)
     time_s = length / tas * 3600.0
-    mid = w - 0.5 * cruise_ff(plan.cruise_mach, w, isa, alt) * time_s / 3600.0
-    return cruise_ff(plan.cruise_mach, mid, isa, alt) * time_s / 3600.0, time_s
+    if flow is None:
+        flow = cruise_ff(plan.cruise_mach, w, isa, alt)
+    mid = w - 0.5 * flow * time_s / 3600.0
+    ff = cruise_ff(plan.cruise_mach, mid, isa, alt)
+    return ff * time_s / 3600.0, time_s, ff
 
 
 def test_cruise_is_the_sum_of_its_segments_by_hand(flight) -> None:  # type: ignore[no-untyped-def]
@@ -353,7 +357,7 @@ def test_cruise_is_the_sum_of_its_segments_by_hand(flight) -> None:  # type: ign
     segs = [s for s in r.segments if s.phase == "cruise"]
     toc_nm, toc_w = r.totals.toc_nm, phase(r, "climb_mach").end_weight_kg
     assert segs[0].start_nm == pytest.approx(toc_nm, rel=1e-12)
-    w, d, fuel_sum, time_sum = toc_w, toc_nm, 0.0, 0.0
+    w, d, fuel_sum, time_sum, flow = toc_w, toc_nm, 0.0, 0.0, None
     for k, s in enumerate(segs):
         assert s.start_nm == pytest.approx(d, rel=1e-12)
         assert s.start_weight_kg == pytest.approx(w, rel=1e-12)
@@ -362,7 +366,9 @@ def test_cruise_is_the_sum_of_its_segments_by_hand(flight) -> None:  # type: ign
             assert length == pytest.approx(plan.waypoint_spacing_nm, rel=1e-9)
         else:
             assert 0.0 < length <= plan.waypoint_spacing_nm + 1e-9
-        fuel, time_s = cruise_leg_by_hand(plan, w, d, length, plan.cruise_altitude_ft)
+        if k == len(segs) - 1:
+            flow = None  # the leg cut at the TOD is costed afresh, from its start weight's flow
+        fuel, time_s, flow = cruise_leg_by_hand(plan, w, d, length, plan.cruise_altitude_ft, flow)
         assert s.time_s == pytest.approx(time_s, rel=1e-12)
         assert s.fuel_kg == pytest.approx(fuel, rel=1e-12)
         w, d = w - fuel, d + length
@@ -425,9 +431,12 @@ def test_step_climb_by_hand() -> None:
     for a, b in itertools.pairwise(cruise2):
         assert a.end_nm - a.start_nm == pytest.approx(plan.waypoint_spacing_nm)
         assert b.start_weight_kg == pytest.approx(a.end_weight_kg, rel=1e-12)
-    for s in cruise2:
-        fuel, time_s = cruise_leg_by_hand(
-            plan, s.start_weight_kg, s.start_nm, s.distance_nm, 39000.0
+    flow = None
+    for n, s in enumerate(cruise2):
+        if n == len(cruise2) - 1:
+            flow = None  # the leg cut at the TOD
+        fuel, time_s, flow = cruise_leg_by_hand(
+            plan, s.start_weight_kg, s.start_nm, s.distance_nm, 39000.0, flow
         )
         assert (s.fuel_kg, s.time_s) == pytest.approx((fuel, time_s), rel=1e-12)
     hand = hand_descent(plan, second.end_nm, 39000.0, second.end_weight_kg)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 import sys
 from typing import Any
 
@@ -10,9 +11,31 @@ import click
 from vnav_cli import __version__
 from vnav_cli.errors import VnavError
 
+#: The commands and where they live: each module is imported only when its command runs (or
+#: when `vnav --help` lists them), so that `vnav cost` loads nothing of batch, check or validate.
+COMMANDS = {
+    "pdb": "vnav_cli.cli.pdb_cmd:pdb",
+    "cost": "vnav_cli.cli.cost_cmd:cost",
+    "validate": "vnav_cli.cli.validate_cmd:validate",
+    "check": "vnav_cli.cli.check_cmd:check",
+    "batch": "vnav_cli.cli.batch_cmd:batch",
+}
+
 
 class VnavGroup(click.Group):
-    """A click group that turns every VnavError into `Error: message` and exit status 1."""
+    """A click group that loads its commands lazily and turns every VnavError into
+    `Error: message` and exit status 1."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return list(COMMANDS)
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        target = COMMANDS.get(cmd_name)
+        if target is None:
+            return None
+        module, _, attr = target.partition(":")
+        command: click.Command = getattr(importlib.import_module(module), attr)
+        return command
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
@@ -31,20 +54,6 @@ def cli() -> None:
       vnav cost flightplans/e190-cyul-cyvr-4.yaml
       vnav pdb list
     """
-
-
-def _register() -> None:
-    # Imported here, not at the top, so that the command modules stay independent of each other.
-    from vnav_cli.cli import batch_cmd, check_cmd, cost_cmd, pdb_cmd, validate_cmd
-
-    cli.add_command(pdb_cmd.pdb)
-    cli.add_command(cost_cmd.cost)
-    cli.add_command(validate_cmd.validate)
-    cli.add_command(check_cmd.check)
-    cli.add_command(batch_cmd.batch)
-
-
-_register()
 
 
 def main() -> None:

@@ -25,28 +25,37 @@ def cruise_leg(
     mask: np.ndarray,
     mach: np.ndarray,
     tas_kt: np.ndarray | None = None,
+    flow_estimate_kg_h: np.ndarray | None = None,
 ) -> tuple[dict[str, np.ndarray], FlightState]:
     """One cruise leg per flight in mask: fuel = fuel flow (mid-leg weight) x distance / TAS.
 
-    `mach` is the Mach number flown (Run.cruise_speed at the leg's altitude).
-    Returns the leg's log columns and the states at its end. `tas_kt`, when given, is the
-    TAS of the leg (with one deviation per flight, the TAS at its altitude).
+    `mach` is the Mach number flown (Run.cruise_speed at the leg's altitude). `tas_kt`, when
+    given, is the leg's TAS (with one deviation per flight, the TAS at its altitude).
+    `flow_estimate_kg_h` places the mid-leg weight: the flow of the leg before, else the flow
+    at the start weight is looked up. Returns the leg's log columns (with its flow, "flow")
+    and the states at its end.
     """
     dist = end_nm - start.distance_nm
+    sampler = run.inputs.isa
     # The deviation at mid-leg, for the same reason as the weight below (with one deviation
     # for the whole route it is that deviation).
-    isa = run.isa_at(start.distance_nm + 0.5 * dist)
+    isa = (
+        sampler.isa_dev_c[:, 0] if sampler.constant else sampler.at(start.distance_nm + 0.5 * dist)
+    )
     w, alt = start.weight_kg, start.altitude_ft
     table = run.pdb.cruise_mach
     tas = atm.mach_to_tas_kt(mach, alt, isa) if tas_kt is None else tas_kt
     time_s = dist / tas * 3600.0
-    # Second order in the weight (method.md section 7): the flow at the mid-leg weight, that
-    # weight estimated with the flow at the start. The paper's start-weight flow overestimates
-    # the fuel in proportion to the spacing; this leaves an error of the spacing squared.
-    (ff_start_kg_h,) = run.lookup(table, [mach, w, isa, alt], mask)
+    # Second order in the weight (method.md section 7): the flow at the mid-leg weight. The
+    # paper's start-weight flow overestimates the fuel in proportion to the spacing; this
+    # leaves an error of the spacing squared. The mid-leg weight needs only an estimate of
+    # the burn: the previous leg's flow gives it as well as a lookup at the start would (the
+    # two differ by the flow's change over one leg, a part in a thousand of half a leg's burn).
+    if flow_estimate_kg_h is None:
+        (flow_estimate_kg_h,) = run.lookup(table, [mach, w, isa, alt], mask)
     # (held at the OEW, which a flight below it fails at the leg's end, so that it meets the
     # OEW error rather than the edge of the table's grid)
-    mid_kg = np.maximum(w - 0.5 * ff_start_kg_h * time_s / 3600.0, run.oew_kg)
+    mid_kg = np.maximum(w - 0.5 * flow_estimate_kg_h * time_s / 3600.0, run.oew_kg)
     (ff_kg_h,) = run.lookup(table, [mach, mid_kg, isa, alt], mask)
     fuel = ff_kg_h * time_s / 3600.0
     cols = {
@@ -58,6 +67,7 @@ def cruise_leg(
         "fuel": fuel,
         "isa": isa,
         "time": time_s,
+        "flow": ff_kg_h,
     }
     end = FlightState(np.where(mask, end_nm, start.distance_nm), alt, np.where(mask, w - fuel, w))
     run.check_weight(end.weight_kg, end.distance_nm, mask)
@@ -223,12 +233,14 @@ class Enroute:
         ends = np.where(beyond, d + spacing, ends)
         valid[0] |= beyond
         status = run.status
+        flow = None  # the previous leg's fuel flow: the first leg of a run looks its own up
         for k in range(int(np.count_nonzero(valid.any(axis=1)))):
             v = valid[k] & status.alive
             if not v.any():
                 break
             failures = status.n_failed
-            cols, st = cruise_leg(run, st, ends[k], v, mach, tas)
+            cols, st = cruise_leg(run, st, ends[k], v, mach, tas, flow)
+            flow = cols.pop("flow")
             masks.append(v)
             legs.append(cols)
             if status.n_failed != failures:  # where this flight's en-route part went wrong
@@ -307,6 +319,7 @@ class Enroute:
         end_nm = np.where(partial, tod_nm, start.distance_nm)
         mach, shown, schedule = self._main.cruise_speed(start.altitude_ft)
         cols, end = cruise_leg(self._main.with_status(status), start, end_nm, partial, mach)
+        del cols["flow"]
         log_legs(log, [partial], [cols], [(shown, schedule)])
         return end, flown
 
