@@ -269,51 +269,11 @@ class Table:
         combine = kn.combine
         return tuple([combine(f, base, ts) for f in kn.flat_all])
 
-    def _bracket_array(
-        self, coords: Sequence[object]
-    ) -> tuple[tuple[int, ...], np.ndarray, list[np.ndarray]]:
-        """The array version of _bracket: shape of the broadcast coordinates, bases, fractions."""
-        kn = self._kernel
-        if len(coords) != kn.n:
-            raise TypeError(f"{self.name}: {len(coords)} coordinates for axes {self.axes}")
-        xs = np.broadcast_arrays(*(np.asarray(c, dtype=np.float64) for c in coords))
-        shape = xs[0].shape
-        base = np.zeros(xs[0].size, dtype=np.intp)
-        ts = []
-        for k, x in enumerate(x.ravel() for x in xs):
-            g = self.grids[k]
-            lo_b, hi_b, tol = g[0], g[-1], kn.tol[k]
-            inside = (x >= lo_b - tol) & (x <= hi_b + tol)
-            if not inside.all():
-                raise kn.range_error(k, float(x[~inside][0]))
-            x = np.clip(x, lo_b, hi_b)
-            i = np.searchsorted(g, x, side="right") - 1
-            np.clip(i, 0, g.size - 2, out=i)
-            lo = g[i]
-            ts.append((x - lo) / (g[i + 1] - lo))
-            base += i * kn.strides[k]
-        return shape, base, ts
-
-    def _combine_array(
-        self, flat: np.ndarray, shape: tuple[int, ...], base: np.ndarray, ts: list[np.ndarray]
-    ) -> np.ndarray:
-        """Depth-first reduction of the 2^n corners, so only n+1 arrays are alive at once."""
-        strides = self._kernel.strides
-        us = [1.0 - t for t in ts]
-
-        def reduce(k: int, idx: np.ndarray) -> np.ndarray:
-            if k == len(ts):
-                return flat[idx]
-            return reduce(k + 1, idx) * us[k] + reduce(k + 1, idx + strides[k]) * ts[k]
-
-        return reduce(0, base).reshape(shape)
-
     def lookup_array(self, output: str, *coords: object) -> np.ndarray:
         """One output at many points: coordinates are arrays broadcast against each other."""
         if output not in self.values:
             raise self._no_output(output)
-        shape, base, ts = self._bracket_array(coords)
-        return self._combine_array(self.values[output].ravel(), shape, base, ts)
+        return self.lookup_all_array(*coords)[self.outputs.index(output)]
 
     def lookup_all_masked(self, *coords: np.ndarray) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
         """Every output at many points (1-D arrays of one length), and which points were outside.
@@ -395,7 +355,17 @@ class Table:
         return fast
 
     def lookup_all_array(self, *coords: object) -> tuple[np.ndarray, ...]:
-        """Every output (in `outputs` order) at many points, sharing the cell search."""
-        shape, base, ts = self._bracket_array(coords)
-        v = self.values
-        return tuple(self._combine_array(v[o].ravel(), shape, base, ts) for o in self.outputs)
+        """Every output (in `outputs` order) at many points of any shape (broadcast); a point
+        outside the grid raises PdbRangeError, as lookup does. The arithmetic is
+        lookup_all_masked's (and so the scalar kernel's)."""
+        if len(coords) != len(self.axes):
+            raise TypeError(f"{self.name}: {len(coords)} coordinates for axes {self.axes}")
+        xs = np.broadcast_arrays(*(np.asarray(c, dtype=np.float64) for c in coords))
+        flat = [x.ravel() for x in xs]
+        if not flat[0].size:
+            return tuple(np.zeros(xs[0].shape) for _ in self.outputs)
+        values, outside = self.lookup_all_masked(*flat)
+        if outside.any():
+            k = int(np.flatnonzero(outside)[0])
+            raise self.range_error(*(float(x[k]) for x in flat))
+        return tuple(v.reshape(xs[0].shape) for v in values)
