@@ -283,6 +283,12 @@ def parse_plan(
     return _plan_of_root(root, source, load_pdb)
 
 
+@functools.lru_cache(maxsize=64)
+def _stem(source: str) -> str:
+    """A plan's default name: its file name without the extension (a batch asks per row)."""
+    return Path(source).stem if source != "<stdin>" else "stdin"
+
+
 def _plan_of_root(
     root: _Node | None, source: str, load_pdb: Callable[[str], Any] | None
 ) -> tuple[FlightPlan, Any]:
@@ -327,7 +333,7 @@ def _plan_of_root(
             f"not given, and aircraft {aircraft} has no default; give {allowed.allowed()}",
         )
 
-    name = Path(source).stem if source != "<stdin>" else "stdin"
+    name = _stem(source)
     if "name" in given:
         name = check.text(given["name"], "name", "text naming the flight")
     origin = check.place(given["origin"], "origin")
