@@ -12,7 +12,7 @@ from vnav_cli import atmosphere as atm
 from vnav_cli.engine.climb import climb
 from vnav_cli.engine.cruise import Enroute
 from vnav_cli.engine.descent import descend
-from vnav_cli.engine.log import Log, Rows
+from vnav_cli.engine.log import Discard, Log, Rows
 from vnav_cli.engine.run import BAND_FT, START_ALTITUDE_FT, Run
 from vnav_cli.engine.state import FlightState, Status
 from vnav_cli.errors import VnavError
@@ -50,7 +50,7 @@ def fly(run: Run) -> Attempt:
     est = FlightState(np.zeros(m), toc.altitude_ft, tod_w)
     # Only a guess of where the TOD lies: what goes wrong in it (a weight below the OEW from a
     # floored estimate) is found, at its real place, by the descents that close the flight.
-    est_end = descend(run.with_status(Status(m)), est, run.status.alive.copy(), Log())
+    est_end = descend(run.with_status(Status(m)), est, run.status.alive.copy(), Discard())
     needed = toc.distance_nm + est_end.distance_nm
     fits = run.status.alive & (needed <= inp.length_nm)
     before = [list(w) for w in run.status.warnings]

@@ -114,3 +114,10 @@ class Log:
 
 
 _DEFAULTS: dict[str, Any] = {"step": -1, "time": np.nan, "kind": BAND}
+
+
+class Discard(Log):
+    """A log that keeps nothing: for a descent flown only to estimate where the TOD lies."""
+
+    def add(self, mask: np.ndarray, **cols: Any) -> None:
+        return None
