@@ -56,7 +56,8 @@ def cost_many(
     m = inputs.m
     outcome: list[FlightResult | VnavError | None] = [None] * m
     carried: list[list[str]] = [[] for _ in range(m)]  # warnings of the climbs tried so far
-    chosen: dict[int, tuple[float, Rows, list[str]]] = {}  # flight -> altitude, rows, warnings
+    chosen: dict[int, tuple[float, list[str]]] = {}  # flight -> altitude flown, warnings
+    parts: list[Rows] = []  # the rows of the chosen candidates, "flight" the plan's index
     tries = {i: [float(inputs.cruise_altitude_ft[i])] for i in range(m)}
     while tries:
         flights = np.array([i for i, alts in tries.items() for _ in alts], dtype=np.intp)
@@ -65,7 +66,7 @@ def cost_many(
         attempt = fly(run)
         climb_warnings = Status(len(flights))
         warn_slow_climbs(with_times(attempt.climb_rows), climb_warnings, np.arange(len(flights)))
-        own = _by_flight(attempt.rows, len(flights))
+        picked = np.full(len(flights), -1)  # candidate -> plan index, for those chosen
         next_tries: dict[int, list[float]] = {}
         for r, i in enumerate(flights.tolist()):
             if outcome[i] is not None or i in chosen:
@@ -87,7 +88,8 @@ def cost_many(
                         ],
                     )
                 warnings = _merge(warnings, attempt.enroute_warnings[r])
-                chosen[i] = (float(alts[r]), own(r), warnings)
+                chosen[i] = (float(alts[r]), warnings)
+                picked[r] = i
             else:
                 if attempt.fits[r]:  # no room to cruise: its en-route warnings stay
                     carried[i] = _merge(carried[i], attempt.enroute_warnings[r])
@@ -101,6 +103,8 @@ def cost_many(
                         )
                     else:
                         next_tries[i] = _candidates(lower)
+        rows = attempt.rows.select(picked[attempt.rows["flight"]] >= 0)
+        parts.append(Rows({**rows.cols, "flight": picked[rows["flight"]]}))
         tries = next_tries
     done = sorted(chosen)
     if done:
@@ -108,13 +112,12 @@ def cost_many(
             np.array(done, dtype=np.intp),
             cruise_altitude_ft=np.array([chosen[i][0] for i in done]),
         )
-        parts = []
-        for k, i in enumerate(done):
-            rows = chosen[i][1]
-            parts.append(Rows({**rows.cols, "flight": np.full(len(rows), k, dtype=np.intp)}))
-        rows = with_times(Rows.concat(parts))
+        index = np.full(m, -1)
+        index[done] = np.arange(len(done))  # plan index -> index among the closed flights
+        rows = Rows.concat([Rows({**p.cols, "flight": index[p["flight"]]}) for p in parts])
+        rows = with_times(rows)
         status = Status(len(done))
-        status.warnings = [chosen[i][2] for i in done]
+        status.warnings = [chosen[i][1] for i in done]
         steps = rows.select(rows["phase"] == PHASE["step_climb"])
         warn_slow_climbs(steps, status, np.arange(len(done)))
         warn_skipped_steps(rows, final, status, np.arange(len(done)))
@@ -126,16 +129,6 @@ def cost_many(
         ):
             outcome[i] = result
     return [r for r in outcome if r is not None]
-
-
-def _by_flight(rows: Rows, m: int) -> Any:
-    """A function giving the rows of one flight (rows are grouped by flight)."""
-    bounds = np.searchsorted(rows["flight"], np.arange(m + 1), side="left")
-
-    def of(r: int) -> Rows:
-        return Rows({k: v[bounds[r] : bounds[r + 1]] for k, v in rows.cols.items()})
-
-    return of
 
 
 def _candidates(altitude_ft: float) -> list[float]:
