@@ -294,6 +294,18 @@ def build_route(places: Sequence[Place]) -> Route:
     )
 
 
+@functools.lru_cache(maxsize=4096)
+def _leg_arrays(route: Route) -> tuple[npt.NDArray[np.float64], ...]:
+    """A route's legs as arrays: start longitudes, latitudes, azimuths, start distances."""
+    starts = route.places[:-1]
+    return (
+        np.array([p.lon for p in starts]),
+        np.array([p.lat for p in starts]),
+        np.asarray(route.leg_azimuths_deg, dtype=np.float64),
+        np.asarray(route.leg_start_nm, dtype=np.float64),
+    )
+
+
 def positions_many(
     routes: Sequence[Route], distances_nm: Sequence[npt.ArrayLike]
 ) -> list[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
@@ -316,11 +328,11 @@ def positions_many(
         flats.append(flat)
         leg_of = np.searchsorted(np.asarray(route.leg_start_nm), flat, side="right") - 1
         leg_of = np.clip(leg_of, 0, len(route.places) - 2)
-        starts = route.places[:-1]
-        lon0.append(np.array([starts[k].lon for k in leg_of]))
-        lat0.append(np.array([starts[k].lat for k in leg_of]))
-        azimuth.append(np.asarray(route.leg_azimuths_deg)[leg_of])
-        along_m.append((flat - np.asarray(route.leg_start_nm)[leg_of]) * NM_M)
+        legs = _leg_arrays(route)
+        lon0.append(legs[0][leg_of])
+        lat0.append(legs[1][leg_of])
+        azimuth.append(legs[2][leg_of])
+        along_m.append((flat - legs[3][leg_of]) * NM_M)
         spans.append(flat.size)
     if not spans:
         return []
