@@ -129,3 +129,76 @@ def test_the_cruise_speed_rule() -> None:
     assert float(cap) == 320.0  # VMO
     mach, cap, by_ias = cruise_mach(0.78, 290.0, 250.0, 320.0, 10000.0)
     assert float(cap) == 250.0 and float(mach) == pytest.approx(atm.ias_to_mach(250.0, 10000.0))
+
+
+def test_a_weight_that_reaches_the_oew_only_past_the_tod_is_not_an_error() -> None:
+    """A 100 nm leg that would end below the OEW, cut by a TOD before that: the flight lands
+    above the OEW and is costed (the leg's failure once counted from its start)."""
+    plan, pdb = read_plan(ROOT / "flightplans" / "e190-klax-kmsp-1.yaml")
+    route = build_route(plan.places())
+    for weight_kg in (33150.3, 33150.2):
+        r = cost_flight(
+            pdb, dataclasses.replace(plan, weight_kg=weight_kg, waypoint_spacing_nm=100.0), route
+        )
+        assert r.totals.landing_weight_kg > pdb.aircraft.oew_kg
+
+
+def test_a_step_climb_below_the_crossover_climbs_at_the_climb_ias() -> None:
+    """Cruising at FL150 and FL170 at 290 kt IAS, the step between them climbs at 290 kt too,
+    not at M0.76 (about 480 kt TAS there, far above VMO)."""
+    route = build_route((find_airport("CYUL"), find_airport("CYYZ")))
+    steps = (StepClimb(100.0, 17000.0, 1),)
+    r = cost_flight(
+        E190_PDB,
+        dataclasses.replace(E190, weight_kg=42000.0, cruise_altitude_ft=15000.0, step_climbs=steps),
+        route,
+    )
+    step = next(p for p in r.phases if p.phase == "step_climb")
+    assert step.speed == "290 kt" and (step.start_altitude_ft, step.end_altitude_ft) == (
+        15000,
+        17000,
+    )
+    assert not any(w.startswith("step_climb:") for w in r.warnings)
+    assert step.fuel_kg < 200.0  # 2,000 ft, not the 700 kg it took at M0.76
+
+
+def test_a_pdb_whose_cruise_table_starts_at_m0_6_says_why_a_low_cruise_fails(
+    tmp_path: Path,
+) -> None:
+    """PDBs built before the cruise tables started at M0.32: a cruise held at an IAS below
+    their Mach numbers is a clear error, not a grid error from deep inside."""
+    from tests.unit.test_engine_failures import due_east
+    from vnav_cli.costing import cost_plan_text
+    from vnav_cli.errors import VnavError
+    from vnav_cli.pdb import read_pdb, write_pdb
+
+    old = tmp_path / "OLD190"
+    pdb = read_pdb(ROOT / "pdb" / "E190")
+    tables = pdb.tables()
+    cruise = tables["cruise_mach"]
+    keep = cruise.grids[0] >= 0.6 - 1e-9
+    tables["cruise_mach"] = type(cruise)(
+        cruise.name,
+        cruise.axes,
+        (cruise.grids[0][keep], *cruise.grids[1:]),
+        cruise.outputs,
+        {o: v[keep] for o, v in cruise.values.items()},
+    )
+    import yaml
+
+    meta = yaml.safe_load((ROOT / "pdb" / "E190" / "aircraft.yaml").read_text(encoding="utf-8"))
+    write_pdb(old, {**meta, "name": "OLD190"}, tables)
+    text = due_east(60.0, 40000.0).replace("aircraft: E190", f"aircraft: {old}")
+    with pytest.raises(VnavError) as caught:
+        cost_plan_text(text, "low.yaml")
+    message = str(caught.value)
+    assert message.startswith("low.yaml: the cruise at ")
+    assert "below the Mach numbers of this PDB's cruise table (0.6..0.82)" in message
+    assert "vnav pdb build" in message
+
+
+def test_waypoints_after_a_dropped_step_are_never_farther_apart_than_the_spacing() -> None:
+    steps = (StepClimb(1825.4, 37000.0, 1), StepClimb(1855.4, 39000.0, 2))
+    r = e190(waypoint_spacing_nm=7.0, step_climbs=steps)
+    legs = [s for s in r.segments if s.phase == "cruise"][:-1]  # the last is cut at the TOD
+    assert max(s.distance_nm for s in legs) <= 7.0 + 1e-9

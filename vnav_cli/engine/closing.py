@@ -77,9 +77,12 @@ def _estimate_tod_weight_kg(run: Run, toc: FlightState) -> np.ndarray:
     inp, table = run.inputs, run.pdb.cruise_mach
     alt = toc.altitude_ft
     mach, _shown, _schedule = run.cruise_speed(alt)
+    alive = run.status.alive
+    # a guess: what goes wrong in it is found, at its real place, by the cruise and descents
+    run = run.with_status(Status(run.m))
     guess_nm = (alt - START_ALTITUDE_FT) / BAND_FT * _DESCENT_NM_PER_1000_FT
     cruise_nm = inp.length_nm - toc.distance_nm - guess_nm
-    cruising = run.status.alive & (cruise_nm > 0.0)
+    cruising = alive & (cruise_nm > 0.0)
     isa = run.isa_at(toc.distance_nm)
     hours = cruise_nm / atm.mach_to_tas_kt(mach, alt, isa)
     floor_kg = max(run.oew_kg, float(table.bounds("weight_kg")[0]))

@@ -16,6 +16,7 @@ from vnav_cli.engine.log import CRUISE, PHASE, Log, Rows
 from vnav_cli.engine.run import Run
 from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import FlightState, Status
+from vnav_cli.speeds import cruise_ias_cap_kt
 
 
 def cruise_leg(
@@ -139,7 +140,7 @@ class Enroute:
         # the speed flown changes only with the altitude, and so does the TAS with one deviation
         # per flight
         fixed_tas = inp.isa.constant
-        mach, shown, schedule = run.cruise_speed(st.altitude_ft)
+        mach, shown, schedule = self._speed(st, self._active)
         tas = (
             atm.mach_to_tas_kt(mach, st.altitude_ft, inp.isa.at(st.distance_nm))
             if fixed_tas
@@ -163,26 +164,15 @@ class Enroute:
                 log_legs(self._log, masks, legs, speeds)
                 masks, legs, speeds = [], [], []
                 target_alt = np.minimum(inp.step_altitude_ft[rows, nxt], max_alt)
-                failures, step_start_nm = run.status.n_failed, st.distance_nm
-                st = walk(
-                    run,
-                    run.pdb.climb_mach,
-                    "step_climb",
-                    Schedule.MACH,
-                    inp.climb_mach,
-                    st,
-                    target_alt,
-                    due,
-                    self._log,
-                    step=self._next.copy(),
-                )
+                failures = run.status.n_failed
+                st = self._step_climb(st, target_alt, due)
                 if run.status.n_failed != failures:  # the step climb went wrong
                     failed = due & ~run.status.alive
-                    self._error_nm = np.where(failed, step_start_nm, self._error_nm)
+                    self._error_nm = np.where(failed, st.distance_nm, self._error_nm)
                 self._leg_before[rows[due], nxt[due]] = self._leg_start_nm[due]
                 self._next = np.where(due, self._next + 1, self._next)
                 self._leg_start_nm = np.where(due, st.distance_nm, self._leg_start_nm)
-                new_mach, new_shown, new_schedule = run.cruise_speed(st.altitude_ft)
+                new_mach, new_shown, new_schedule = self._speed(st, due)
                 mach = np.where(due, new_mach, mach)
                 shown = np.where(due, new_shown, shown)
                 schedule = np.where(due, new_schedule, schedule)
@@ -202,6 +192,47 @@ class Enroute:
             self._state = st
         log_legs(self._log, masks, legs, speeds)
         self._rows = None
+
+    def _speed(
+        self, st: FlightState, mask: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Run.cruise_speed at the flights' altitudes; a Mach below the cruise table fails the
+        flights in mask from here on."""
+        run = self._run
+        speed = run.cruise_speed(st.altitude_ft)
+        failures = run.status.n_failed
+        run.check_cruise_grid(speed[0], st.altitude_ft, mask & run.status.alive)
+        if run.status.n_failed != failures:
+            failed = mask & ~run.status.alive
+            self._error_nm = np.where(failed, st.distance_nm, self._error_nm)
+        return speed
+
+    def _step_climb(self, st: FlightState, target_ft: np.ndarray, due: np.ndarray) -> FlightState:
+        """A step climb at the climb schedule: the IAS a cruise holds there (the climb IAS,
+        capped by VMO) up to its crossover with the climb Mach, then the climb Mach."""
+        run, inp, log = self._run, self._run.inputs, self._log
+        vmo_kt = float(run.pdb.aircraft.vmo_kt)
+        ias = cruise_ias_cap_kt(inp.climb_ias_kt, inp.low_climb_ias_kt, vmo_kt, st.altitude_ft)
+        crossover_ft = run.crossover_ft(ias, inp.climb_mach, due)
+        below = due & (st.altitude_ft < crossover_ft)
+        to_ft = np.minimum(crossover_ft, target_ft)
+        step = self._next.copy()
+        st = walk(
+            run, run.pdb.climb_ias, "step_climb", Schedule.IAS, ias, st, to_ft, below, log, step
+        )
+        mach = inp.climb_mach
+        return walk(
+            run,
+            run.pdb.climb_mach,
+            "step_climb",
+            Schedule.MACH,
+            mach,
+            st,
+            target_ft,
+            due,
+            log,
+            step,
+        )
 
     def _legs(
         self,
@@ -224,7 +255,7 @@ class Enroute:
         # Past the route's end (a step climb can end there), one leg at a time: only for the
         # TOD search.
         beyond = leg & (d >= stop_nm - 1e-9)
-        k0 = np.round((d - start) / spacing)
+        k0 = np.floor((d - start) / spacing + 1e-9)  # the last waypoint at or before d
         n_legs = np.where(leg & ~beyond, np.ceil((stop_nm - d) / spacing) + 1.0, 0.0)
         j = np.arange(int(np.max(n_legs, initial=0.0)) + 1, dtype=np.float64)[:, None]
         ends = np.minimum(start + (k0 + j + 1.0) * spacing, stop_nm)
@@ -245,7 +276,7 @@ class Enroute:
             legs.append(cols)
             if status.n_failed != failures:  # where this flight's en-route part went wrong
                 failed = v & ~status.alive
-                self._error_nm = np.where(failed, cols["start_nm"], self._error_nm)
+                self._error_nm = np.where(failed, cols["end_nm"], self._error_nm)
         return st
 
     def drop_steps(self, mask: np.ndarray, from_step: np.ndarray) -> None:
@@ -285,7 +316,9 @@ class Enroute:
         the TOD fails the flight in `status` (the pass's own).
         """
         self._fly_to(np.where(mask, tod_nm, -np.inf))
-        for i in np.flatnonzero(mask & (tod_nm > self._error_nm)):
+        # (a part that went wrong counts when the flight flies all of it before the TOD; a leg
+        # the TOD cuts is flown again, as far as the TOD, under `status`)
+        for i in np.flatnonzero(mask & (tod_nm >= self._error_nm - 1e-9)):
             status.fail(int(i), self._run.status.errors[i])  # type: ignore[arg-type]
         if self._rows is None:
             self._rows = self._log.rows()
@@ -317,8 +350,10 @@ class Enroute:
         if not partial.any():
             return start, flown
         end_nm = np.where(partial, tod_nm, start.distance_nm)
-        mach, shown, schedule = self._main.cruise_speed(start.altitude_ft)
-        cols, end = cruise_leg(self._main.with_status(status), start, end_nm, partial, mach)
+        run = self._main.with_status(status)
+        mach, shown, schedule = run.cruise_speed(start.altitude_ft)
+        run.check_cruise_grid(mach, start.altitude_ft, partial)
+        cols, end = cruise_leg(run, start, end_nm, partial, mach)
         del cols["flow"]
         log_legs(log, [partial], [cols], [(shown, schedule)])
         return end, flown

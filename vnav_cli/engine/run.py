@@ -60,6 +60,25 @@ class Run:
         shown = np.where(by_ias, cap_kt, mach)
         return mach, shown, np.where(by_ias, int(Schedule.IAS), int(Schedule.MACH))
 
+    def check_cruise_grid(
+        self, mach: np.ndarray, altitude_ft: np.ndarray, mask: np.ndarray
+    ) -> None:
+        """A cruise held at an IAS below the Mach numbers of the PDB's cruise table (a PDB
+        built before its tables started at M0.32) fails with a message that says so."""
+        grid = self.pdb.cruise_mach.grids[0]
+        low = mask & (mach < grid[0] - 1e-9 * (grid[-1] - grid[0]))
+        for i in np.flatnonzero(low):
+            self.status.fail(
+                int(i),
+                VnavError(
+                    f"{self.inputs.plans[i].source}: the cruise at {altitude_ft[i]:.0f} ft is "
+                    f"below its crossover and flies an IAS, M{mach[i]:.3f}, below the Mach "
+                    f"numbers of this PDB's cruise table ({grid[0]:g}..{grid[-1]:g}): rebuild "
+                    "the PDB with `vnav pdb build` (its cruise tables start at M0.32) or plan "
+                    "a higher cruise"
+                ),
+            )
+
     def isa_at(self, distance_nm: np.ndarray) -> np.ndarray:
         return self.inputs.isa.at(distance_nm)
 

@@ -24,7 +24,7 @@ from typing import Any
 from vnav_cli import atmosphere as atm
 from vnav_cli.errors import VnavError
 from vnav_cli.model import physics as phy
-from vnav_cli.speeds import cruise_mach
+from vnav_cli.speeds import cruise_ias_cap_kt, cruise_mach
 
 START_ALTITUDE_FT = 2000.0
 SPEED_LIMIT_ALTITUDE_FT = 10000.0
@@ -365,8 +365,24 @@ class _Enroute:
             trial = _Flight(self.model, self.plan, self.step_s)
             before = trial.cruise_to(s, step.at_nm)
             target = min(step.altitude_ft, self.model.ceiling_ft)
+            # at the climb schedule: the IAS a cruise holds there up to its crossover with the
+            # climb Mach, then the climb Mach (vnav_cli/speeds.py, as the engine flies it)
+            plan = self.plan
+            ias = float(
+                cruise_ias_cap_kt(
+                    plan.climb_ias_kt,
+                    min(plan.low_ias_kt, plan.climb_ias_kt),
+                    self.model.vmo_kt,
+                    before.h_ft,
+                )
+            )
+            crossover = atm.crossover_altitude_ft(ias, plan.climb_mach)
+            if before.h_ft < crossover:
+                before = trial.to_altitude(
+                    "step_climb", before, "ias", ias, min(crossover, target), "climb"
+                )
             after = trial.to_altitude(
-                "step_climb", before, "mach", self.plan.climb_mach, target, "climb"
+                "step_climb", before, "mach", plan.climb_mach, target, "climb"
             )
             if after.d_nm >= tod_nm:
                 break  # a step climb that would not end before the TOD is not flown
