@@ -1,7 +1,8 @@
 """Costing speed: engine time per flight once the PDB is loaded, and `vnav cost` wall time.
 
-Targets (issue 3): one CYUL - CYVR flight at 25 nm spacing in at most 2 ms of engine time, and
-`vnav cost` of one plan in at most 0.5 s wall, end to end.
+Targets (issue "One costing engine"): one CYUL - CYVR flight at 25 nm spacing through the one
+engine (a batch of one) in at most 5 ms, and `vnav cost` of one plan in at most 0.3 s wall, end
+to end.
 
     python benchmarks/bench_cost.py
 """
@@ -54,10 +55,10 @@ def main() -> None:
     ms, n_segments = engine_ms(PLAN)
     walls = cli_wall_s(PLAN)
     print(f"plan: {PLAN.relative_to(ROOT)} ({n_segments} segments)")
-    print(f"engine time per flight (best of 7 x 200): {ms:.2f} ms   (target <= 2 ms)")
+    print(f"engine time per flight (best of 7 x 200): {ms:.2f} ms   (target <= 5 ms)")
     print(
         f"vnav cost wall, end to end: median {statistics.median(walls):.3f} s, "
-        f"min {min(walls):.3f} s over {len(walls)} runs   (target <= 0.5 s)"
+        f"min {min(walls):.3f} s over {len(walls)} runs   (target <= 0.3 s)"
     )
     for plan in sorted((ROOT / "flightplans").glob("*.yaml")):
         ms, n = engine_ms(plan, repeats=3, number=50)
