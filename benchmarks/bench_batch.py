@@ -2,9 +2,10 @@
 
 Targets (issue "One costing engine"): at least 8,000 flights/s end to end for 10,000 routes and
 10,000 flights/s for 100,000 on the 2-core machine, with memory flat in the number of routes.
-The routes are generated free of error rows (the last column says if any are left). Each size runs `vnav batch --quiet` in a fresh process
-and reports flights per second (wall, start-up included) and the peak resident memory of the
-largest process of the run (ru_maxrss of RUSAGE_CHILDREN, the main process or one worker).
+The routes are generated free of error rows (the last column says if any are left). Each size
+runs `vnav batch --quiet` in a fresh process and reports flights per second (wall, start-up
+included) and the peak resident memory of the largest process of the run (ru_maxrss of
+RUSAGE_CHILDREN, the main process or one worker).
 
     python benchmarks/bench_batch.py                   # 1,000, 10,000 and 100,000 routes
     python benchmarks/bench_batch.py --sizes 1000,10000 --jobs 2
