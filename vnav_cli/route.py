@@ -306,6 +306,34 @@ def _leg_arrays(route: Route) -> tuple[npt.NDArray[np.float64], ...]:
     )
 
 
+def _positions_direct(
+    routes: Sequence[Route], distances_nm: Sequence[npt.ArrayLike]
+) -> list[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
+    """positions_many for routes of one leg each (most batch routes), without a loop over them:
+    the same forward problem on the same numbers, so the same positions."""
+    flats = [
+        route._checked(np.asarray(d, dtype=np.float64).ravel())
+        for route, d in zip(routes, distances_nm, strict=True)
+    ]
+    counts = [f.size for f in flats]
+    flat = np.concatenate(flats) if flats else np.zeros(0)
+    start = [r.places[0] for r in routes]
+    lon0 = np.repeat(np.array([p.lon for p in start]), counts)
+    lat0 = np.repeat(np.array([p.lat for p in start]), counts)
+    azimuth = np.repeat(np.array([r.leg_azimuths_deg[0] for r in routes]), counts)
+    along_m = flat * NM_M
+    lon, lat, _ = _geod().fwd(lon0, lat0, azimuth, along_m)
+    lat, lon = np.array(lat), np.array(lon)
+    at_start = along_m == 0.0  # the origin exactly, as Route.positions gives it
+    lat[at_start], lon[at_start] = lat0[at_start], lon0[at_start]
+    end = [r.places[-1] for r in routes]
+    at_end = flat >= np.repeat(np.array([r.length_nm for r in routes]), counts)
+    lat[at_end] = np.repeat(np.array([p.lat for p in end]), counts)[at_end]
+    lon[at_end] = np.repeat(np.array([p.lon for p in end]), counts)[at_end]
+    cuts = np.cumsum(counts)[:-1]
+    return list(zip(np.split(lat, cuts), np.split(lon, cuts), strict=True))
+
+
 def positions_many(
     routes: Sequence[Route], distances_nm: Sequence[npt.ArrayLike]
 ) -> list[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
@@ -321,6 +349,8 @@ def positions_many(
             r.positions(np.asarray(d, dtype=np.float64))
             for r, d in zip(routes, distances_nm, strict=True)
         ]
+    if routes and all(len(r.places) == 2 for r in routes):
+        return _positions_direct(routes, distances_nm)
     lon0, lat0, azimuth, along_m, spans = [], [], [], [], []
     flats = []
     for route, distances in zip(routes, distances_nm, strict=True):

@@ -267,3 +267,25 @@ def test_fast_airport_scan_agrees_with_airportsdata() -> None:
     for code in rng.sample(sorted(iata), 200):
         place = find(code)
         assert (place.lat, place.lon) == (float(iata[code]["lat"]), float(iata[code]["lon"]))
+
+
+def test_positions_many_of_direct_routes_are_each_routes_positions() -> None:
+    """The one-leg fast path of positions_many gives Route.positions' numbers exactly."""
+    import random
+
+    from vnav_cli.route import positions_many
+
+    codes = ["KLAX", "KMSP", "KJFK", "CYUL", "CYVR", "EGLL", "LFPG", "LEMD", "OMDB"]
+    pick, rng = random.Random(3), np.random.default_rng(3)
+    routes, distances = [], []
+    for _ in range(50):
+        a, b = pick.sample(codes, 2)
+        route = build_route((find_airport(a), find_airport(b)))
+        routes.append(route)
+        inner = rng.uniform(0.0, route.length_nm, 6)
+        distances.append(np.sort(np.r_[0.0, inner, route.length_nm]))
+    for (lat, lon), route, d in zip(
+        positions_many(routes, distances), routes, distances, strict=True
+    ):
+        want_lat, want_lon = route.positions(d)
+        assert np.array_equal(lat, want_lat) and np.array_equal(lon, want_lon)
