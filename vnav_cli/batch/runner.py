@@ -18,10 +18,10 @@ from vnav_cli.batch.costing import BatchJob, cost_chunk, warm
 from vnav_cli.batch.output import Tally, format_rows
 from vnav_cli.batch.routes import BatchError, RouteRow
 
-#: Routes per chunk. The vectorised engine costs a large chunk much faster per flight than a
-#: small one (groups of 25 flights of one aircraft cost 3 times as much per flight as groups of
-#: 500), so a chunk holds at least MIN_CHUNK_ROWS unless each worker's share is smaller; and
-#: up to MAX_CHUNK_ROWS, so that each worker has CHUNKS_PER_WORKER chunks to keep it busy.
+#: Routes per chunk. The engine costs a chunk's flights of one aircraft together, on arrays, and
+#: a large chunk much faster per flight than a small one, so a chunk holds at least
+#: MIN_CHUNK_ROWS unless each worker's share is smaller; and up to MAX_CHUNK_ROWS (4,000 routes
+#: hold about 290 MiB at most), so that each worker has CHUNKS_PER_WORKER chunks to keep busy.
 MIN_CHUNK_ROWS, MAX_CHUNK_ROWS = 500, 4000
 CHUNKS_PER_WORKER = 3
 #: Chunks in flight per worker: one being costed, one waiting, so that no worker idles.
