@@ -294,46 +294,6 @@ def build_route(places: Sequence[Place]) -> Route:
     )
 
 
-@functools.lru_cache(maxsize=4096)
-def _leg_arrays(route: Route) -> tuple[npt.NDArray[np.float64], ...]:
-    """A route's legs as arrays: start longitudes, latitudes, azimuths, start distances."""
-    starts = route.places[:-1]
-    return (
-        np.array([p.lon for p in starts]),
-        np.array([p.lat for p in starts]),
-        np.asarray(route.leg_azimuths_deg, dtype=np.float64),
-        np.asarray(route.leg_start_nm, dtype=np.float64),
-    )
-
-
-def _positions_direct(
-    routes: Sequence[Route], distances_nm: Sequence[npt.ArrayLike]
-) -> list[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
-    """positions_many for routes of one leg each (most batch routes), without a loop over them:
-    the same forward problem on the same numbers, so the same positions."""
-    flats = [
-        route._checked(np.asarray(d, dtype=np.float64).ravel())
-        for route, d in zip(routes, distances_nm, strict=True)
-    ]
-    counts = [f.size for f in flats]
-    flat = np.concatenate(flats) if flats else np.zeros(0)
-    start = [r.places[0] for r in routes]
-    lon0 = np.repeat(np.array([p.lon for p in start]), counts)
-    lat0 = np.repeat(np.array([p.lat for p in start]), counts)
-    azimuth = np.repeat(np.array([r.leg_azimuths_deg[0] for r in routes]), counts)
-    along_m = flat * NM_M
-    lon, lat, _ = _geod().fwd(lon0, lat0, azimuth, along_m)
-    lat, lon = np.array(lat), np.array(lon)
-    at_start = along_m == 0.0  # the origin exactly, as Route.positions gives it
-    lat[at_start], lon[at_start] = lat0[at_start], lon0[at_start]
-    end = [r.places[-1] for r in routes]
-    at_end = flat >= np.repeat(np.array([r.length_nm for r in routes]), counts)
-    lat[at_end] = np.repeat(np.array([p.lat for p in end]), counts)[at_end]
-    lon[at_end] = np.repeat(np.array([p.lon for p in end]), counts)[at_end]
-    cuts = np.cumsum(counts)[:-1]
-    return list(zip(np.split(lat, cuts), np.split(lon, cuts), strict=True))
-
-
 def positions_many(
     routes: Sequence[Route], distances_nm: Sequence[npt.ArrayLike]
 ) -> list[tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]]:
@@ -349,38 +309,43 @@ def positions_many(
             r.positions(np.asarray(d, dtype=np.float64))
             for r, d in zip(routes, distances_nm, strict=True)
         ]
-    if routes and all(len(r.places) == 2 for r in routes):
-        return _positions_direct(routes, distances_nm)
-    lon0, lat0, azimuth, along_m, spans = [], [], [], [], []
-    flats = []
-    for route, distances in zip(routes, distances_nm, strict=True):
-        flat = route._checked(np.asarray(distances, dtype=np.float64).ravel())
-        flats.append(flat)
-        leg_of = np.searchsorted(np.asarray(route.leg_start_nm), flat, side="right") - 1
-        leg_of = np.clip(leg_of, 0, len(route.places) - 2)
-        legs = _leg_arrays(route)
-        lon0.append(legs[0][leg_of])
-        lat0.append(legs[1][leg_of])
-        azimuth.append(legs[2][leg_of])
-        along_m.append((flat - legs[3][leg_of]) * NM_M)
-        spans.append(flat.size)
-    if not spans:
+    flats = [
+        route._checked(np.asarray(d, dtype=np.float64).ravel())
+        for route, d in zip(routes, distances_nm, strict=True)
+    ]
+    if not flats:
         return []
-    lon_all, lat_all, _ = _geod().fwd(
-        np.concatenate(lon0),
-        np.concatenate(lat0),
-        np.concatenate(azimuth),
-        np.concatenate(along_m),
+    counts = [f.size for f in flats]
+    flat = np.concatenate(flats)
+    # every leg of every route in one table; a point's leg found within its own route's legs
+    # (most batch routes have one leg, found without a search)
+    first_leg = np.cumsum([0] + [len(r.places) - 1 for r in routes])
+    leg = np.concatenate(
+        [
+            np.full(f.size, first_leg[k])
+            if len(r.places) == 2
+            else first_leg[k]
+            + np.clip(
+                np.searchsorted(np.asarray(r.leg_start_nm), f, side="right") - 1,
+                0,
+                len(r.places) - 2,
+            )
+            for k, (r, f) in enumerate(zip(routes, flats, strict=True))
+        ]
     )
-    out = []
-    start = 0
-    for route, flat, n, lo, la, al in zip(routes, flats, spans, lon0, lat0, along_m, strict=True):
-        lat = np.array(lat_all[start : start + n])
-        lon = np.array(lon_all[start : start + n])
-        at_start = al == 0.0  # a leg's start point exactly, as Route.positions gives it
-        lat[at_start], lon[at_start] = la[at_start], lo[at_start]
-        at_end = flat >= route.length_nm
-        lat[at_end], lon[at_end] = route.places[-1].lat, route.places[-1].lon
-        out.append((lat, lon))
-        start += n
-    return out
+    starts = [p for r in routes for p in r.places[:-1]]
+    lon0 = np.array([p.lon for p in starts])[leg]
+    lat0 = np.array([p.lat for p in starts])[leg]
+    azimuth = np.array([a for r in routes for a in r.leg_azimuths_deg])[leg]
+    leg_start = np.array([d for r in routes for d in r.leg_start_nm])[leg]
+    along_m = (flat - leg_start) * NM_M
+    lon, lat, _ = _geod().fwd(lon0, lat0, azimuth, along_m)
+    lat, lon = np.array(lat), np.array(lon)
+    at_start = along_m == 0.0  # a leg's start point exactly, as Route.positions gives it
+    lat[at_start], lon[at_start] = lat0[at_start], lon0[at_start]
+    ends = [r.places[-1] for r in routes]
+    at_end = flat >= np.repeat([r.length_nm for r in routes], counts)  # likewise the destination
+    lat[at_end] = np.repeat([p.lat for p in ends], counts)[at_end]
+    lon[at_end] = np.repeat([p.lon for p in ends], counts)[at_end]
+    cuts = np.cumsum(counts)[:-1]
+    return list(zip(np.split(lat, cuts), np.split(lon, cuts), strict=True))

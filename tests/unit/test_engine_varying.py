@@ -19,6 +19,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from tests.unit.test_engine import FlatRoute, phase
 from vnav_cli import atmosphere as atm
 from vnav_cli.engine.api import cost_flight
 from vnav_cli.pdb.table import Table
@@ -163,14 +164,6 @@ def varying_plan(**over: object) -> SimpleNamespace:
     return plan
 
 
-class FlatRoute:
-    def __init__(self, length_nm: float) -> None:
-        self.length_nm = length_nm
-
-    def positions(self, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return np.zeros_like(d), d / 60.0
-
-
 # --- the hand computation ------------------------------------------------------------------
 
 
@@ -268,12 +261,6 @@ def hand_descent(
     h.bands(descent_ias_band, 250.0, IAS_TAS, 2000.0)
     out["descent_ias_250"] = h.take()
     return out
-
-
-def phase(result, name):  # type: ignore[no-untyped-def]
-    found = [p for p in result.phases if p.phase == name]
-    assert len(found) == 1, [p.phase for p in result.phases]
-    return found[0]
 
 
 def assert_phases(result, hand, start_weight_kg: float) -> None:  # type: ignore[no-untyped-def]

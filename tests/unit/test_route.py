@@ -269,8 +269,9 @@ def test_fast_airport_scan_agrees_with_airportsdata() -> None:
         assert (place.lat, place.lon) == (float(iata[code]["lat"]), float(iata[code]["lon"]))
 
 
-def test_positions_many_of_direct_routes_are_each_routes_positions() -> None:
-    """The one-leg fast path of positions_many gives Route.positions' numbers exactly."""
+def test_positions_many_gives_each_routes_positions() -> None:
+    """positions_many, on routes of one leg and of several mixed, gives Route.positions'
+    numbers exactly (the points at leg starts and at the destination included)."""
     import random
 
     from vnav_cli.route import positions_many
@@ -279,11 +280,12 @@ def test_positions_many_of_direct_routes_are_each_routes_positions() -> None:
     pick, rng = random.Random(3), np.random.default_rng(3)
     routes, distances = [], []
     for _ in range(50):
-        a, b = pick.sample(codes, 2)
-        route = build_route((find_airport(a), find_airport(b)))
+        a, b, c = pick.sample(codes, 3)
+        places = [find_airport(x) for x in ((a, b) if pick.random() < 0.5 else (a, c, b))]
+        route = build_route(places)
         routes.append(route)
         inner = rng.uniform(0.0, route.length_nm, 6)
-        distances.append(np.sort(np.r_[0.0, inner, route.length_nm]))
+        distances.append(np.sort(np.r_[0.0, inner, route.leg_start_nm, route.length_nm]))
     for (lat, lon), route, d in zip(
         positions_many(routes, distances), routes, distances, strict=True
     ):

@@ -24,10 +24,9 @@ from typing import Any
 from vnav_cli import atmosphere as atm
 from vnav_cli.errors import VnavError
 from vnav_cli.model import physics as phy
-from vnav_cli.speeds import cruise_ias_cap_kt, cruise_mach
+from vnav_cli.speeds import SPEED_LIMIT_ALTITUDE_FT, cruise_ias_cap_kt, cruise_mach
 
 START_ALTITUDE_FT = 2000.0
-SPEED_LIMIT_ALTITUDE_FT = 10000.0
 #: Default time step (s): halving it changes total fuel by far less than 0.05 % (tested).
 DEFAULT_STEP_S = 4.0
 #: How close the simulated descent must end to the destination (nm).
