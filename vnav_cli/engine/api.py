@@ -65,7 +65,7 @@ def cost_many(
         run = Run(pdb, inputs.take(flights, cruise_altitude_ft=alts), Status(len(flights)))
         attempt = fly(run)
         climb_warnings = Status(len(flights))
-        warn_slow_climbs(with_times(attempt.climb_rows), climb_warnings, np.arange(len(flights)))
+        warn_slow_climbs(with_times(attempt.climb_rows), climb_warnings)
         picked = np.full(len(flights), -1)  # candidate -> plan index, for those chosen
         next_tries: dict[int, list[float]] = {}
         for r, i in enumerate(flights.tolist()):
@@ -119,8 +119,8 @@ def cost_many(
         status = Status(len(done))
         status.warnings = [chosen[i][1] for i in done]
         steps = rows.select(rows["phase"] == PHASE["step_climb"])
-        warn_slow_climbs(steps, status, np.arange(len(done)))
-        warn_skipped_steps(rows, final, status, np.arange(len(done)))
+        warn_slow_climbs(steps, status)
+        warn_skipped_steps(rows, final, status)
         warn_ias_cruise(rows, final, float(pdb.aircraft.vmo_kt), status)
         for i, result in zip(
             done,

@@ -50,9 +50,8 @@ def with_times(rows: Rows) -> Rows:
     return Rows({**c, "start_tas": start_tas, "end_tas": end_tas, "time": time_s})
 
 
-def warn_slow_climbs(rows: Rows, status: Status, flights: np.ndarray) -> None:
-    """The warning for a climb band slower than 300 ft/min, for rows of `flights` (row index
-    -> flight index in status)."""
+def warn_slow_climbs(rows: Rows, status: Status) -> None:
+    """The warning for a climb band slower than 300 ft/min."""
     c = rows.cols
     climbing = np.isin(c["phase"], _CLIMBS) & (c["kind"] == BAND) & (c["time"] > 0.0)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -60,26 +59,26 @@ def warn_slow_climbs(rows: Rows, status: Status, flights: np.ndarray) -> None:
     for r in np.flatnonzero(climbing & (roc < MIN_USEFUL_ROC_FPM)):
         lower = np.floor(c["start_alt"][r] / BAND_FT + 1e-9) * BAND_FT
         status.warn(
-            int(flights[c["flight"][r]]),
+            int(c["flight"][r]),
             f"{PHASE_NAMES[c['phase'][r]]}: the climb through {lower:.0f}-{lower + BAND_FT:.0f} "
             f"ft at {c['start_w'][r]:.0f} kg is only {roc[r]:.0f} ft/min: above the aircraft's "
             "climb capability at this weight and temperature",
         )
 
 
-def warn_skipped_steps(rows: Rows, inputs: Any, status: Status, flights: np.ndarray) -> None:
+def warn_skipped_steps(rows: Rows, inputs: Any, status: Status) -> None:
     """Warn about planned step climbs after the TOC that a closed flight did not fly."""
     c = rows.cols
     f, phase, step = c["flight"], c["phase"], c["step"]
     flown = {(int(a), int(b)) for a, b in zip(f[step >= 0], step[step >= 0], strict=True)}
     is_climb = np.isin(phase, _CLIMB_PHASES)
-    toc_nm = np.zeros(len(flights))
+    toc_nm = np.zeros(inputs.m)
     np.maximum.at(toc_nm, f[is_climb], c["end_nm"][is_climb])
-    for k in range(len(flights)):
+    for k in range(inputs.m):
         for j, at_nm in enumerate(inputs.step_at_nm[k]):
             if np.isfinite(at_nm) and at_nm > toc_nm[k] and (k, j) not in flown:
                 status.warn(
-                    int(flights[k]),
+                    k,
                     f"step climb at {at_nm:g} nm skipped: it would not end before the top of "
                     "descent",
                 )
