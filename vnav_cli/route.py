@@ -146,7 +146,7 @@ def _scan_airport(key: str) -> dict[str, Any] | None:
     if data is None:
         by_code = _airports_by_icao() if len(key) == 4 else _airports_by_iata()
         return by_code.get(key)
-    if _scans[0] > _SCANS_BEFORE_INDEX:
+    if _scans[0] > _SCANS_BEFORE_INDEX or _airport_index.cache_info().currsize:  # (built)
         line = _airport_index().get(key if len(key) == 4 else "iata:" + key)
     else:
         line = _airport_line(data, key)

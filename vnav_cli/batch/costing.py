@@ -78,9 +78,17 @@ _route_of = _route  # _cost_plans names its items' routes `_route`
 
 
 def warm(job: BatchJob) -> None:
-    """Load once, in a fresh worker, what its first chunk would: the engine and the template PDB."""
+    """Load once, in a fresh worker, what its first chunk would: the engine, the geodesic
+    solver, the airport index (when the routes or the template name airports) and the template
+    PDB. A pool's workers do it while the main process reads their first chunks; left to the
+    first chunk, it made it 0.15-0.2 s slower than the next (pyproj 0.09 s, the index 0.05 s)."""
     import vnav_cli.engine.api  # noqa: F401
+    from vnav_cli import geodesic, route
 
+    geodesic._geod()
+    keys = {*job.columns, *job.template.values}
+    if keys & {"origin", "destination", "alternate"}:
+        route._airport_index()
     aircraft = job.template.values.get("aircraft")
     if isinstance(aircraft, str):
         with contextlib.suppress(VnavError):  # reported in every row that flies it

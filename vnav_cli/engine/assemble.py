@@ -82,12 +82,20 @@ def warn_slow_climbs(rows: Rows, status: Status) -> None:
     at = np.flatnonzero(_CLIMBS[c["phase"]] & (c["kind"] == BAND) & (c["time"] > 0.0))
     roc = (c["end_alt"][at] - c["start_alt"][at]) / (c["time"][at] / 60.0)
     slow = roc < MIN_USEFUL_ROC_FPM
-    for r, rate in zip(at[slow].tolist(), roc[slow], strict=True):
-        lower = np.floor(c["start_alt"][r] / BAND_FT + 1e-9) * BAND_FT
+    if not slow.any():
+        return
+    rs = at[slow]
+    lowers = np.floor(c["start_alt"][rs] / BAND_FT + 1e-9) * BAND_FT
+    # (read as lists: formatting Python floats is several times faster than numpy scalars)
+    for flight, phase, lower, weight_kg, rate in zip(
+        *(a.tolist() for a in (c["flight"][rs], c["phase"][rs], lowers, c["start_w"][rs])),
+        roc[slow].tolist(),
+        strict=True,
+    ):
         status.warn(
-            int(c["flight"][r]),
-            f"{PHASE_NAMES[c['phase'][r]]}: the climb through {lower:.0f}-{lower + BAND_FT:.0f} "
-            f"ft at {c['start_w'][r]:.0f} kg is only {rate:.0f} ft/min: above the aircraft's "
+            flight,
+            f"{PHASE_NAMES[phase]}: the climb through {lower:.0f}-{lower + BAND_FT:.0f} "
+            f"ft at {weight_kg:.0f} kg is only {rate:.0f} ft/min: above the aircraft's "
             "climb capability at this weight and temperature",
         )
 
