@@ -11,6 +11,10 @@ RUSAGE_CHILDREN, the main process or one worker).
     python benchmarks/bench_batch.py --sizes 1000,10000 --jobs 2
     python benchmarks/bench_batch.py --wind            # each route in a constant wind too
     python benchmarks/bench_batch.py --weather         # every route through a gridded field
+    python benchmarks/bench_batch.py --sizes 100000 --repeats 5   # median and range of 5 runs
+
+On a shared machine one run can be 20 % off the next: --repeats N runs each size N times, in
+turn, and prints the median and the slowest and fastest run.
 
 With --weather every route flies through one field in the ERA5 layout (vnav_cli/weather/files.py:
 an idealised jet stream on a 2-degree grid over the airports, 19 levels, hourly for 12 hours),
@@ -25,6 +29,7 @@ import csv
 import itertools
 import os
 import random
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -155,17 +160,29 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=None, help="vnav batch --jobs (default: CPUs)")
     parser.add_argument("--wind", action="store_true", help="give every route a constant wind")
     parser.add_argument("--weather", action="store_true", help="fly every route through a field")
+    parser.add_argument("--repeats", type=int, default=1, help="runs of each size (default 1)")
     args = parser.parse_args()
     sizes = [int(s) for s in args.sizes.split(",") if s]
+    repeats = max(1, args.repeats)
     print(f"{'routes':>8}  {'wall (s)':>9}  {'flights/s':>9}  {'peak RSS (MiB)':>14}  errors")
     with tempfile.TemporaryDirectory(prefix="vnav-bench-") as tmp:
         field = write_field(Path(tmp) / "field.nc") if args.weather else None
+        runs: dict[int, list[float]] = {n: [] for n in sizes}
         for n in sizes:
-            routes = Path(tmp) / f"routes-{n}.csv"
-            write_routes(routes, n, wind=args.wind, weather=args.weather)
-            results = Path(tmp) / f"results-{n}.csv"
-            wall_s, peak_mib, errors = run_batch(routes, results, args.jobs, field)
-            print(f"{n:>8}  {wall_s:>9.2f}  {n / wall_s:>9.0f}  {peak_mib:>14.1f}  {errors}")
+            write_routes(Path(tmp) / f"routes-{n}.csv", n, wind=args.wind, weather=args.weather)
+        for _ in range(repeats):  # (the sizes in turn, so that a slow spell hits them all)
+            for n in sizes:
+                routes, results = Path(tmp) / f"routes-{n}.csv", Path(tmp) / f"results-{n}.csv"
+                wall_s, peak_mib, errors = run_batch(routes, results, args.jobs, field)
+                runs[n].append(n / wall_s)
+                print(f"{n:>8}  {wall_s:>9.2f}  {n / wall_s:>9.0f}  {peak_mib:>14.1f}  {errors}")
+        if repeats > 1:
+            for n in sizes:
+                rates = runs[n]
+                print(
+                    f"{n:>8} routes, {repeats} runs: median {statistics.median(rates):.0f} "
+                    f"flights/s, {min(rates):.0f}-{max(rates):.0f}"
+                )
     if args.weather:
         print("target: >= 5,000 flights/s for 100,000 routes through a gridded field")
     else:
