@@ -20,10 +20,10 @@ _MACHS = re.compile(r"^\s*(\d*\.\d+)\s*(?:-\s*(\d*\.\d+)\s*)?$")
 def _cost_indexes(
     _ctx: click.Context, _param: click.Parameter, value: str | None
 ) -> list[float] | None:
-    from vnav_cli.plan import MAX_COST_INDEX_KG_H
-
     if value is None:
         return None
+    from vnav_cli.plan import MAX_COST_INDEX_KG_H
+
     out = []
     for part in value.split(","):
         ci = plain_number(part)
