@@ -150,3 +150,42 @@ def test_an_output_in_a_folder_that_does_not_exist_is_refused_before_the_work(
     code, out, err = run(*(str(a).format(**names) for a in args))
     assert_usage_error(code, out, err, option, "file elsewhere")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "routes.csv"]
+
+
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("batch", "{routes}", "--jobs", "1_0"), "--jobs"),  # was read as 10
+        (("batch", "{routes}", "--jobs", "\u0662"), "--jobs"),  # an Arabic-Indic 2, was 2
+        (("pdb", "build", "--aircraft", "E190", "-o", "{out}", "--jobs", "0_2"), "--jobs"),
+        (("airports", "paris", "--limit", "0_1"), "--limit"),  # was read as 1
+    ],
+)
+def test_a_whole_number_option_takes_plain_decimal_digits(
+    tmp_path: Path, args: tuple[object, ...], option: str
+) -> None:
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n")
+    names = {"routes": routes, "out": tmp_path / "E190"}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, option, "whole number in plain decimal")
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("batch", "{routes}", "--jobs", "100000", "-o", "{out}"),
+        ("batch", "{routes}", "--jobs", "257", "-o", "{out}"),
+        ("pdb", "build", "--aircraft", "E190", "-o", "{out}", "--jobs", "100000"),
+    ],
+)
+def test_jobs_is_bounded_so_that_a_typo_does_not_start_100000_processes(
+    tmp_path: Path, args: tuple[object, ...]
+) -> None:
+    """`vnav batch routes.csv --jobs 100000` forked processes until the machine stopped."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n")
+    names = {"routes": routes, "out": tmp_path / "out"}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, "--jobs", "1<=x<=256")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import click
 
+from vnav_cli.cli.numbers import WholeRange
 from vnav_cli.cli.tables import echo_rows, table_or_tsv
 
 
@@ -12,7 +13,7 @@ from vnav_cli.cli.tables import echo_rows, table_or_tsv
 @click.option(
     "-n",
     "--limit",
-    type=click.IntRange(min=1),
+    type=WholeRange(min=1),
     default=20,
     show_default=True,
     help="Show at most this many airports.",

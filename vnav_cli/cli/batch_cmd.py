@@ -14,6 +14,7 @@ import click
 
 # A light import (no numpy, no tables): `vnav --help` loads this module.
 from vnav_cli.batch.output import FORMATS
+from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
 from vnav_cli.cli.stdout import stdout_if_dash
@@ -55,7 +56,7 @@ if TYPE_CHECKING:
 @click.option(
     "-j",
     "--jobs",
-    type=click.IntRange(min=1),
+    type=WholeRange(min=1, max=MAX_JOBS),
     help="Processes costing routes; 1 costs in this process.  [default: the number of CPUs]",
 )
 @click.option(
@@ -88,7 +89,7 @@ if TYPE_CHECKING:
 @cost_index_option(many=False)
 @search_options
 @click.option(
-    "--chunk-rows", type=click.IntRange(min=1), hidden=True,
+    "--chunk-rows", type=WholeRange(min=1), hidden=True,
     help="Routes per chunk handed to a worker (default: from the route count and the workers).",
 )  # fmt: skip
 def batch(

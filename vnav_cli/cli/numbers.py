@@ -5,6 +5,7 @@ makes of them), so that `--rtol nan` cannot pass every figure nor `--min-step-nm
 from __future__ import annotations
 
 import math
+import re
 from typing import Any
 
 import click
@@ -28,6 +29,27 @@ class DecimalRange(click.FloatRange):
         if isinstance(value, str) and plain_number(value) is None:
             self.fail(
                 f"{value!r} is not a number in plain decimal (finite, e.g. 0.5); allowed: "
+                f"{self._describe_range()}",
+                param,
+                ctx,
+            )
+        return super().convert(value, param, ctx)
+
+
+#: The most processes --jobs starts: more than any machine has cores, fewer than would stop it.
+MAX_JOBS = 256
+
+
+class WholeRange(click.IntRange):
+    """click.IntRange that takes only whole numbers written in the digits 0-9 (`1_0` or a digit
+    of another script is refused, not read as the 10 or 2 Python's int() makes of it)."""
+
+    name = "integer range"
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if isinstance(value, str) and not re.fullmatch(r"[-+]?[0-9]+", value.strip()):
+            self.fail(
+                f"{value!r} is not a whole number in plain decimal (e.g. 4); allowed: "
                 f"{self._describe_range()}",
                 param,
                 ctx,

@@ -8,6 +8,7 @@ from pathlib import Path
 import click
 
 from vnav_cli.cli.completion import complete_pdb
+from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.tables import echo_rows, table_or_tsv
 from vnav_cli.outputs import show
@@ -208,7 +209,7 @@ def _refuse_with_list(ctx: click.Context) -> None:
 @click.option(
     "-j",
     "--jobs",
-    type=click.IntRange(min=1),
+    type=WholeRange(min=1, max=MAX_JOBS),
     default=None,
     help="Processes to integrate tables on  [default: every core]",
 )
