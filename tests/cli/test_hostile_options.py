@@ -189,3 +189,38 @@ def test_jobs_is_bounded_so_that_a_typo_does_not_start_100000_processes(
     code, out, err = run(*(str(a).format(**names) for a in args))
     assert_usage_error(code, out, err, "--jobs", "1<=x<=256")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]
+
+
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("cost", "{plan}", "-o", "{pdb}/aircraft.yaml"), "-o"),  # was written over
+        (("cost", "{plan}", "-o", "{pdb}/totals.csv"), "-o"),  # made the PDB invalid
+        (("batch", "{routes}", "-o", "{pdb}/climb_ias.csv.gz"), "-o"),
+        (("optimize", "{plan}", "--steps", "none", "-o", "{pdb}/aircraft.yaml"), "-o"),
+        (("validate", "{plan}", "--report", "{pdb}/validation.md"), "--report"),
+        (("validate", "{plan}", "-o", "{pdb}/validation.csv"), "-o"),
+        (("check", "{plan}", "--baseline", BASELINE, "-o", "{pdb}/report.json"), "-o"),
+        (("schema", "plan", "-o", "{pdb}/plan.schema.json"), "-o"),
+        (("plot", "{plan}", "-o", "{pdb}/flight.png"), "-o"),
+    ],
+)
+def test_an_output_in_a_pdb_folder_is_refused_before_the_work(
+    tmp_path: Path, args: tuple[object, ...], option: str
+) -> None:
+    """`vnav cost plan.yaml -o pdbs/E190/aircraft.yaml` wrote the costing over the PDB the plan
+    flies, and any other file written in a PDB folder makes `vnav pdb check` and every later
+    costing refuse the PDB: a PDB folder is written by `vnav pdb build` only."""
+    import shutil
+
+    pdb = tmp_path / "pdbs" / "E190"
+    shutil.copytree(ROOT / "pdb" / "E190", pdb)
+    before = {p.name: p.read_bytes() for p in pdb.iterdir()}
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("aircraft: pdbs/E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n")
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,pdbs/E190,45000\n")
+    names = {"plan": plan, "routes": routes, "pdb": pdb}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, option, "is a PDB folder")
+    assert {p.name: p.read_bytes() for p in pdb.iterdir()} == before

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import click
 
-from vnav_cli.outputs import OutputError, reason, show
+from vnav_cli.outputs import OutputError, is_special, reason, show
 
 STDOUT = "<stdout>"
 #: `-o -`: standard output, as for every command that takes -o.
@@ -36,8 +36,9 @@ def stdout_if_dash(_ctx: click.Context, param: click.Parameter, value: Path | No
 
 def output_file(_ctx: click.Context, param: click.Parameter, value: Path | None) -> Path | None:
     """A click callback for an option naming a file vnav writes: a file in a folder that does
-    not exist (or is not a folder) is refused now, as the usage error it is (exit status 2),
-    not after the work, when it could not be written (`-` is left to the command)."""
+    not exist (or is not a folder), or in a PDB folder, is refused now, as the usage error it is
+    (exit status 2), not after the work, when it could not be written (`-` is left to the
+    command)."""
     if value is None or str(value) == DASH:
         return value
     folder = value.parent
@@ -50,6 +51,15 @@ def output_file(_ctx: click.Context, param: click.Parameter, value: Path | None)
                 "file elsewhere"
             )
         raise click.BadParameter(f"{show(value)}: {problem}", param=param)
+    from vnav_cli.pdb.format import AIRCRAFT_FILE
+
+    if (folder / AIRCRAFT_FILE).is_file() and not is_special(value):
+        # Any file of its own there, aircraft.yaml or a table, changes the PDB or breaks it.
+        raise click.BadParameter(
+            f"{show(value)}: {show(folder)} is a PDB folder (it holds {AIRCRAFT_FILE}), which only "
+            "vnav pdb build writes; write the file elsewhere",
+            param=param,
+        )
     return value
 
 
