@@ -170,3 +170,27 @@ def test_a_route_file_of_too_many_values_is_refused_at_the_bound(tmp_path: Path)
     assert (code, out) == (2, "")
     assert err.startswith(f"Error: {path}:") and "more than 200,000 values" in err, err
     assert "use a CSV route file" in err
+
+
+@pytest.mark.parametrize(
+    ("cells", "column"),
+    [
+        (b"caf\xe9,CYUL,CYVR,E190,45000", "name"),  # was costed, named 'caf\udce9'
+        (b"x,CYUL,CYVR,E190\xff,45000", "aircraft"),
+        (b"x,CYUL,CYVR,E190,45000\xe9", "weight_kg"),
+    ],
+)
+def test_a_byte_that_is_not_utf8_makes_its_row_an_error_row_naming_the_cell(
+    tmp_path: Path, cells: bytes, column: str
+) -> None:
+    """A Latin-1 name in a UTF-8 route file was costed as `ok`, its name written as the text
+    `caf\\udce9`: read as something else, silently. The other rows are costed."""
+    routes = tmp_path / "routes.csv"
+    header = b"name,origin,destination,aircraft,weight_kg\n"
+    routes.write_bytes(header + b"ok,CYUL,CYVR,E190,45000\n" + cells + b"\n")
+    code, out, err = run("batch", str(routes), "-j", "1", "-q")
+    assert code == 1 and "Traceback" not in err, err
+    first, second = rows_of(out)
+    assert first["status"] == "ok"
+    assert second["status"] == "error"
+    assert second["error"] == f"{routes}:3: {column}: not UTF-8 text (a byte cannot be decoded)"

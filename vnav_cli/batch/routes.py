@@ -12,6 +12,7 @@ import contextlib
 import csv
 import difflib
 import os
+import re
 import shutil
 import stat
 import tempfile
@@ -344,6 +345,10 @@ def _csv_reason(exc: csv.Error) -> str:
     return _CSV_REASONS.get(str(exc), str(exc))
 
 
+#: What surrogateescape makes of a byte that is not UTF-8 (0x80-0xff: U+DC80-U+DCFF).
+_UNDECODED = re.compile("[\udc80-\udcff]")
+
+
 def _csv_row(
     source: str, header: tuple[str, ...], cells: list[str], row: int, line: int
 ) -> RouteRow:
@@ -354,6 +359,11 @@ def _csv_row(
             "give one cell per column (empty for the template's value)"
         )
         return RouteRow(row, line, {}, shown, problem)
+    if not "".join(cells).isascii():
+        for key, cell in shown.items():
+            if _UNDECODED.search(cell):  # a byte the file's UTF-8 could not decode
+                problem = f"{source}:{line}: {key}: not UTF-8 text (a byte cannot be decoded)"
+                return RouteRow(row, line, {}, shown, problem)
     # (a row without an empty cell gives what it shows: one dict, pickled once to a worker)
     given = shown if all(shown.values()) else {k: v for k, v in shown.items() if v}
     return RouteRow(row, line, given, shown)
