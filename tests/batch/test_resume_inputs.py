@@ -117,3 +117,31 @@ def test_a_partial_without_its_inputs_record_is_refused(
     Path(f"{target}.partial.inputs").unlink()
     code, err = resume(routes, template, target)
     assert code == 2 and "there is no results.csv.partial.inputs" in err
+
+
+@pytest.mark.parametrize(
+    ("status", "error"),
+    [("bogus", ""), ("error", ""), ("ok", "made up"), ("OK", "")],
+)
+def test_a_kept_row_with_a_status_vnav_does_not_write_is_refused(
+    interrupted: tuple[Path, Path, Path], status: str, error: str
+) -> None:
+    """A kept row whose status was edited to `bogus` (or `error` without a reason) was resumed,
+    kept in the final file and counted in the summary as `row 2: error`."""
+    import csv
+    import io
+
+    routes, template, target = interrupted
+    partial = Path(f"{target}.partial")
+    text = partial.read_text()
+    rows = list(csv.reader(io.StringIO(text)))
+    names = rows[0]
+    assert rows[2][names.index("status")] == "ok"
+    rows[2][names.index("status")] = status
+    rows[2][names.index("error")] = error
+    edited = io.StringIO()
+    csv.writer(edited, lineterminator="\n").writerows(rows)
+    partial.write_text(edited.getvalue())
+    code, err = resume(routes, template, target)
+    assert code == 2 and "cannot resume: row 2's status and error are not" in err, err
+    assert not target.exists()

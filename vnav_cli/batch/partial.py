@@ -176,7 +176,7 @@ class PartialFile:
                         self.tally.count(*current)
                         self.done += 1
                     keep = offset
-                    current = (row, *self._status(line))
+                    current = (row, *self._status(row, line))
                 self._check_inputs(row, line, expected)
                 offset += len(line)
         # The last route found may be missing phases or be cut short: it is costed again.
@@ -197,9 +197,15 @@ class PartialFile:
             self._mismatch("a line has not this batch's columns")
         return dict(zip(self.names, cells, strict=True))
 
-    def _status(self, line: bytes) -> tuple[str, str | None]:
+    def _status(self, row: int, line: bytes) -> tuple[str, str | None]:
         cells = self._cells(line)
-        return str(cells["status"]), cells["error"] or None
+        status, error = cells["status"], cells["error"] or None
+        # What vnav writes: ok without a reason, or error with one.
+        if (status, error is None) not in (("ok", True), ("error", False)) or not isinstance(
+            error, str | None
+        ):
+            self._mismatch(f"row {row}'s status and error are not those of a costed route")
+        return status, error
 
     def _check_inputs(self, row: int, line: bytes, expected: Expected) -> None:
         inputs = expected(row)
