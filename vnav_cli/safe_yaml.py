@@ -8,7 +8,8 @@ It is PyYAML's safe loader with what could hurt or mislead refused, once for eve
 - YAML 1.1 number forms that do not mean what they look like: 031000 (octal, 12,800), 0x1F,
   0b101, 1_000, 1:30 (base 60, 90); a number is written in plain decimal (31000, 0.78, 4.5e4),
   in YAML files and CSV cells alike;
-- tags other than the plain ones (!!python/..., !!binary, !custom).
+- tags other than the plain ones (!!python/..., !!binary, !custom); a value tagged !!str is
+  text, as if quoted.
 
 Every value comes back as a `Node` with its 1-based line and column, so that messages name them.
 """
@@ -118,6 +119,15 @@ class _Loader(yaml.SafeLoader):
     def __init__(self, text: str, rules: Rules) -> None:
         super().__init__(text)
         self.rules, self.depth, self.nodes = rules, 0, 0
+        #: The scalars tagged !!str in the file: text, whatever they look like.
+        self.tagged_text: set[int] = set()
+
+    def compose_scalar_node(self, anchor: Any) -> Any:
+        explicit = self.peek_event().tag not in (None, "!")
+        node = super().compose_scalar_node(anchor)
+        if explicit and node.tag == _TAG + "str":
+            self.tagged_text.add(id(node))
+        return node
 
     def compose_node(self, parent: Any, index: Any) -> Any:
         event = self.peek_event()
@@ -243,6 +253,8 @@ def _scalar(node: yaml.ScalarNode, loader: _Loader, path: str) -> Any:
     tag = node.tag.removeprefix(_TAG)
     text = node.value
     try:
+        if id(node) in loader.tagged_text:
+            return text  # `!!str 45000` is text, as '45000' is
         if tag in ("int", "float", "str") and node.style is None:
             if _INF_NAN.fullmatch(text):
                 return loader.construct_yaml_float(node)  # refused later as not finite

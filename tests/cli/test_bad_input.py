@@ -62,6 +62,11 @@ PLAN_CASES: dict[str, tuple[int | None, str]] = {
     "absurd-weight-negative.yaml": (4, "weight_kg: -45000 is below the aircraft's OEW"),
     "absurd-weight-zero.yaml": (4, "weight_kg: 0 is below the aircraft's OEW"),
     "aircraft-empty.yaml": (1, "aircraft: expected a PDB name such as E190, or a path, got empty"),
+    # !!str is text, as '45000' is: it was read as the number 45000
+    "wrong-type-str-tag-weight.yaml": (
+        4,
+        "weight_kg: expected a number from 27753 to 50300 kg, got text '45000'",
+    ),
     "aircraft-path-missing.yaml": (1, "aircraft: tests/corpus/./no-such-pdb: no such PDB folder"),
     "alias-bomb.yaml": (1, "YAML anchors and aliases (&name, *name) are not allowed"),
     "alias-simple.yaml": (1, "YAML anchors and aliases (&name, *name) are not allowed"),

@@ -84,3 +84,17 @@ def test_minus_zero_is_zero(tmp_path: Path) -> None:
     assert "(CI 0 kg/h)" in out.splitlines()[0]
     code, out, err = run("cost", plan, "--format", "json")
     assert '"cost_index_kg_h": 0.0' in out and "-0.0" not in out
+
+
+@pytest.mark.parametrize("tag", ["!!str", "!<tag:yaml.org,2002:str>"])
+def test_a_value_tagged_str_is_text_as_if_quoted(tmp_path: Path, tag: str) -> None:
+    """`name: !!str 12` was refused as 'got the number 12.0', and `weight_kg: !!str 45000`
+    costed as the number 45000: the tag says text, and text it is."""
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        f"name: {tag} 12\naircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+    )
+    code, out, err = run("cost", plan, "--format", "csv", "--totals")
+    assert code == 0, err
+    (row,) = csv.DictReader(out.splitlines())
+    assert row["name"] == "12"
