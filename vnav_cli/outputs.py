@@ -63,6 +63,16 @@ def same_file(a: Path | str, b: Path | str) -> bool:
         return False
 
 
+#: Files this process read as inputs that no command line names (the weather field a plan
+#: names): write_text and write_bytes refuse to write over them, as over a plan.
+_READ_INPUTS: set[Path] = set()
+
+
+def read_as_input(path: Path) -> None:
+    """Note that path is read as an input, so that no output of this process replaces it."""
+    _READ_INPUTS.add(path)
+
+
 def refuse_inputs(output: Path, inputs: Iterable[Path | str], what: str = "the output") -> None:
     """OutputRefusedError when output is one of the inputs (a file the command reads)."""
     for given in inputs:
@@ -117,6 +127,7 @@ def write_bytes(
     path: Path, data: bytes, what: str = "cannot write", error: type[VnavError] = OutputError
 ) -> None:
     """Write bytes (an image) to path as write_text writes text."""
+    refuse_inputs(path, tuple(_READ_INPUTS))
     try:
         if is_special(path):
             with path.open("wb") as stream:

@@ -224,3 +224,52 @@ def test_an_output_in_a_pdb_folder_is_refused_before_the_work(
     code, out, err = run(*(str(a).format(**names) for a in args))
     assert_usage_error(code, out, err, option, "is a PDB folder")
     assert {p.name: p.read_bytes() for p in pdb.iterdir()} == before
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("cost", "{plan}", "-o", "{field}"), "-o"),  # was written over the field, exit 0
+        (("optimize", "{plan}", "--steps", "none", "-o", "{field}"), "-o"),
+        (("plot", "{plan}", "-o", "{field}"), "-o"),
+        (("batch", "{routes}", "-t", "{plan}", "-o", "{field}"), "-o"),
+        (("batch", "{weather_routes}", "-o", "{field}"), "-o"),
+    ],
+)
+def test_an_output_that_is_the_weather_field_a_plan_names_is_refused(
+    tmp_path: Path, args: tuple[object, ...], option: str
+) -> None:
+    """`vnav cost plan.yaml -o era5.nc`, the plan flying era5.nc, wrote the costing over the
+    field (exit 0): the field is an input, as the plan is, though no command line names it."""
+    import shutil
+
+    field = tmp_path / "era5.nc"
+    shutil.copy(ROOT / "flightplans" / "weather" / "jet-2026-12-15-era5-layout.nc", field)
+    before = field.read_bytes()
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+        "weather: era5.nc\ndeparture_time: 2026-12-15T10:00:00Z\n"
+    )
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination\nCYUL,CYVR\n")
+    weather_routes = tmp_path / "weather-routes.csv"
+    weather_routes.write_text(
+        "origin,destination,aircraft,weight_kg,weather,departure_time\n"
+        "CYUL,CYVR,E190,45000,era5.nc,2026-12-15T10:00:00Z\n"
+    )
+    names = {"plan": plan, "field": field, "routes": routes, "weather_routes": weather_routes}
+    code, _, err = run(
+        *(str(a).format(**names) for a in args), *(["-q", "-j", "1"] if args[0] == "batch" else [])
+    )
+    assert code == 2 and "Traceback" not in err, err
+    (line,) = err.splitlines()[-1:]
+    assert line.startswith(f"Error: {field}: the output") and "is also an input" in line, err
+    assert field.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "era5.nc",
+        "plan.yaml",
+        "routes.csv",
+        "weather-routes.csv",
+    ]

@@ -48,8 +48,8 @@ def fingerprint(
     }
 
 
-def _weather_digests(route_file: RouteFile, template: Template) -> dict[str, str]:
-    """The content of every weather file the template (or --weather) and the routes name."""
+def weather_paths(route_file: RouteFile, template: Template) -> dict[str, Path]:
+    """Every weather file the template (or --weather) and the routes name, by the name given."""
     import os
 
     names = set(route_file.distinct("weather"))
@@ -57,9 +57,13 @@ def _weather_digests(route_file: RouteFile, template: Template) -> dict[str, str
     if isinstance(value, str):
         names.add(value)
     base = os.path.dirname(route_file.source) if route_file.source != "<stdin>" else ""
+    return {name: Path(os.path.join(base, os.path.expanduser(name))) for name in sorted(names)}
+
+
+def _weather_digests(route_file: RouteFile, template: Template) -> dict[str, str]:
+    """The content of every weather file the template (or --weather) and the routes name."""
     out: dict[str, str] = {}
-    for name in sorted(names):
-        path = Path(os.path.join(base, os.path.expanduser(name)))
+    for name, path in weather_paths(route_file, template).items():
         try:
             out[name] = file_digest(path)
         except OSError:

@@ -168,6 +168,12 @@ def batch(
     local = click.get_current_context().with_resource(readable(routes))
     source = "<stdin>" if str(routes) == "-" else str(routes)
     route_file = RouteFile(local, template, source)
+    if output is not None:  # and the weather files the template and the routes name
+        from vnav_cli.batch.fingerprint import weather_paths
+
+        inputs.extend(weather_paths(route_file, template).values())
+        refuse_inputs(output, inputs, "the output (-o)")
+        refuse_inputs(partial, inputs, "the partial results file")
     fuel_planning = "zfw_kg" in route_file.columns or "zfw_kg" in template.values
     job = BatchJob(
         source,

@@ -24,6 +24,7 @@ import numpy as np
 from vnav_cli import atmosphere as atm
 from vnav_cli.atmosphere import KT_M_S
 from vnav_cli.errors import AtmosphereError
+from vnav_cli.outputs import read_as_input
 from vnav_cli.weather.field import WeatherError, WeatherField
 
 #: The extra that reads fields, as the error messages name it.
@@ -45,6 +46,7 @@ _CACHE: dict[tuple[str, int, int], WeatherField] = {}
 def read_field(path: Path) -> WeatherField:
     """The field in a file (read once per process, then kept while the file is unchanged; read
     once at all while its bytes are unchanged: vnav_cli/weather/cache.py)."""
+    read_as_input(path)
     try:
         stat = path.stat()
     except OSError as exc:
