@@ -232,7 +232,7 @@ def test_an_output_in_a_pdb_folder_is_refused_before_the_work(
     [
         (("cost", "{plan}", "-o", "{field}"), "-o"),  # was written over the field, exit 0
         (("optimize", "{plan}", "--steps", "none", "-o", "{field}"), "-o"),
-        (("plot", "{plan}", "-o", "{field}"), "-o"),
+        (("plot", "{plan}", "-o", "{field}", "--format", "png"), "-o"),
         (("batch", "{routes}", "-t", "{plan}", "-o", "{field}"), "-o"),
         (("batch", "{weather_routes}", "-o", "{field}"), "-o"),
     ],
@@ -273,3 +273,22 @@ def test_an_output_that_is_the_weather_field_a_plan_names_is_refused(
         "routes.csv",
         "weather-routes.csv",
     ]
+
+
+@pytest.mark.parametrize(
+    ("args", "reason"),
+    [
+        (("-o", "{tmp}/profile.pdf"), "vnav plot writes png or svg, not .pdf"),  # was a PNG
+        (("-o", "{tmp}/profile.jpg"), "vnav plot writes png or svg, not .jpg"),
+        (("-o", "{tmp}/profile.png", "--format", "svg"), "--format svg, but"),  # was an SVG
+        (("-o", "{tmp}/profile.SVG", "-f", "png"), "--format png, but"),
+    ],
+)
+def test_plot_writes_the_format_its_file_is_named_for(
+    tmp_path: Path, args: tuple[str, ...], reason: str
+) -> None:
+    """`vnav plot plan.yaml -o profile.pdf` wrote a PNG named profile.pdf, and
+    `--format svg -o profile.png` an SVG named .png: the picture was not what its name says."""
+    code, out, err = run("plot", PLAN, *(a.format(tmp=tmp_path) for a in args))
+    assert_usage_error(code, out, err, "-o", reason)
+    assert list(tmp_path.iterdir()) == []

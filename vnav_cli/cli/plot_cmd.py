@@ -9,6 +9,9 @@ import click
 
 from vnav_cli.cli.plan_options import plan_value_options, plans_argument
 from vnav_cli.cli.stdout import stdout_if_dash
+from vnav_cli.outputs import show
+
+FORMATS = ("png", "svg")
 
 
 @click.command()
@@ -25,8 +28,8 @@ from vnav_cli.cli.stdout import stdout_if_dash
     "-f",
     "--format",
     "fmt",
-    type=click.Choice(["png", "svg"]),
-    help="Image format  [default: from the file name, else png]",
+    type=click.Choice(FORMATS),
+    help="Image format  [default: from the file name (.png, .svg), else png]",
 )
 @plan_value_options
 def plot(
@@ -54,9 +57,19 @@ def plot(
     from vnav_cli.outputs import refuse_inputs, write_bytes
     from vnav_cli.report.plot import _matplotlib, plot_flights
 
-    if fmt is None:
-        suffix = output.suffix.lower().lstrip(".") if output is not None else ""
-        fmt = suffix if suffix in ("png", "svg") else "png"
+    suffix = output.suffix.lower().lstrip(".") if output is not None else ""
+    if fmt is None and suffix and suffix not in FORMATS:
+        raise click.BadParameter(
+            f"{show(output)}: vnav plot writes png or svg, not .{suffix}; name the file .png or "
+            ".svg, or give --format",
+            param_hint="'-o' / '--output'",
+        )
+    if fmt is not None and suffix in FORMATS and fmt != suffix:
+        raise click.BadParameter(
+            f"{show(output)}: --format {fmt}, but the file is named .{suffix}: give one of them",
+            param_hint="'-o' / '--output'",
+        )
+    fmt = fmt or suffix or "png"
     if output is not None:
         refuse_inputs(output, plans, "the image (-o)")
     _matplotlib()  # a missing extra is said before any flight is costed
