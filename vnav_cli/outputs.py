@@ -4,7 +4,8 @@ Every output named by a user goes through here (`cost -o`, the baseline of `chec
 results of `batch -o`), so that one rule holds for all: a regular file (or a missing one) is
 written to a temporary file beside it and renamed over it, keeping the old file's mode (or the
 umask's for a new file), so that a full disk or an interruption leaves the previous content; a
-device, FIFO or terminal (/dev/null, /dev/stdout) is written directly, never replaced; and an
+device, FIFO or terminal (/dev/null, /dev/stdout) is written directly, never replaced; a
+symbolic link is written through (the file it leads to is replaced, the link stays); and an
 output that is one of the command's inputs is refused before anything is written.
 """
 
@@ -83,6 +84,11 @@ def refuse_inputs(output: Path, inputs: Iterable[Path | str], what: str = "the o
             )
 
 
+def through_links(path: Path) -> Path:
+    """The file a symbolic link leads to, which is written (the link stays a link), else path."""
+    return Path(os.path.realpath(path)) if os.path.islink(path) else path
+
+
 def _mode_for(path: Path) -> int:
     """The permission bits a rewritten file keeps: the old file's, else 0o666 less the umask."""
     try:
@@ -128,6 +134,7 @@ def write_bytes(
 ) -> None:
     """Write bytes (an image) to path as write_text writes text."""
     refuse_inputs(path, tuple(_READ_INPUTS))
+    shown, path = path, through_links(path)
     try:
         if is_special(path):
             with path.open("wb") as stream:
@@ -145,4 +152,4 @@ def write_bytes(
                 os.unlink(tmp)
             raise
     except OSError as exc:
-        raise error(f"{show(path)}: {what}: {reason(exc)}") from None
+        raise error(f"{show(shown)}: {what}: {reason(exc)}") from None

@@ -172,6 +172,35 @@ def test_rewritten_outputs_keep_their_mode_and_new_ones_follow_the_umask(
     ]  # fmt: skip
 
 
+def test_an_output_that_is_a_symbolic_link_is_written_through_the_link(
+    tmp_path: Path, routes: Path
+) -> None:
+    """`vnav check ... --update` on a baseline.yml linked to baselines/v2.yml replaced the link
+    with a file, leaving v2.yml as it was (cost and batch -o the same)."""
+    real = tmp_path / "real"
+    real.mkdir()
+    outputs = {
+        "cost": ("out.json", ["cost", PLAN, "--format", "json", "-o"]),
+        "check": ("baseline.yml", ["check", PLAN, "--update", "--baseline"]),
+        "batch": ("res.csv", ["batch", routes, "-j", "1", "--quiet", "-o"]),
+    }
+    for name, args in outputs.values():
+        code, _, err = run(*args, real / name)
+        assert code == 0, err
+        written = (real / name).read_bytes(), (real / name).stat().st_ino
+        (tmp_path / name).symlink_to(real / name)
+        code, _, err = run(*args, tmp_path / name)
+        assert code == 0, err
+        assert (tmp_path / name).is_symlink(), name
+        # rewritten (a new file renamed over it), with the same content
+        assert (real / name).read_bytes() == written[0], name
+        assert (real / name).stat().st_ino != written[1], name
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "baseline.yml", "out.json", "real", "res.csv", "routes.csv"
+    ]  # fmt: skip
+    assert sorted(p.name for p in real.iterdir()) == ["baseline.yml", "out.json", "res.csv"]
+
+
 def test_a_failed_write_leaves_the_previous_output(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

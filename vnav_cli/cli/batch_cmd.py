@@ -132,7 +132,7 @@ def batch(
     from vnav_cli.batch.routes import BatchError, RouteFile, Template, read_template, readable
     from vnav_cli.batch.runner import Plan, run
     from vnav_cli.cli.stdout import emit
-    from vnav_cli.outputs import refuse_inputs
+    from vnav_cli.outputs import refuse_inputs, through_links
 
     if resume and output is None:
         raise click.UsageError("--resume continues a results file: give it with -o")
@@ -154,6 +154,7 @@ def batch(
         optimizing = (grid, cost_indexes[0] if cost_indexes else None)
     inputs = [routes, *(p for p in (template_path, weather_path) if p is not None)]
     if output is not None:
+        output = through_links(output)  # its partial file beside the file a link leads to
         refuse_inputs(output, inputs, "the output (-o)")
         partial = output.with_name(output.name + PARTIAL_SUFFIX)
         refuse_inputs(partial, inputs, "the partial results file")
