@@ -105,6 +105,9 @@ def test_help_gives_the_cost_index_units_and_an_example() -> None:
         (["--altitudes", "high"], "expected LOW-HIGH"),
         (["--mach", "0.82-0.72"], "the highest Mach is below the lowest"),
         (["--mach", "1.5"], "outside 0.4..0.99"),
+        # the search stopped at M0.81 without a word (and M0.78-0.781 searched M0.78 alone)
+        (["--mach", "0.72-0.82", "--mach-step", "0.03"], "0.82 is not 0.72 + a whole number of"),
+        (["--mach", "0.78-0.781"], "0.781 is not 0.78 + a whole number of"),
         (["--steps", "3000"], "'3000' is not one of"),
         (["--steps", "1000", "--flight-levels", "semicircular"], "leaves the semicircular"),
         (["--ci", "0,30", "-o", "best.yaml"], "-o writes one best profile"),

@@ -191,6 +191,13 @@ def search_grid(
             "reaches an even one): use --steps 2000 or 4000, or --flight-levels any"
         )
     machs = mach_range(*mach_bounds, mach_step)
+    low, high = mach_bounds
+    if abs(machs[-1] - high) > 1e-6:  # the grid would stop short of the Mach asked for
+        raise click.UsageError(
+            f"--mach {low:g}-{high:g}: {high:g} is not {low:g} + a whole number of --mach-step "
+            f"{mach_step:g} (the last would be {machs[-1]:g}); give --mach {low:g}-{machs[-1]:g} "
+            "or another --mach-step"
+        )
     n_levels = int((altitudes[1] - altitudes[0]) // 1000.0) + 1
     if n_levels * len(machs) > MAX_CELLS:
         raise click.UsageError(
