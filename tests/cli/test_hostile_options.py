@@ -292,3 +292,19 @@ def test_plot_writes_the_format_its_file_is_named_for(
     code, out, err = run("plot", PLAN, *(a.format(tmp=tmp_path) for a in args))
     assert_usage_error(code, out, err, "-o", reason)
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("optimize", PLAN, "--ci", "0,30,0"), "--ci"),  # was the same optimum twice
+        (("optimize", PLAN, "--ci", "30,30.0"), "--ci"),
+        (("batch", "routes.csv", "--optimize", "--ci", "1800,1800"), "--ci"),
+        (("validate", PLAN, "--spacing", "25,25"), "--spacing"),  # was the same row twice
+    ],
+)
+def test_a_value_given_twice_in_a_list_option_is_refused(
+    args: tuple[object, ...], option: str
+) -> None:
+    code, out, err = run(*args)
+    assert_usage_error(code, out, err, option, "is given twice; give each once")

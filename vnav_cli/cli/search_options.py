@@ -37,6 +37,8 @@ def _cost_indexes(
                 f"{part.strip()} is outside 0..{MAX_COST_INDEX_KG_H:g} kg/h (an Airbus CI in "
                 "kg/min is x 60: CI 30 is 1800 kg/h)"
             )
+        if ci in out:
+            raise click.BadParameter(f"{ci:g} is given twice; give each once")
         out.append(ci)
     return out
 

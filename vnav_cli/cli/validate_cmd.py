@@ -27,6 +27,9 @@ def _spacings(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     out = tuple(v for v in numbers if v is not None)
     if any(not (1.0 <= v <= 500.0) for v in out):
         raise click.BadParameter(f"{value!r}: each spacing must be within 1..500 nm")
+    twice = next((v for i, v in enumerate(out) if v in out[:i]), None)
+    if twice is not None:
+        raise click.BadParameter(f"{value!r}: {twice:g} is given twice; give each once")
     return out
 
 
