@@ -53,8 +53,11 @@ class Rules:
 
 
 _TAG = "tag:yaml.org,2002:"
-#: A number in plain decimal: no leading zeros, no underscores, no base 60, no 0x/0o/0b.
-_DECIMAL = re.compile(r"[-+]?(0|[1-9]\d*)(\.\d*)?([eE][-+]?\d+)?|[-+]?\.\d+([eE][-+]?\d+)?")
+#: A number in plain decimal: the digits 0-9 (not ４ or ٣, which float() reads), no leading
+#: zeros, no underscores, no base 60, no 0x/0o/0b.
+_DECIMAL = re.compile(
+    r"[-+]?(0|[1-9]\d*)(\.\d*)?([eE][-+]?\d+)?|[-+]?\.\d+([eE][-+]?\d+)?", re.ASCII
+)
 _INF_NAN = re.compile(r"[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN)")
 
 
@@ -74,7 +77,9 @@ def number_problem(text: str) -> str | None:
             float(text)
         except ValueError:
             return None  # text, such as a name: not a number at all
-        reading = "a leading zero or an underscore"
+        reading = (
+            "digits other than 0-9" if not text.isascii() else "a leading zero or an underscore"
+        )
     else:
         reading = f"YAML 1.1 reads it as {meant}"
     example = f", e.g. {meant_plainly}" if (meant_plainly := without_leading_zeros(text)) else ""

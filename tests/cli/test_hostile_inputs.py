@@ -98,3 +98,76 @@ def test_a_value_tagged_str_is_text_as_if_quoted(tmp_path: Path, tag: str) -> No
     assert code == 0, err
     (row,) = csv.DictReader(out.splitlines())
     assert row["name"] == "12"
+
+
+FULL_WIDTH_4 = "\uff14"  # ４, which float() reads as 4
+ARABIC_INDIC_3 = "\u0663"  # ٣, which float() reads as 3
+
+
+@pytest.mark.parametrize(
+    ("plan_line", "where"),
+    [
+        (f"weight_kg: 4{FULL_WIDTH_4}000", "weight_kg"),  # was read as 44000
+        (f"weight_kg: {FULL_WIDTH_4}5000", "weight_kg"),  # refused, as 'a leading zero'
+        (f"cruise_altitude_ft: {ARABIC_INDIC_3}5000\nweight_kg: 45000", "cruise_altitude_ft"),
+    ],
+)
+def test_a_number_is_written_in_the_digits_0_to_9_in_a_plan(
+    tmp_path: Path, plan_line: str, where: str
+) -> None:
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(f"aircraft: E190\norigin: CYUL\ndestination: CYVR\n{plan_line}\n")
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:4: {where}: "), err
+    assert "is not a plain decimal number (digits other than 0-9)" in err, err
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("cost", "CYUL", "CYVR", "--aircraft", "E190", "--weight-kg", f"4{FULL_WIDTH_4}000"),
+        ("cost", "{plan}", "--set", f"weight_kg=4{FULL_WIDTH_4}000"),
+        ("optimize", "{plan}", "--altitudes", f"FL{ARABIC_INDIC_3}50"),  # was FL350
+        ("optimize", "{plan}", "--mach", f"0.7{ARABIC_INDIC_3}-0.82"),
+        ("optimize", "{plan}", "--min-step-nm", f"2{ARABIC_INDIC_3}0"),  # was 230
+    ],
+)
+def test_a_number_is_written_in_the_digits_0_to_9_on_the_command_line(
+    tmp_path: Path, args: tuple[str, ...]
+) -> None:
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n")
+    code, out, err = run(*(a.format(plan=plan) for a in args))
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert len([line for line in err.splitlines() if line.startswith("Error:")]) == 1, err
+
+
+def test_a_route_cell_is_written_in_the_digits_0_to_9(tmp_path: Path) -> None:
+    routes = tmp_path / "routes.csv"
+    routes.write_text(f"origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,4{FULL_WIDTH_4}000\n")
+    code, out, err = run("batch", routes, "-j", "1", "-q")
+    assert code == 1, err
+    (row,) = csv.DictReader(out.splitlines())
+    assert row["status"] == "error"
+    assert row["error"].startswith(f"{routes}:2: weight_kg: '4{FULL_WIDTH_4}000' is not a plain")
+
+
+def test_a_pdb_cell_is_written_in_the_digits_0_to_9(tmp_path: Path) -> None:
+    """`vnav pdb check` passed a table whose fuel flow was written ١٠٠٠ (read as 1000)."""
+    import gzip
+    import shutil
+
+    root = Path(__file__).resolve().parents[2]
+    pdb = tmp_path / "E190"
+    shutil.copytree(root / "pdb" / "E190", pdb)
+    table = pdb / "cruise_mach.csv.gz"
+    lines = gzip.decompress(table.read_bytes()).decode().split("\n")
+    cells = lines[9].split(",")
+    cells[-1] = "\u0661\u0660\u0660\u0660"
+    lines[9] = ",".join(cells)
+    table.unlink()
+    (pdb / "cruise_mach.csv").write_text("\n".join(lines))
+    code, out, err = run("pdb", "check", pdb)
+    assert code == 2, (out, err)
+    assert f"{pdb}/cruise_mach.csv:10: column fuel_flow_kg_h: '" in out + err, out + err

@@ -13,8 +13,11 @@ from vnav_cli.cli.numbers import DecimalRange, plain_number
 
 #: The most initial altitude x Mach cells one optimisation may search (bounded work).
 MAX_CELLS = 2000
-_ALTITUDES = re.compile(r"^\s*(FL)?\s*(\d{1,5})\s*(?:-\s*(FL)?\s*(\d{1,5})\s*)?$", re.IGNORECASE)
-_MACHS = re.compile(r"^\s*(\d*\.\d+)\s*(?:-\s*(\d*\.\d+)\s*)?$")
+# (re.ASCII: the digits 0-9, not ٣ or ４, which float() would read)
+_ALTITUDES = re.compile(
+    r"^\s*(FL)?\s*(\d{1,5})\s*(?:-\s*(FL)?\s*(\d{1,5})\s*)?$", re.IGNORECASE | re.ASCII
+)
+_MACHS = re.compile(r"^\s*(\d*\.\d+)\s*(?:-\s*(\d*\.\d+)\s*)?$", re.ASCII)
 
 
 def _cost_indexes(

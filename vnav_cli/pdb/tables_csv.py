@@ -149,6 +149,8 @@ def _read_table(file: Path, name: str, spec: TableSpec, problems: list[str]) -> 
         whole = io.StringIO(text) if is_compressed(file) else file
         if _LEADING_ZERO_CELL.search(text, body_start - 1):  # (from the header's newline)
             raise ValueError("a cell with a leading zero")
+        if not text.isascii():  # a digit such as ١ or ４, which loadtxt reads (or a comment)
+            raise ValueError("a character that is not ASCII")
         data = _loadtxt(whole, skiprows=hline) if body is None else _loadtxt(body)
         if data.shape[1] != len(header):
             raise ValueError("row length differs from the header")
@@ -233,8 +235,8 @@ def _parse_slowly(
         row = []
         for col, cell in zip(header, cells, strict=True):
             try:
-                # float() also takes "1_000", which the fast path (np.loadtxt) refuses.
-                if "_" in cell:
+                # float() also takes "1_000", which the fast path (np.loadtxt) refuses, and ١٠٠٠.
+                if "_" in cell or not cell.isascii():
                     raise ValueError(cell)
                 row.append(float(cell))
             except ValueError:
