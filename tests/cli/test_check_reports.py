@@ -99,3 +99,20 @@ def test_output_is_for_a_report(moved: tuple[list[Path], Path], tmp_path: Path) 
     code, _, err = run("check", *plans, "--baseline", baseline, "-o", tmp_path / "r.txt")
     assert code == 2 and "-o writes a --format json or junit report" in err
     assert not (tmp_path / "r.txt").exists()
+
+
+def test_junit_of_a_plan_whose_file_name_holds_a_control_character_is_well_formed(
+    tmp_path: Path,
+) -> None:
+    """A plan named `a\\x01b.yaml` gave a report no XML parser reads (a CI's test reporter
+    failed on it): XML 1.0 has no \\x01, not even escaped. Its name is shown escaped."""
+    plan = Path(shutil.copy(E190, tmp_path / "a\x01b.yaml"))
+    baseline = tmp_path / "base\x1bline.yml"
+    assert run("check", plan, "--baseline", baseline, "--update")[0] == 0
+    report = tmp_path / "report.xml"
+    code, _, err = run("check", plan, "--baseline", baseline, "--format", "junit", "-o", report)
+    assert code == 0, err
+    suite = ElementTree.parse(report).getroot().find("testsuite")
+    assert suite is not None
+    assert [c.get("name") for c in suite.iter("testcase")] == ["a\\x01b.yaml"]
+    assert suite.get("name") == f"vnav check {tmp_path}/base\\x1bline.yml"

@@ -9,6 +9,7 @@ from typing import Any
 from xml.etree import ElementTree
 
 from vnav_cli.baseline import DECIMALS, Difference
+from vnav_cli.errors import one_line
 
 
 def _plans(plans: Iterable[str], differences: Sequence[Difference]) -> list[str]:
@@ -69,15 +70,18 @@ def to_junit(
 ) -> str:
     """JUnit XML: a testsuite `vnav check BASELINE`, one testcase per plan; a plan with a
     figure beyond tolerance (or added, removed, a phase gone) fails with every figure that moved
-    in the failure's text; figures that moved within tolerance go to its system-out."""
+    in the failure's text; figures that moved within tolerance go to its system-out. File
+    names are shown escaped (one_line): XML 1.0 cannot hold a control character, even escaped."""
     names = _plans(plans, differences)
     suite = ElementTree.Element(
-        "testsuite", name=f"vnav check {baseline}", tests=str(len(names)), errors="0"
+        "testsuite", name=f"vnav check {one_line(baseline)}", tests=str(len(names)), errors="0"
     )
     failures = 0
     for plan in names:
         mine = [d for d in differences if d.plan == plan]
-        case = ElementTree.SubElement(suite, "testcase", classname="vnav.check", name=plan)
+        case = ElementTree.SubElement(
+            suite, "testcase", classname="vnav.check", name=one_line(plan)
+        )
         failing = [d for d in mine if d.fails]
         if failing:
             failures += 1
