@@ -171,3 +171,37 @@ def test_a_pdb_cell_is_written_in_the_digits_0_to_9(tmp_path: Path) -> None:
     code, out, err = run("pdb", "check", pdb)
     assert code == 2, (out, err)
     assert f"{pdb}/cruise_mach.csv:10: column fuel_flow_kg_h: '" in out + err, out + err
+
+
+NAME_WITH_CONTROLS = 'name: "x\\e[31mRED\\e[0m\\ny"\n'  # ESC [31m ... ESC [0m, a newline
+
+
+def test_standard_output_is_the_bytes_of_the_output_file(tmp_path: Path) -> None:
+    """`vnav cost plan.yaml -f csv --totals > out.csv` dropped the name's ESC [31m (click strips
+    what looks like a colour code when standard output is not a terminal), while `-o out.csv`
+    kept it: the same command wrote two different files."""
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        NAME_WITH_CONTROLS + "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+    )
+    target = tmp_path / "out.csv"
+    assert run("cost", plan, "-f", "csv", "--totals", "-o", target)[0] == 0
+    code, out, err = run("cost", plan, "-f", "csv", "--totals")
+    assert code == 0, err
+    assert out == target.read_text(encoding="utf-8")
+    (row,) = csv.DictReader(out.splitlines(keepends=True))
+    assert row["name"] == "x\x1b[31mRED\x1b[0m\ny"
+
+
+def test_the_table_s_summary_line_shows_a_name_s_control_characters_escaped(
+    tmp_path: Path,
+) -> None:
+    """The name's newline split the summary line in two, and its ESC sequences reached the
+    terminal (colouring what followed); the table escapes them as messages do."""
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        NAME_WITH_CONTROLS + "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+    )
+    code, out, err = run("cost", plan)
+    assert code == 0, err
+    assert out.splitlines()[0].startswith("x\\x1b[31mRED\\x1b[0m\\ny (E190): fuel ")

@@ -74,7 +74,9 @@ def emit(text: str) -> None:
     if stream is None:
         raise OutputError(f"{STDOUT}: standard output is closed; give an output file with -o")
     try:
-        click.echo(text, nl=False, file=stream)
+        # color=True: written as it is; click would drop what looks like a colour code (a name's
+        # ESC [31m) when standard output is not a terminal, and `> out.csv` differ from -o.
+        click.echo(text, nl=False, file=stream, color=True)
         stream.flush()
     except OSError as exc:
         _discard_stdout()

@@ -11,7 +11,7 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from vnav_cli.errors import VnavError
+from vnav_cli.errors import VnavError, one_line
 from vnav_cli.planning.optimize import Optimization, Optimum, Outcome, Profile, given_profile
 
 
@@ -62,7 +62,7 @@ def render_table(runs: Sequence[Optimization]) -> str:
     for o in runs:
         plan = o.plan
         out.append(
-            f"{plan.name} ({plan.aircraft}): {o.length_nm:.1f} nm, initial track "
+            f"{one_line(plan.name)} ({plan.aircraft}): {o.length_nm:.1f} nm, initial track "
             f"{o.track_deg:03.0f} deg ({_direction(o)}), weight {plan.weight_kg:.0f} kg"
         )
         out.append(_search_text(o))

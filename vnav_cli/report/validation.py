@@ -10,6 +10,7 @@ from collections.abc import Sequence
 from datetime import date
 from typing import Any
 
+from vnav_cli.errors import one_line
 from vnav_cli.reference.compare import PhaseComparison, Validation
 from vnav_cli.report.figures import shown
 
@@ -122,7 +123,8 @@ def to_table(results: Sequence[Validation]) -> str:
     blocks = []
     for v in results:
         head = (
-            f"{v.plan} ({v.aircraft}, {v.distance_nm:.0f} nm): PDB engine {v.engine_ms:.2f} ms, "
+            f"{one_line(v.plan)} ({v.aircraft}, {v.distance_nm:.0f} nm): PDB engine "
+            f"{v.engine_ms:.2f} ms, "
             f"{_reference_label(v)} {v.reference_s:.2f} s, {v.speed_ratio:.0f}x faster"
         )
         text = (
@@ -151,7 +153,7 @@ def _phase_section(v: Validation) -> list[str]:
     from tabulate import tabulate
 
     return [
-        f"### {v.plan}\n",
+        f"### {one_line(v.plan)}\n",
         f"`{v.source}`, {v.aircraft}, {v.distance_nm:.1f} nm.\n",
         tabulate(_table_rows(v), headers=HEADERS, tablefmt="github", disable_numparse=True) + "\n",
     ]
@@ -160,7 +162,7 @@ def _phase_section(v: Validation) -> list[str]:
 def _total_cells(v: Validation) -> list[str]:
     """A flight's row of a report's totals table, up to its run times."""
     return [
-        v.plan,
+        one_line(v.plan),
         v.aircraft,
         f"{v.distance_nm:.0f}",
         f"{v.total.fuel_pdb_kg:.1f}",

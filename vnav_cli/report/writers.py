@@ -12,7 +12,7 @@ from typing import Any
 
 from vnav_cli.co2 import co2_kg
 from vnav_cli.engine.result import FlightResult, Phase, Segment
-from vnav_cli.errors import VnavError
+from vnav_cli.errors import VnavError, one_line
 from vnav_cli.report.figures import shown
 from vnav_cli.report.text_table import simple_table
 
@@ -250,7 +250,8 @@ def summary_line(r: FlightResult, windy: bool = False) -> str:
     adds the mean wind component and the air distance."""
     t = r.totals
     line = (
-        f"{r.name} ({r.aircraft}): fuel {shown(t.fuel_kg, 'fuel_kg')} kg, CO2 "
+        # (a name's newline or ESC escaped: one line, and no terminal control from a plan)
+        f"{one_line(r.name)} ({r.aircraft}): fuel {shown(t.fuel_kg, 'fuel_kg')} kg, CO2 "
         f"{shown(co2_kg(t.fuel_kg), 'fuel_kg')} kg, time {shown(t.time_min, 'time_min')} min, "
         f"cost {shown(t.cost_kg, 'fuel_kg')} kg (CI "
         f"{r.cost_index_kg_h:g} kg/h), distance {shown(t.distance_nm, 'distance_nm')} nm, "
