@@ -116,3 +116,16 @@ def test_junit_of_a_plan_whose_file_name_holds_a_control_character_is_well_forme
     assert suite is not None
     assert [c.get("name") for c in suite.iter("testcase")] == ["a\\x01b.yaml"]
     assert suite.get("name") == f"vnav check {tmp_path}/base\\x1bline.yml"
+
+
+def test_the_table_shows_a_plan_file_name_escaped(tmp_path: Path) -> None:
+    """The table printed `a\\x01b.yaml` raw: a control character in a terminal, and columns
+    out of line."""
+    plan = Path(shutil.copy(E190, tmp_path / "a\x01b.yaml"))
+    baseline = tmp_path / "baseline.yml"
+    assert run("check", plan, "--baseline", baseline, "--update")[0] == 0
+    plan.write_text(plan.read_text(encoding="utf-8").replace("47000", "47100"), "utf-8")
+    code, out, err = run("check", plan, "--baseline", baseline)
+    assert code == 1, err
+    assert "\x01" not in out
+    assert out.splitlines()[2].startswith("a\\x01b.yaml  total")

@@ -178,6 +178,8 @@ def _table(differences: list[Difference], update: bool) -> str:
     """What moved, one row per figure, plan or phase."""
     from tabulate import tabulate
 
+    from vnav_cli.errors import one_line
+
     rows = []
     for d in differences:
         dec = DECIMALS.get(d.figure)
@@ -185,7 +187,7 @@ def _table(differences: list[Difference], update: bool) -> str:
         note = _UPDATED.get(d.note, d.note) if update else d.note
         rows.append(
             [
-                d.plan,
+                one_line(d.plan),  # (a file name's control characters escaped)
                 d.where or "-",
                 d.figure or "-",
                 _show(d.baseline, dec),
