@@ -287,3 +287,28 @@ def test_a_type_openap_cannot_model_is_one_explained_line(
         "pdb build --list)\n"
     )
     assert "use_synonym" not in err and len(err.splitlines()) == 1
+
+
+@pytest.mark.parametrize("stray", ["myplan.yaml", "notes.txt"])
+def test_build_force_writes_over_a_pdb_folder_only(tmp_path: Path, stray: str) -> None:
+    """`vnav pdb build --aircraft E190 -o flights --force`, flights/ holding plans and no PDB,
+    wrote a PDB beside them, exit 0: a PDB that `vnav pdb check` refuses (the plans are not
+    files of a PDB folder), and the folder no longer what it was. --force is for a PDB."""
+    folder = tmp_path / "flights"
+    folder.mkdir()
+    (folder / stray).write_text("keep\n")
+    code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(folder), "--force")
+    assert code == 2 and "Traceback" not in err, (out, err)
+    assert err.splitlines() == [
+        f"Error: {folder}: holds {stray}, which is not a file of a PDB; vnav pdb build --force "
+        "writes over a PDB folder only: give an empty or new folder"
+    ]
+    assert [p.name for p in folder.iterdir()] == [stray]
+
+
+def test_build_force_refuses_a_file(tmp_path: Path) -> None:
+    target = tmp_path / "E190"
+    target.write_text("not a folder\n")
+    code, _, err = run("pdb", "build", "--aircraft", "E190", "-o", str(target), "--force")
+    assert code == 2 and "not a folder" in err, err
+    assert target.read_text() == "not a folder\n"

@@ -298,6 +298,7 @@ def build_cmd(
         return
     if not force:
         build_many.refuse_existing(out_dirs.values())
+    build_many.refuse_non_pdb(out_dirs.values())
     if build_all:
         for code, why in NOT_BUILDABLE.items():
             click.echo(f"skipped {code}: {why}", err=True)

@@ -240,6 +240,26 @@ def refuse_existing(out_dirs: Iterable[Path]) -> None:
         )
 
 
+def refuse_non_pdb(out_dirs: Iterable[Path]) -> None:
+    """BuildRefusedError, even with --force, for a folder to build into that holds what is not
+    a PDB's (plans, notes: the PDB written beside them would be refused by `vnav pdb check`,
+    and they are not the build's to replace), and for a file that is not a folder."""
+    from vnav_cli.pdb.format import known_files
+
+    known = set(known_files())
+    for path in out_dirs:
+        if path.exists() and not path.is_dir():
+            raise BuildRefusedError(f"{show(path)}: not a folder; give a folder for the PDB")
+        others = (
+            sorted(p.name for p in path.iterdir() if p.name not in known) if path.is_dir() else []
+        )
+        if others:
+            raise BuildRefusedError(
+                f"{show(path)}: holds {show(others[0])}, which is not a file of a PDB; vnav pdb "
+                "build --force writes over a PDB folder only: give an empty or new folder"
+            )
+
+
 class BuildRefusedError(VnavError):
     """An output folder of a build that holds files already (bad usage: exit status 2)."""
 
