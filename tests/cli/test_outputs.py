@@ -313,3 +313,16 @@ def test_a_file_name_with_a_newline_gives_a_one_line_message(tmp_path: Path) -> 
     code, _, err = run("batch", routes, "-j", "1", "-o", tmp_path / "o\nut.csv")
     assert code == 1 and "Traceback" not in err
     assert len(err.splitlines()) == 2 and "r\\n.csv:2: weight_kg" in err, err
+
+
+def test_a_partial_file_that_is_a_symbolic_link_is_refused_with_a_reason(
+    tmp_path: Path, routes: Path
+) -> None:
+    """A res.csv.partial linked elsewhere was refused as 'cannot write: Too many levels of
+    symbolic links' (exit 1), which says nothing of what to do."""
+    elsewhere = tmp_path / "elsewhere.txt"
+    elsewhere.write_text("keep\n")
+    Path(f"{tmp_path / 'res.csv'}.partial").symlink_to(elsewhere)
+    code, _, err = run("batch", routes, "-j", "1", "-q", "-o", tmp_path / "res.csv")
+    one_line_error(code, err, "is a symbolic link; vnav batch writes its partial results", 2)
+    assert elsewhere.read_text() == "keep\n"

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import errno
 import json
 import os
 import re
@@ -103,6 +104,11 @@ class PartialFile:
         try:
             fd = os.open(self.partial, flags, 0o666)
         except OSError as exc:
+            if exc.errno == errno.ELOOP:  # O_NOFOLLOW: a link, whose target is not ours to write
+                raise BatchError(
+                    f"{show(self.partial)}: is a symbolic link; vnav batch writes its partial "
+                    "results only into a file of its own: remove the link, or give another -o"
+                ) from None
             raise BatchWriteError(f"{show(self.partial)}: cannot write: {reason(exc)}") from None
         if fcntl is None:
             return fd
