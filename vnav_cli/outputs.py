@@ -4,7 +4,8 @@ Every output named by a user goes through here (`cost -o`, the baseline of `chec
 results of `batch -o`), so that one rule holds for all: a regular file (or a missing one) is
 written to a temporary file beside it and renamed over it, keeping the old file's mode (or the
 umask's for a new file), so that a full disk or an interruption leaves the previous content; a
-device, FIFO or terminal (/dev/null, /dev/stdout) is written directly, never replaced; and an
+device, FIFO or terminal (/dev/null, /dev/stdout) is written directly, never replaced; a
+symbolic link is written through (the file it leads to is replaced, the link stays); and an
 output that is one of the command's inputs is refused before anything is written.
 """
 
@@ -63,6 +64,16 @@ def same_file(a: Path | str, b: Path | str) -> bool:
         return False
 
 
+#: Files this process read as inputs that no command line names (the weather field a plan
+#: names): write_text and write_bytes refuse to write over them, as over a plan.
+_READ_INPUTS: set[Path] = set()
+
+
+def read_as_input(path: Path) -> None:
+    """Note that path is read as an input, so that no output of this process replaces it."""
+    _READ_INPUTS.add(path)
+
+
 def refuse_inputs(output: Path, inputs: Iterable[Path | str], what: str = "the output") -> None:
     """OutputRefusedError when output is one of the inputs (a file the command reads)."""
     for given in inputs:
@@ -71,6 +82,11 @@ def refuse_inputs(output: Path, inputs: Iterable[Path | str], what: str = "the o
                 f"{show(output)}: {what} is also an input ({show(given)}); vnav never writes "
                 "over a file it reads: choose another output file"
             )
+
+
+def through_links(path: Path) -> Path:
+    """The file a symbolic link leads to, which is written (the link stays a link), else path."""
+    return Path(os.path.realpath(path)) if os.path.islink(path) else path
 
 
 def _mode_for(path: Path) -> int:
@@ -117,6 +133,8 @@ def write_bytes(
     path: Path, data: bytes, what: str = "cannot write", error: type[VnavError] = OutputError
 ) -> None:
     """Write bytes (an image) to path as write_text writes text."""
+    refuse_inputs(path, tuple(_READ_INPUTS))
+    shown, path = path, through_links(path)
     try:
         if is_special(path):
             with path.open("wb") as stream:
@@ -134,4 +152,4 @@ def write_bytes(
                 os.unlink(tmp)
             raise
     except OSError as exc:
-        raise error(f"{show(path)}: {what}: {reason(exc)}") from None
+        raise error(f"{show(shown)}: {what}: {reason(exc)}") from None

@@ -8,7 +8,8 @@ It is PyYAML's safe loader with what could hurt or mislead refused, once for eve
 - YAML 1.1 number forms that do not mean what they look like: 031000 (octal, 12,800), 0x1F,
   0b101, 1_000, 1:30 (base 60, 90); a number is written in plain decimal (31000, 0.78, 4.5e4),
   in YAML files and CSV cells alike;
-- tags other than the plain ones (!!python/..., !!binary, !custom).
+- tags other than the plain ones (!!python/..., !!binary, !custom); a value tagged !!str is
+  text, as if quoted.
 
 Every value comes back as a `Node` with its 1-based line and column, so that messages name them.
 """
@@ -52,8 +53,11 @@ class Rules:
 
 
 _TAG = "tag:yaml.org,2002:"
-#: A number in plain decimal: no leading zeros, no underscores, no base 60, no 0x/0o/0b.
-_DECIMAL = re.compile(r"[-+]?(0|[1-9]\d*)(\.\d*)?([eE][-+]?\d+)?|[-+]?\.\d+([eE][-+]?\d+)?")
+#: A number in plain decimal: the digits 0-9 (not ４ or ٣, which float() reads), no leading
+#: zeros, no underscores, no base 60, no 0x/0o/0b.
+_DECIMAL = re.compile(
+    r"[-+]?(0|[1-9]\d*)(\.\d*)?([eE][-+]?\d+)?|[-+]?\.\d+([eE][-+]?\d+)?", re.ASCII
+)
 _INF_NAN = re.compile(r"[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN)")
 
 
@@ -73,7 +77,9 @@ def number_problem(text: str) -> str | None:
             float(text)
         except ValueError:
             return None  # text, such as a name: not a number at all
-        reading = "a leading zero or an underscore"
+        reading = (
+            "digits other than 0-9" if not text.isascii() else "a leading zero or an underscore"
+        )
     else:
         reading = f"YAML 1.1 reads it as {meant}"
     example = f", e.g. {meant_plainly}" if (meant_plainly := without_leading_zeros(text)) else ""
@@ -118,6 +124,15 @@ class _Loader(yaml.SafeLoader):
     def __init__(self, text: str, rules: Rules) -> None:
         super().__init__(text)
         self.rules, self.depth, self.nodes = rules, 0, 0
+        #: The scalars tagged !!str in the file: text, whatever they look like.
+        self.tagged_text: set[int] = set()
+
+    def compose_scalar_node(self, anchor: Any) -> Any:
+        explicit = self.peek_event().tag not in (None, "!")
+        node = super().compose_scalar_node(anchor)
+        if explicit and node.tag == _TAG + "str":
+            self.tagged_text.add(id(node))
+        return node
 
     def compose_node(self, parent: Any, index: Any) -> Any:
         event = self.peek_event()
@@ -243,6 +258,8 @@ def _scalar(node: yaml.ScalarNode, loader: _Loader, path: str) -> Any:
     tag = node.tag.removeprefix(_TAG)
     text = node.value
     try:
+        if id(node) in loader.tagged_text:
+            return text  # `!!str 45000` is text, as '45000' is
         if tag in ("int", "float", "str") and node.style is None:
             if _INF_NAN.fullmatch(text):
                 return loader.construct_yaml_float(node)  # refused later as not finite

@@ -150,3 +150,161 @@ def test_an_output_in_a_folder_that_does_not_exist_is_refused_before_the_work(
     code, out, err = run(*(str(a).format(**names) for a in args))
     assert_usage_error(code, out, err, option, "file elsewhere")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file", "routes.csv"]
+
+
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("batch", "{routes}", "--jobs", "1_0"), "--jobs"),  # was read as 10
+        (("batch", "{routes}", "--jobs", "\u0662"), "--jobs"),  # an Arabic-Indic 2, was 2
+        (("pdb", "build", "--aircraft", "E190", "-o", "{out}", "--jobs", "0_2"), "--jobs"),
+        (("airports", "paris", "--limit", "0_1"), "--limit"),  # was read as 1
+    ],
+)
+def test_a_whole_number_option_takes_plain_decimal_digits(
+    tmp_path: Path, args: tuple[object, ...], option: str
+) -> None:
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n")
+    names = {"routes": routes, "out": tmp_path / "E190"}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, option, "whole number in plain decimal")
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("batch", "{routes}", "--jobs", "100000", "-o", "{out}"),
+        ("batch", "{routes}", "--jobs", "257", "-o", "{out}"),
+        ("pdb", "build", "--aircraft", "E190", "-o", "{out}", "--jobs", "100000"),
+    ],
+)
+def test_jobs_is_bounded_so_that_a_typo_does_not_start_100000_processes(
+    tmp_path: Path, args: tuple[object, ...]
+) -> None:
+    """`vnav batch routes.csv --jobs 100000` forked processes until the machine stopped."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n")
+    names = {"routes": routes, "out": tmp_path / "out"}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, "--jobs", "1<=x<=256")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]
+
+
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("cost", "{plan}", "-o", "{pdb}/aircraft.yaml"), "-o"),  # was written over
+        (("cost", "{plan}", "-o", "{pdb}/totals.csv"), "-o"),  # made the PDB invalid
+        (("batch", "{routes}", "-o", "{pdb}/climb_ias.csv.gz"), "-o"),
+        (("optimize", "{plan}", "--steps", "none", "-o", "{pdb}/aircraft.yaml"), "-o"),
+        (("validate", "{plan}", "--report", "{pdb}/validation.md"), "--report"),
+        (("validate", "{plan}", "-o", "{pdb}/validation.csv"), "-o"),
+        (("check", "{plan}", "--baseline", BASELINE, "-o", "{pdb}/report.json"), "-o"),
+        (("schema", "plan", "-o", "{pdb}/plan.schema.json"), "-o"),
+        (("plot", "{plan}", "-o", "{pdb}/flight.png"), "-o"),
+    ],
+)
+def test_an_output_in_a_pdb_folder_is_refused_before_the_work(
+    tmp_path: Path, args: tuple[object, ...], option: str
+) -> None:
+    """`vnav cost plan.yaml -o pdbs/E190/aircraft.yaml` wrote the costing over the PDB the plan
+    flies, and any other file written in a PDB folder makes `vnav pdb check` and every later
+    costing refuse the PDB: a PDB folder is written by `vnav pdb build` only."""
+    import shutil
+
+    pdb = tmp_path / "pdbs" / "E190"
+    shutil.copytree(ROOT / "pdb" / "E190", pdb)
+    before = {p.name: p.read_bytes() for p in pdb.iterdir()}
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("aircraft: pdbs/E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n")
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,pdbs/E190,45000\n")
+    names = {"plan": plan, "routes": routes, "pdb": pdb}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, option, "is a PDB folder")
+    assert {p.name: p.read_bytes() for p in pdb.iterdir()} == before
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("cost", "{plan}", "-o", "{field}"), "-o"),  # was written over the field, exit 0
+        (("optimize", "{plan}", "--steps", "none", "-o", "{field}"), "-o"),
+        (("plot", "{plan}", "-o", "{field}", "--format", "png"), "-o"),
+        (("batch", "{routes}", "-t", "{plan}", "-o", "{field}"), "-o"),
+        (("batch", "{weather_routes}", "-o", "{field}"), "-o"),
+    ],
+)
+def test_an_output_that_is_the_weather_field_a_plan_names_is_refused(
+    tmp_path: Path, args: tuple[object, ...], option: str
+) -> None:
+    """`vnav cost plan.yaml -o era5.nc`, the plan flying era5.nc, wrote the costing over the
+    field (exit 0): the field is an input, as the plan is, though no command line names it."""
+    import shutil
+
+    field = tmp_path / "era5.nc"
+    shutil.copy(ROOT / "flightplans" / "weather" / "jet-2026-12-15-era5-layout.nc", field)
+    before = field.read_bytes()
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+        "weather: era5.nc\ndeparture_time: 2026-12-15T10:00:00Z\n"
+    )
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination\nCYUL,CYVR\n")
+    weather_routes = tmp_path / "weather-routes.csv"
+    weather_routes.write_text(
+        "origin,destination,aircraft,weight_kg,weather,departure_time\n"
+        "CYUL,CYVR,E190,45000,era5.nc,2026-12-15T10:00:00Z\n"
+    )
+    names = {"plan": plan, "field": field, "routes": routes, "weather_routes": weather_routes}
+    code, _, err = run(
+        *(str(a).format(**names) for a in args), *(["-q", "-j", "1"] if args[0] == "batch" else [])
+    )
+    assert code == 2 and "Traceback" not in err, err
+    (line,) = err.splitlines()[-1:]
+    assert line.startswith(f"Error: {field}: the output") and "is also an input" in line, err
+    assert field.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "era5.nc",
+        "plan.yaml",
+        "routes.csv",
+        "weather-routes.csv",
+    ]
+
+
+@pytest.mark.parametrize(
+    ("args", "reason"),
+    [
+        (("-o", "{tmp}/profile.pdf"), "vnav plot writes png or svg, not .pdf"),  # was a PNG
+        (("-o", "{tmp}/profile.jpg"), "vnav plot writes png or svg, not .jpg"),
+        (("-o", "{tmp}/profile.png", "--format", "svg"), "--format svg, but"),  # was an SVG
+        (("-o", "{tmp}/profile.SVG", "-f", "png"), "--format png, but"),
+    ],
+)
+def test_plot_writes_the_format_its_file_is_named_for(
+    tmp_path: Path, args: tuple[str, ...], reason: str
+) -> None:
+    """`vnav plot plan.yaml -o profile.pdf` wrote a PNG named profile.pdf, and
+    `--format svg -o profile.png` an SVG named .png: the picture was not what its name says."""
+    code, out, err = run("plot", PLAN, *(a.format(tmp=tmp_path) for a in args))
+    assert_usage_error(code, out, err, "-o", reason)
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("optimize", PLAN, "--ci", "0,30,0"), "--ci"),  # was the same optimum twice
+        (("optimize", PLAN, "--ci", "30,30.0"), "--ci"),
+        (("batch", "routes.csv", "--optimize", "--ci", "1800,1800"), "--ci"),
+        (("validate", PLAN, "--spacing", "25,25"), "--spacing"),  # was the same row twice
+    ],
+)
+def test_a_value_given_twice_in_a_list_option_is_refused(
+    args: tuple[object, ...], option: str
+) -> None:
+    code, out, err = run(*args)
+    assert_usage_error(code, out, err, option, "is given twice; give each once")

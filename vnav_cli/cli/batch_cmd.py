@@ -14,6 +14,7 @@ import click
 
 # A light import (no numpy, no tables): `vnav --help` loads this module.
 from vnav_cli.batch.output import FORMATS
+from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
 from vnav_cli.cli.stdout import stdout_if_dash
@@ -55,7 +56,7 @@ if TYPE_CHECKING:
 @click.option(
     "-j",
     "--jobs",
-    type=click.IntRange(min=1),
+    type=WholeRange(min=1, max=MAX_JOBS),
     help="Processes costing routes; 1 costs in this process.  [default: the number of CPUs]",
 )
 @click.option(
@@ -88,7 +89,7 @@ if TYPE_CHECKING:
 @cost_index_option(many=False)
 @search_options
 @click.option(
-    "--chunk-rows", type=click.IntRange(min=1), hidden=True,
+    "--chunk-rows", type=WholeRange(min=1), hidden=True,
     help="Routes per chunk handed to a worker (default: from the route count and the workers).",
 )  # fmt: skip
 def batch(
@@ -131,7 +132,7 @@ def batch(
     from vnav_cli.batch.routes import BatchError, RouteFile, Template, read_template, readable
     from vnav_cli.batch.runner import Plan, run
     from vnav_cli.cli.stdout import emit
-    from vnav_cli.outputs import refuse_inputs
+    from vnav_cli.outputs import refuse_inputs, through_links
 
     if resume and output is None:
         raise click.UsageError("--resume continues a results file: give it with -o")
@@ -153,6 +154,7 @@ def batch(
         optimizing = (grid, cost_indexes[0] if cost_indexes else None)
     inputs = [routes, *(p for p in (template_path, weather_path) if p is not None)]
     if output is not None:
+        output = through_links(output)  # its partial file beside the file a link leads to
         refuse_inputs(output, inputs, "the output (-o)")
         partial = output.with_name(output.name + PARTIAL_SUFFIX)
         refuse_inputs(partial, inputs, "the partial results file")
@@ -167,6 +169,12 @@ def batch(
     local = click.get_current_context().with_resource(readable(routes))
     source = "<stdin>" if str(routes) == "-" else str(routes)
     route_file = RouteFile(local, template, source)
+    if output is not None:  # and the weather files the template and the routes name
+        from vnav_cli.batch.fingerprint import weather_paths
+
+        inputs.extend(weather_paths(route_file, template).values())
+        refuse_inputs(output, inputs, "the output (-o)")
+        refuse_inputs(partial, inputs, "the partial results file")
     fuel_planning = "zfw_kg" in route_file.columns or "zfw_kg" in template.values
     job = BatchJob(
         source,

@@ -8,6 +8,7 @@ from pathlib import Path
 import click
 
 from vnav_cli.cli.completion import complete_pdb
+from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.tables import echo_rows, table_or_tsv
 from vnav_cli.outputs import show
@@ -208,7 +209,7 @@ def _refuse_with_list(ctx: click.Context) -> None:
 @click.option(
     "-j",
     "--jobs",
-    type=click.IntRange(min=1),
+    type=WholeRange(min=1, max=MAX_JOBS),
     default=None,
     help="Processes to integrate tables on  [default: every core]",
 )
@@ -297,6 +298,7 @@ def build_cmd(
         return
     if not force:
         build_many.refuse_existing(out_dirs.values())
+    build_many.refuse_non_pdb(out_dirs.values())
     if build_all:
         for code, why in NOT_BUILDABLE.items():
             click.echo(f"skipped {code}: {why}", err=True)

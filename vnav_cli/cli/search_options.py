@@ -13,8 +13,11 @@ from vnav_cli.cli.numbers import DecimalRange, plain_number
 
 #: The most initial altitude x Mach cells one optimisation may search (bounded work).
 MAX_CELLS = 2000
-_ALTITUDES = re.compile(r"^\s*(FL)?\s*(\d{1,5})\s*(?:-\s*(FL)?\s*(\d{1,5})\s*)?$", re.IGNORECASE)
-_MACHS = re.compile(r"^\s*(\d*\.\d+)\s*(?:-\s*(\d*\.\d+)\s*)?$")
+# (re.ASCII: the digits 0-9, not ٣ or ４, which float() would read)
+_ALTITUDES = re.compile(
+    r"^\s*(FL)?\s*(\d{1,5})\s*(?:-\s*(FL)?\s*(\d{1,5})\s*)?$", re.IGNORECASE | re.ASCII
+)
+_MACHS = re.compile(r"^\s*(\d*\.\d+)\s*(?:-\s*(\d*\.\d+)\s*)?$", re.ASCII)
 
 
 def _cost_indexes(
@@ -37,6 +40,8 @@ def _cost_indexes(
                 f"{part.strip()} is outside 0..{MAX_COST_INDEX_KG_H:g} kg/h (an Airbus CI in "
                 "kg/min is x 60: CI 30 is 1800 kg/h)"
             )
+        if ci in out:
+            raise click.BadParameter(f"{ci:g} is given twice; give each once")
         out.append(ci)
     return out
 
@@ -191,6 +196,13 @@ def search_grid(
             "reaches an even one): use --steps 2000 or 4000, or --flight-levels any"
         )
     machs = mach_range(*mach_bounds, mach_step)
+    low, high = mach_bounds
+    if abs(machs[-1] - high) > 1e-6:  # the grid would stop short of the Mach asked for
+        raise click.UsageError(
+            f"--mach {low:g}-{high:g}: {high:g} is not {low:g} + a whole number of --mach-step "
+            f"{mach_step:g} (the last would be {machs[-1]:g}); give --mach {low:g}-{machs[-1]:g} "
+            "or another --mach-step"
+        )
     n_levels = int((altitudes[1] - altitudes[0]) // 1000.0) + 1
     if n_levels * len(machs) > MAX_CELLS:
         raise click.UsageError(
