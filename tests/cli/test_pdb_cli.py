@@ -312,3 +312,19 @@ def test_build_force_refuses_a_file(tmp_path: Path) -> None:
     code, _, err = run("pdb", "build", "--aircraft", "E190", "-o", str(target), "--force")
     assert code == 2 and "not a folder" in err, err
     assert target.read_text() == "not a folder\n"
+
+
+def test_build_force_rebuilds_a_pdb_folder_that_holds_a_readme(tmp_path: Path) -> None:
+    """A PDB folder may hold a README and hidden files (`vnav pdb check` leaves them alone), so
+    --force rebuilds it and leaves them; a misnamed table beside aircraft.yaml is refused."""
+    folder = tmp_path / "E190"
+    code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(folder))
+    assert code == 0, (out, err)
+    (folder / "README.md").write_text("our notes\n")
+    (folder / ".DS_Store").write_text("")
+    code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(folder), "--force")
+    assert code == 0, (out, err)
+    assert (folder / "README.md").read_text() == "our notes\n"
+    (folder / "holdng.csv").write_text("x\n")
+    code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(folder), "--force")
+    assert code == 2 and "holds holdng.csv" in err and "Traceback" not in err, (out, err)

@@ -241,18 +241,25 @@ def refuse_existing(out_dirs: Iterable[Path]) -> None:
 
 
 def refuse_non_pdb(out_dirs: Iterable[Path]) -> None:
-    """BuildRefusedError, even with --force, for a folder to build into that holds what is not
-    a PDB's (plans, notes: the PDB written beside them would be refused by `vnav pdb check`,
-    and they are not the build's to replace), and for a file that is not a folder."""
-    from vnav_cli.pdb.format import known_files
+    """BuildRefusedError, even with --force, for a folder to build into that is not a PDB's: a
+    file, a folder without aircraft.yaml that holds other files than a PDB's (plans, notes:
+    the PDB written beside them would not be a PDB folder), or a PDB folder holding a file
+    `vnav pdb check` refuses (what the check leaves alone in a PDB folder, a README or hidden
+    files, may stay)."""
+    from vnav_cli.pdb.format import AIRCRAFT_FILE, known_files, unknown_files
 
     known = set(known_files())
     for path in out_dirs:
         if path.exists() and not path.is_dir():
             raise BuildRefusedError(f"{show(path)}: not a folder; give a folder for the PDB")
-        others = (
-            sorted(p.name for p in path.iterdir() if p.name not in known) if path.is_dir() else []
-        )
+        if not path.is_dir():
+            continue
+        if (path / AIRCRAFT_FILE).is_file():
+            others = [name for name, _ in unknown_files(path)]
+        else:
+            # (a PDB's files without aircraft.yaml: a build cut short, written over)
+            names = (p.name for p in path.iterdir())
+            others = sorted(n for n in names if n not in known and not n.startswith("."))
         if others:
             raise BuildRefusedError(
                 f"{show(path)}: holds {show(others[0])}, which is not a file of a PDB; vnav pdb "

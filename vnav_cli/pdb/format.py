@@ -132,23 +132,30 @@ _PDB_LIKE = (".csv", ".gz", ".yaml", ".yml")
 
 def _unknown_files(path: Path) -> list[str]:
     """A message for each entry of the folder that looks like a file of the format but is not
-    one (holdng.csv, climb_mach.CSV, aircraft.yml, a folder named holding): a misspelt table
-    would otherwise be left out without a word. Other entries are not the PDB's and are left
-    alone: hidden files (.DS_Store), a README, notes, a subfolder of sources."""
-    known = known_files()
+    one (unknown_files)."""
     try:
-        names = sorted(entry.name for entry in path.iterdir())
+        return [message for _, message in unknown_files(path)]
     except OSError as e:
         return [f"{path}: cannot be listed: {e.strerror or e}"]
+
+
+def unknown_files(path: Path) -> list[tuple[str, str]]:
+    """(name, message) of each entry of a PDB folder that looks like a file of the format but
+    is not one (holdng.csv, climb_mach.CSV, aircraft.yml, a folder named holding): a misspelt
+    table would otherwise be left out without a word. Other entries are not the PDB's and are
+    left alone: hidden files (.DS_Store), a README, notes, a subfolder of sources."""
+    known = known_files()
     problems = []
-    for name in names:
+    for name in sorted(entry.name for entry in path.iterdir()):
         if name in known or name.startswith("."):
             continue
         close = difflib.get_close_matches(name, known, n=1, cutoff=0.6)
         if not close and not name.lower().endswith(_PDB_LIKE):
             continue
         hint = f"; did you mean {close[0]!r}?" if close else ""
-        problems.append(f"{path / name}: not a file of a PDB folder{hint} ({ALLOWED_FILES})")
+        problems.append(
+            (name, f"{path / name}: not a file of a PDB folder{hint} ({ALLOWED_FILES})")
+        )
     return problems
 
 
