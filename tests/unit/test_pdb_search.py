@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import pytest
+from click.testing import CliRunner
 
 from tests.pdbfactory import write_tiny_pdb
+from vnav_cli.cli.main import cli
 from vnav_cli.errors import PdbError
 from vnav_cli.pdb import find_pdb, list_pdbs, load_pdb, search
 from vnav_cli.pdb.search import search_path, shipped_pdb_dir
@@ -41,8 +44,32 @@ def test_search_path_puts_vnav_pdb_path_first_in_order(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     monkeypatch.setenv("HOME", str(tmp_path))
-    monkeypatch.setenv("VNAV_PDB_PATH", os.pathsep.join(["/b", "", "~/a"]))
-    assert search_path() == [Path("/b"), tmp_path / "a", shipped_pdb_dir()]
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    monkeypatch.setenv("VNAV_PDB_PATH", os.pathsep.join([str(tmp_path / "b"), "", "~/a"]))
+    assert search_path() == [tmp_path / "b", tmp_path / "a", shipped_pdb_dir()]
+
+
+@pytest.mark.parametrize("make", ["nothing", "file"])
+def test_a_vnav_pdb_path_folder_that_is_not_there_is_an_error_not_skipped(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, make: str
+) -> None:
+    """VNAV_PDB_PATH=/data/pdb (for /data/pdbs) was skipped without a word, and a plan flying
+    the user's own A320 flew the shipped one: now the folder is named, and nothing flies."""
+    mine = tmp_path / "pdbs"
+    if make == "file":
+        mine.write_text("")
+    monkeypatch.setenv("VNAV_PDB_PATH", str(mine))
+    what = "is not a folder" if make == "file" else "no such folder"
+    with pytest.raises(PdbError, match=rf"^VNAV_PDB_PATH: {re.escape(str(mine))}: {what}; "):
+        find_pdb("A320")
+    result = CliRunner().invoke(
+        cli, ["cost", "LFPG", "LIRF", "--aircraft", "A320", "--weight-kg", "70000"]
+    )
+    assert result.exit_code == 2, result.output
+    assert result.output.startswith("Error: --aircraft A320: aircraft: VNAV_PDB_PATH: ")
+    assert f"VNAV_PDB_PATH: {mine}: {what}; " in result.output
+    assert "Traceback" not in result.output
 
 
 def test_list_pdbs_in_search_path_order_first_name_wins(
@@ -52,9 +79,7 @@ def test_list_pdbs_in_search_path_order_first_name_wins(
     write_tiny_pdb(mine, "E190")
     write_tiny_pdb(mine, "A320")  # takes the place of the shipped A320
     write_tiny_pdb(theirs, "E190")  # shadowed by mine
-    monkeypatch.setenv(
-        "VNAV_PDB_PATH", os.pathsep.join([str(mine), str(tmp_path / "none"), str(theirs)])
-    )
+    monkeypatch.setenv("VNAV_PDB_PATH", os.pathsep.join([str(mine), str(theirs)]))
     assert list_pdbs() == [
         ("A320", mine / "A320"),
         ("B738", shipped / "B738"),

@@ -37,9 +37,24 @@ def shipped_pdb_dir() -> Path:
 
 
 def search_path() -> list[Path]:
-    """The folders searched for PDBs by name, in order: VNAV_PDB_PATH's, then the shipped one."""
-    extra = os.environ.get(ENV_VAR, "")
-    return [*(Path(p).expanduser() for p in extra.split(os.pathsep) if p), shipped_pdb_dir()]
+    """The folders searched for PDBs by name, in order: VNAV_PDB_PATH's, then the shipped one.
+
+    A folder of VNAV_PDB_PATH that is not there is an error, not skipped: a misspelt folder
+    would otherwise fly the shipped PDB of the same name in place of the user's own.
+    """
+    folders = []
+    for given in os.environ.get(ENV_VAR, "").split(os.pathsep):
+        if not given:
+            continue
+        folder = Path(given).expanduser()
+        if not folder.is_dir():
+            what = "is not a folder" if folder.exists() else "no such folder"
+            raise PdbError(
+                f"{ENV_VAR}: {given}: {what}; give the folders that hold your PDBs, separated "
+                f"by {os.pathsep!r} (or unset {ENV_VAR} to fly the shipped PDBs only)"
+            )
+        folders.append(folder)
+    return [*folders, shipped_pdb_dir()]
 
 
 @dataclass(frozen=True)
@@ -59,7 +74,7 @@ def all_pdbs() -> list[FoundPdb]:
     found: list[FoundPdb] = []
     first: dict[str, Path] = {}
     for folder in search_path():
-        if not folder.is_dir():
+        if not folder.is_dir():  # (the shipped folder of an install without it)
             continue
         for sub in sorted(folder.iterdir()):
             if (sub / AIRCRAFT_FILE).is_file():
