@@ -326,3 +326,50 @@ def test_a_partial_file_that_is_a_symbolic_link_is_refused_with_a_reason(
     code, _, err = run("batch", routes, "-j", "1", "-q", "-o", tmp_path / "res.csv")
     one_line_error(code, err, "is a symbolic link; vnav batch writes its partial results", 2)
     assert elsewhere.read_text() == "keep\n"
+
+
+@pytest.mark.parametrize(
+    ("name", "starts"),
+    [("out.json", "[\n  {"), ("out.csv", "name,aircraft,phase,"),
+     ("out.geojson", '{\n "type": "FeatureCollection"'), ("out.jsonl", '{"name": '),
+     ("out.txt", "E190 CYUL-CYVR flight 4 (E190): fuel")],
+)  # fmt: skip
+def test_cost_writes_the_format_its_output_file_is_named_for(
+    tmp_path: Path, name: str, starts: str
+) -> None:
+    """`vnav cost plan.yaml -o out.json` wrote the text table into out.json: without --format,
+    the file's name ending says the format (any other name: the table)."""
+    out = tmp_path / name
+    code, _, err = run("cost", PLAN, "-o", out)
+    assert code == 0, err
+    assert out.read_text(encoding="utf-8").startswith(starts)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [("cost", PLAN, "--format", "csv", "-o", "x.json"),
+     ("cost", PLAN, "--format", "table", "-o", "x.csv"),
+     ("batch", "ROUTES", "--format", "json", "-o", "x.csv")],
+)  # fmt: skip
+def test_a_format_the_output_files_name_contradicts_is_refused(
+    tmp_path: Path, routes: Path, args: tuple[object, ...]
+) -> None:
+    """--format csv -o x.json would write CSV under a JSON name: refused before any work, and
+    nothing written; JSON, JSON Lines and GeoJSON share a name ending (.json)."""
+    given = [
+        routes if a == "ROUTES" else tmp_path / a if str(a).startswith("x.") else a for a in args
+    ]
+    code, _, err = run(*given)
+    assert code == 2 and "Traceback" not in err, err
+    assert "whose name says" in err and "Invalid value for '--format'" in err, err
+    assert not list(tmp_path.glob("x.*"))
+    code, _, err = run("cost", PLAN, "--format", "geojson", "-o", tmp_path / "x.json")
+    assert code == 0, err
+
+
+def test_batch_writes_json_lines_into_a_file_named_json(tmp_path: Path, routes: Path) -> None:
+    out = tmp_path / "results.jsonl"
+    code, _, err = run("batch", routes, "-o", out, "-q")
+    assert code == 0, err
+    lines = out.read_text(encoding="utf-8").splitlines()
+    assert len(lines) == 2 and all(line.startswith('{"row": ') for line in lines)

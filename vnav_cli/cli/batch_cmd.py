@@ -17,7 +17,7 @@ from vnav_cli.batch.output import FORMATS
 from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
-from vnav_cli.cli.stdout import stdout_if_dash
+from vnav_cli.cli.stdout import output_format, stdout_if_dash
 from vnav_cli.outputs import show
 
 if TYPE_CHECKING:
@@ -51,7 +51,8 @@ if TYPE_CHECKING:
     type=click.Choice(FORMATS),
     default="csv",
     show_default=True,
-    help="CSV, or JSON Lines (one object per line, the CSV's columns as keys).",
+    help="CSV, or JSON Lines (one object per line, the CSV's columns as keys). Without it, "
+    "-o FILE.json or .jsonl writes JSON Lines, any other name CSV.",
 )
 @click.option(
     "-j",
@@ -137,6 +138,7 @@ def batch(
     if resume and output is None:
         raise click.UsageError("--resume continues a results file: give it with -o")
     ctx = click.get_current_context()
+    fmt = output_format(ctx, fmt, output, {".csv": "csv", ".json": "json", ".jsonl": "json"})
     given = [
         name
         for name in ("cost_indexes", *search)

@@ -7,8 +7,11 @@ from pathlib import Path
 import click
 
 from vnav_cli.cli.plan_options import plan_value_options, plans_argument
-from vnav_cli.cli.stdout import stdout_if_dash
+from vnav_cli.cli.stdout import output_format, stdout_if_dash
 from vnav_cli.outputs import show
+
+#: The format a file's name ending means, when --format is not given.
+_BY_SUFFIX = {".csv": "csv", ".json": "json", ".jsonl": "jsonl", ".geojson": "geojson"}
 
 
 @click.command()
@@ -21,7 +24,7 @@ from vnav_cli.outputs import show
     default="table",
     show_default=True,
     help="Output format: json is a list of flights (one plan: a list of one), jsonl one "
-    "flight a line.",
+    "flight a line. Without it, -o FILE.csv, .json, .jsonl or .geojson writes that format.",
 )
 @click.option(
     "--totals",
@@ -78,6 +81,7 @@ def cost(
     from vnav_cli.outputs import refuse_inputs, write_text
     from vnav_cli.report.writers import render
 
+    fmt = output_format(click.get_current_context(), fmt, output, _BY_SUFFIX)
     if totals and (segments or fmt not in ("csv", "jsonl")):
         raise click.UsageError(
             "--totals is a csv or jsonl output of one row a flight, without --segments"

@@ -34,6 +34,36 @@ def stdout_if_dash(_ctx: click.Context, param: click.Parameter, value: Path | No
     return output_file(_ctx, param, value)
 
 
+#: Formats one file name may hold (a name ending in .json takes JSON Lines or GeoJSON too).
+_FAMILY = {"jsonl": "json", "geojson": "json"}
+
+
+def output_format(
+    ctx: click.Context, fmt: str, output: Path | None, by_suffix: dict[str, str]
+) -> str:
+    """The format to write: --format when given (on the command line or its variable), else the
+    one the output file's name ends in (`-o totals.csv`: csv), else --format's default. A
+    format given that a name ending of another kind means is refused (`--format csv -o
+    out.json`; JSON, JSON Lines and GeoJSON are one kind): a file is never written in a format
+    other than its name says (usage error, exit 2)."""
+    suffix = output.suffix.lower() if output is not None else ""
+    named = by_suffix.get(suffix)
+    source = ctx.get_parameter_source("fmt")
+    if source in (None, click.core.ParameterSource.DEFAULT):
+        return named or fmt
+    if named is not None and _FAMILY.get(named, named) != _FAMILY.get(fmt, fmt):
+        hint = "'--format'"
+        envvar = next((p.envvar for p in ctx.command.params if p.name == "fmt"), None)
+        if source == click.core.ParameterSource.ENVIRONMENT and isinstance(envvar, str):
+            hint = f"'--format' (from {envvar})"
+        raise click.BadParameter(
+            f"{fmt} output in {show(output)}, whose name says {named}: give a name that ends "
+            f"in the format's suffix, or leave --format out to write {named}",
+            param_hint=hint,
+        )
+    return fmt
+
+
 def output_file(_ctx: click.Context, param: click.Parameter, value: Path | None) -> Path | None:
     """A click callback for an option naming a file vnav writes: a file in a folder that does
     not exist (or is not a folder), or in a PDB folder, is refused now, as the usage error it is
