@@ -148,3 +148,18 @@ def test_load_pdb_reports_an_invalid_pdb(shipped: Path) -> None:
     (shipped / "B738" / "climb_ias.csv").unlink()
     with pytest.raises(PdbError, match=r"climb_ias\.csv: missing table file"):
         load_pdb("B738")
+
+
+def test_a_batch_with_a_vnav_pdb_path_folder_not_there_stops_before_any_route(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Every route of the batch failed with the same message, exit 1: it is the usage error of
+    the whole run, exit 2, and no results file is written."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\n")
+    monkeypatch.setenv("VNAV_PDB_PATH", str(tmp_path / "pdbs"))
+    out = tmp_path / "results.csv"
+    result = CliRunner().invoke(cli, ["batch", str(routes), "-o", str(out), "-q"])
+    assert result.exit_code == 2, result.output
+    assert result.output.startswith(f"Error: VNAV_PDB_PATH: {tmp_path / 'pdbs'}: no such folder")
+    assert not out.exists() and not list(tmp_path.glob("results.csv*"))

@@ -139,6 +139,9 @@ def batch(
         raise click.UsageError("--resume continues a results file: give it with -o")
     ctx = click.get_current_context()
     fmt = output_format(ctx, fmt, output, {".csv": "csv", ".json": "json", ".jsonl": "json"})
+    from vnav_cli.pdb.search import search_path
+
+    search_path()  # a VNAV_PDB_PATH folder that is not there: an error now, not in every row
     given = [
         name
         for name in ("cost_indexes", *search)
