@@ -254,12 +254,15 @@ def refuse_non_pdb(out_dirs: Iterable[Path]) -> None:
             raise BuildRefusedError(f"{show(path)}: not a folder; give a folder for the PDB")
         if not path.is_dir():
             continue
-        if (path / AIRCRAFT_FILE).is_file():
-            others = [name for name, _ in unknown_files(path)]
-        else:
-            # (a PDB's files without aircraft.yaml: a build cut short, written over)
-            names = (p.name for p in path.iterdir())
-            others = sorted(n for n in names if n not in known and not n.startswith("."))
+        try:
+            if (path / AIRCRAFT_FILE).is_file():
+                others = [name for name, _ in unknown_files(path)]
+            else:
+                # (a PDB's files without aircraft.yaml: a build cut short, written over)
+                names = [p.name for p in path.iterdir()]
+                others = sorted(n for n in names if n not in known and not n.startswith("."))
+        except OSError as exc:
+            raise BuildRefusedError(f"{show(path)}: cannot be listed: {exc.strerror}") from None
         if others:
             raise BuildRefusedError(
                 f"{show(path)}: holds {show(others[0])}, which is not a file of a PDB; vnav pdb "
