@@ -133,6 +133,15 @@ class WindSampler:
         self._track_nm, self._sin = padded([list(zip(a, s, strict=True)) for a, s, _ in tracks])
         _, self._cos = padded([list(zip(a, c, strict=True)) for a, _, c in tracks])
 
+    @property
+    def varies(self) -> np.ndarray:
+        """Per flight: its wind changes along the route (a vector or a profile, or a field)."""
+        out = np.zeros(len(self.along_kt), dtype=bool)
+        out[self._vectors] = True
+        if self.field is not None and len(self.field.rows):
+            out[self.field.rows] = True
+        return out
+
     def take(self, rows: np.ndarray, field: Any = None) -> WindSampler:
         """The sampler of these flights (repeats allowed); `field`: its field of them, taken
         already (shared with the ISA's)."""

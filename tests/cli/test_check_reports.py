@@ -52,7 +52,7 @@ def test_junit_has_one_testcase_per_plan_and_fails_the_moved_one(
     assert failure.get("message") == "20 differences: beyond tolerance (--rtol 0.1 %)"
     # the moved figures, baseline -> now, as the table shows them
     assert any(
-        line.startswith("total time_min: ") and "+0.50 %" in line
+        line.startswith("total time_min: ") and "+0.51 %" in line
         for line in failure.text.splitlines()
     ), failure.text
 

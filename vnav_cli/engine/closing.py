@@ -13,7 +13,7 @@ from vnav_cli import atmosphere as atm
 from vnav_cli.engine.assemble import with_times
 from vnav_cli.engine.climb import climb
 from vnav_cli.engine.descent import descend
-from vnav_cli.engine.enroute import Enroute
+from vnav_cli.engine.enroute import Enroute, step_climb
 from vnav_cli.engine.log import Discard, Kept, Log, Rows
 from vnav_cli.engine.run import BAND_FT, START_ALTITUDE_FT, Run
 from vnav_cli.engine.state import FlightState, Status
@@ -23,6 +23,10 @@ from vnav_cli.wind import ground_speed_kt
 MAX_TOD_ITERATIONS = 30
 #: A rough descent gradient (nm per 1,000 ft) used only to guess the cruise length up front.
 _DESCENT_NM_PER_1000_FT = 3.2
+#: How the descent's length grows with the TOD weight, d ln(distance) / d ln(weight): 0.18 to
+#: 0.56 over the batch benchmark's flights of the shipped PDBs (A320, A333, B738, E190), median
+#: 0.37. Only for the first TOD estimate, which the closing passes correct.
+_DESCENT_WEIGHT_ELASTICITY = 0.37
 
 
 @dataclass
@@ -47,28 +51,29 @@ class Attempt:
 
 def fly(run: Run) -> Attempt:
     """Cost every flight at its input cruise altitude."""
-    inp, m = run.inputs, run.m
+    inp = run.inputs
     climb_log = Log()
     toc = climb(run, inp.cruise_altitude_ft, climb_log)
     # (timed once: its warnings read the times; in flown order, as the final gather regroups)
     climb_rows = with_times(climb_log.rows(grouped=False))
-    tod_w = _estimate_tod_weight_kg(run, toc)
-    # Only a guess of where the TOD lies: what goes wrong in it (a weight below the OEW from a
-    # floored estimate) is found, at its real place, by the descents that close the flight.
-    # In still air it starts anywhere (at 0); in a wind, about where the descent will be flown.
-    from_nm = np.zeros(m)
-    if not inp.wind.calm:
-        guess_nm = (toc.altitude_ft - START_ALTITUDE_FT) / BAND_FT * _DESCENT_NM_PER_1000_FT
-        from_nm = np.where(inp.wind.windy, np.clip(inp.length_nm - guess_nm, 0.0, None), 0.0)
-    est = FlightState(from_nm, toc.altitude_ft, tod_w, toc.elapsed_s)
-    est_end = descend(run.with_status(Status(m)), est, run.status.alive.copy(), Discard())
-    descent_nm = est_end.distance_nm - from_nm
-    needed = toc.distance_nm + descent_nm
+    # The first TOD: a descent from an estimated TOD weight and altitude (after the step climbs
+    # that seem to be flown), as much as the route leaves after it. Only a guess of where the
+    # TOD lies: what goes wrong in it (a weight below the OEW from a floored estimate) is found,
+    # at its real place, by the descents that close the flight.
+    flown = _steps_before_descent(run, toc)
+    est = _estimate_descent(run, toc, flown)
+    # Does the route fit this cruise altitude: the climb and the descent from it fit in it. A
+    # descent from a step's altitude is longer: a route that fits it fits the TOC altitude's.
+    needed = toc.distance_nm + est.descent_nm
+    recheck = flown.any(axis=1) & (needed > inp.length_nm)
+    if recheck.any():
+        from_toc = _estimate_descent(run, toc, np.zeros_like(flown), recheck)
+        needed = np.where(recheck, toc.distance_nm + from_toc.descent_nm, needed)
     fits = run.status.alive & (needed <= inp.length_nm)
     before = list(run.status.warnings)  # (Status.warn makes a new list: these stay as they are)
     enroute = Enroute(run, toc, fits)
     enroute_warnings = [w[len(b) :] for w, b in zip(run.status.warnings, before, strict=True)]
-    closed, no_room, passes = _close(run, enroute, toc, descent_nm, fits)
+    closed, no_room, passes = _close(run, enroute, toc, est.corrected_nm(), fits)
     return Attempt(
         climb_rows,
         [Kept(climb_rows, closed[climb_rows["flight"]]), *passes],
@@ -80,33 +85,141 @@ def fly(run: Run) -> Attempt:
     )
 
 
-def _estimate_tod_weight_kg(run: Run, toc: FlightState) -> np.ndarray:
-    """A first guess of the weight at the TOD: the TOC weight less a cruise at the TOC fuel flow.
+def _steps_before_descent(run: Run, toc: FlightState) -> np.ndarray:
+    """Which step climbs (flights x steps) seem to be flown: those after the TOC that leave
+    room for a rough descent from their altitude."""
+    inp = run.inputs
+    room_nm = inp.length_nm[:, None] - _rough_descent_nm(_step_ft(run))
+    return (inp.step_at_nm > toc.distance_nm[:, None]) & (inp.step_at_nm < room_nm)
 
-    Placing the first TOD with a descent from this weight, rather than from the TOC weight,
-    usually closes on the destination at the first pass and saves one descent computation.
-    """
-    inp, table = run.inputs, run.pdb.cruise_mach
-    alt = toc.altitude_ft
-    mach, _shown, _schedule = run.cruise_speed(alt)
+
+def _step_ft(run: Run) -> np.ndarray:
+    """The altitude each step climb climbs to (flights x steps): never above the maximum."""
+    return np.minimum(run.inputs.step_altitude_ft, float(run.pdb.aircraft.max_altitude_ft))
+
+
+def _rough_descent_nm(altitude_ft: np.ndarray) -> np.ndarray:
+    return (altitude_ft - START_ALTITUDE_FT) / BAND_FT * _DESCENT_NM_PER_1000_FT
+
+
+@dataclass
+class _Estimate:
+    """A first descent, from an estimated TOD weight: where a rough descent begins."""
+
+    descent_nm: np.ndarray
+    rough_nm: np.ndarray  # the rough descent the weight was estimated for
+    tod_kg: np.ndarray
+    kg_per_nm: np.ndarray  # the fuel of the cruise's last nm over the ground
+
+    def corrected_nm(self) -> np.ndarray:
+        """The descent corrected for the weight it really begins at: the cruise ends where this
+        descent begins, not where the rough one did, and the descent's length follows the
+        weight by its elasticity. The first closing pass then ends within the tolerance for
+        nearly every flight (half of them without the correction)."""
+        again_kg = self.tod_kg + self.kg_per_nm * (self.descent_nm - self.rough_nm)
+        return self.descent_nm * (1.0 + _DESCENT_WEIGHT_ELASTICITY * (again_kg / self.tod_kg - 1.0))
+
+
+def _estimate_descent(
+    run: Run, toc: FlightState, flown: np.ndarray, mask: np.ndarray | None = None
+) -> _Estimate:
+    """A descent from the TOC altitude, or from the last step in flown, at the weight estimated
+    for a rough descent from there (the flights in mask; by default all alive ones)."""
+    inp, m = run.inputs, run.m
+    active = run.status.alive.copy() if mask is None else run.status.alive & mask
+    top_ft = toc.altitude_ft
+    if flown.any():
+        top_ft = np.maximum(top_ft, np.where(flown, _step_ft(run), -np.inf).max(axis=1))
+    rough_nm = _rough_descent_nm(top_ft)
+    # In still air and one ISA deviation the descent starts anywhere (at 0); in a wind or an
+    # ISA that changes along the route, about where it is flown.
+    from_nm = np.zeros(m)
+    if not (inp.wind.calm and inp.isa.constant):
+        placed = inp.wind.windy | inp.isa.varies
+        from_nm = np.where(placed, np.clip(inp.length_nm - rough_nm, 0.0, None), 0.0)
+    at_tod, kg_per_nm = _estimate_tod(run, toc, flown, inp.length_nm - rough_nm)
+    start = FlightState(from_nm, top_ft, at_tod.weight_kg, at_tod.elapsed_s)
+    end = descend(run.with_status(Status(m)), start, active, Discard())
+    return _Estimate(end.distance_nm - from_nm, rough_nm, at_tod.weight_kg, kg_per_nm)
+
+
+def _estimate_tod(
+    run: Run, toc: FlightState, flown: np.ndarray, tod_nm: np.ndarray
+) -> tuple[FlightState, np.ndarray]:
+    """A guess of the state at a TOD at tod_nm (its weight, and through a field its time), and
+    the fuel of the cruise's last nm: from the TOC a cruise at the TOC altitude and, after each
+    step climb in flown, at the step's, each part at the fuel flow of its mid-point weight."""
     alive = run.status.alive
     # a guess: what goes wrong in it is found, at its real place, by the cruise and descents
     run = run.with_status(Status(run.m))
-    guess_nm = (alt - START_ALTITUDE_FT) / BAND_FT * _DESCENT_NM_PER_1000_FT
-    cruise_nm = inp.length_nm - toc.distance_nm - guess_nm
-    cruising = alive & (cruise_nm > 0.0)
-    isa = run.isa_at(toc.distance_nm, alt, toc.elapsed_s)
-    tas = atm.mach_to_tas_kt(mach, alt, isa)
-    if not inp.wind.calm:  # the wind at mid-cruise (through a field, as it is at the TOC)
-        mid_nm = toc.distance_nm + 0.5 * np.maximum(cruise_nm, 0.0)
-        along, cross = inp.wind.at(mid_nm, alt, toc.elapsed_s)
-        tas = np.where(cruising, np.maximum(ground_speed_kt(tas, along, cross), 1.0), tas)
-    hours = cruise_nm / tas
+    st = toc
+    step_ft = _step_ft(run)
+    for j in np.flatnonzero(flown.any(axis=0)):
+        due = flown[:, j]
+        at_nm = np.maximum(run.inputs.step_at_nm[:, j], st.distance_nm)
+        st, _kg_per_nm = _cruise_estimate(run, alive & due, st, at_nm)
+        st = step_climb(run, st, step_ft[:, j], due, Discard())
+    return _cruise_estimate(run, alive, st, tod_nm)
+
+
+#: In a wind or an ISA that change along the route, the cruise of a TOD estimate is taken in
+#: pieces of at most this length (nm), each at the wind and deviation of its mid-point.
+_ESTIMATE_PIECE_NM = 250.0
+
+
+def _cruise_estimate(
+    run: Run, mask: np.ndarray, st: FlightState, to_nm: np.ndarray
+) -> tuple[FlightState, np.ndarray]:
+    """A cruise of the flights in mask from st to to_nm at st's altitude (_cruise_piece), in
+    pieces where the wind or the ISA deviation changes along the route, and the fuel of its
+    last nm over the ground. The others stay at st."""
+    inp = run.inputs
+    if inp.wind.uniform and inp.isa.constant:
+        return _cruise_piece(run, mask, st, to_nm)
+    varies = inp.wind.varies | inp.isa.varies
+    if not varies.any():
+        return _cruise_piece(run, mask, st, to_nm)
+    from_nm = st.distance_nm
+    length_nm = np.where(mask, np.maximum(to_nm - from_nm, 0.0), 0.0)
+    n = np.where(varies, np.maximum(np.ceil(length_nm / _ESTIMATE_PIECE_NM), 1.0), 1.0)
+    kg_per_nm = np.zeros(run.m)
+    for k in range(int(n.max(initial=1.0))):
+        go = mask & (k < n)
+        end_nm = np.where(k + 1 >= n, to_nm, from_nm + length_nm * ((k + 1) / n))
+        st, last = _cruise_piece(run, go, st, end_nm)
+        kg_per_nm = np.where(go, last, kg_per_nm)
+    return st, kg_per_nm
+
+
+def _cruise_piece(
+    run: Run, mask: np.ndarray, st: FlightState, to_nm: np.ndarray
+) -> tuple[FlightState, np.ndarray]:
+    """A cruise of the flights in mask from st to to_nm at st's altitude, in one piece at the
+    flow of its mid-point weight, in the ISA deviation and wind of its mid-point (through a field,
+    as at its start), and the fuel of its last nm over the ground. The others stay at st."""
+    inp, table = run.inputs, run.pdb.cruise_mach
+    alt_ft, weight_kg = st.altitude_ft, st.weight_kg
+    mach, _shown, _schedule = run.cruise_speed(alt_ft)
+    cruise_nm = to_nm - st.distance_nm
+    cruising = mask & (cruise_nm > 0.0)
+    mid_nm = st.distance_nm + 0.5 * np.maximum(cruise_nm, 0.0)
+    isa = run.isa_at(mid_nm, alt_ft, st.elapsed_s)
+    gs = atm.mach_to_tas_kt(mach, alt_ft, isa)
+    if not inp.wind.calm:
+        along, cross = inp.wind.at(mid_nm, alt_ft, st.elapsed_s)
+        gs = np.where(cruising, np.maximum(ground_speed_kt(gs, along, cross), 1.0), gs)
+    hours = cruise_nm / gs
     floor_kg = max(run.oew_kg, float(table.bounds("weight_kg")[0]))
-    (ff,) = run.lookup(table, [mach, toc.weight_kg, isa, alt], cruising)
-    mid_kg = np.maximum(toc.weight_kg - 0.5 * ff * hours, floor_kg)  # the flow at mid-cruise
-    (ff,) = run.lookup(table, [mach, mid_kg, isa, alt], cruising)
-    return np.where(cruising, np.maximum(toc.weight_kg - ff * hours, floor_kg), toc.weight_kg)
+    (ff,) = run.lookup(table, [mach, weight_kg, isa, alt_ft], cruising)
+    mid_kg = np.maximum(weight_kg - 0.5 * ff * hours, floor_kg)
+    (ff,) = run.lookup(table, [mach, mid_kg, isa, alt_ft], cruising)
+    end = FlightState(
+        np.where(cruising, to_nm, st.distance_nm),
+        alt_ft,
+        np.where(cruising, np.maximum(weight_kg - ff * hours, floor_kg), weight_kg),
+        None if st.elapsed_s is None else st.elapsed_s + np.where(cruising, 3600.0 * hours, 0.0),
+    )
+    return end, np.where(cruising, ff / gs, 0.0)
 
 
 def _close(
@@ -115,7 +228,8 @@ def _close(
     """Move each TOD until its descent ends within the tolerance short of the destination.
 
     The descent is recomputed from each new TOD weight and altitude (method.md 5.9). The target
-    is the middle of the tolerance window, which converges in two or three passes.
+    is the middle of the tolerance window. From the corrected first estimate (_Estimate) the
+    first pass closes nearly every flight; a step climb the TOD moves across takes more.
     """
     inp, status = run.inputs, run.status
     tol, length = inp.tolerance_nm, inp.length_nm

@@ -85,7 +85,7 @@ class Enroute:
                 masks, legs, speeds = [], [], []
                 target_alt = np.minimum(inp.step_altitude_ft[rows, nxt], max_alt)
                 failures = run.status.n_failed
-                st = self._step_climb(st, target_alt, due)
+                st = step_climb(run, st, target_alt, due, self._log, self._next.copy())
                 if run.status.n_failed != failures:  # the step climb went wrong
                     failed = due & ~run.status.alive
                     self._error_nm = np.where(failed, st.distance_nm, self._error_nm)
@@ -128,33 +128,6 @@ class Enroute:
             failed = mask & ~run.status.alive
             self._error_nm = np.where(failed, st.distance_nm, self._error_nm)
         return speed
-
-    def _step_climb(self, st: FlightState, target_ft: np.ndarray, due: np.ndarray) -> FlightState:
-        """A step climb at the climb schedule: the IAS a cruise holds there (the climb IAS,
-        capped by VMO) up to its crossover with the climb Mach, then the climb Mach."""
-        run, inp, log = self._run, self._run.inputs, self._log
-        vmo_kt = float(run.pdb.aircraft.vmo_kt)
-        ias = cruise_ias_cap_kt(inp.climb_ias_kt, inp.low_climb_ias_kt, vmo_kt, st.altitude_ft)
-        crossover_ft = run.crossover_ft(ias, inp.climb_mach, due)
-        below = due & (st.altitude_ft < crossover_ft)
-        to_ft = np.minimum(crossover_ft, target_ft)
-        step = self._next.copy()
-        st = walk(
-            run, run.pdb.climb_ias, "step_climb", Schedule.IAS, ias, st, to_ft, below, log, step
-        )
-        mach = inp.climb_mach
-        return walk(
-            run,
-            run.pdb.climb_mach,
-            "step_climb",
-            Schedule.MACH,
-            mach,
-            st,
-            target_ft,
-            due,
-            log,
-            step,
-        )
 
     def _legs(
         self,
@@ -310,6 +283,30 @@ class Enroute:
         del cols["flow"], cols["gs"]
         log_legs(log, [partial], [cols], [(shown, schedule)])
         return end, flown
+
+
+def step_climb(
+    run: Run,
+    st: FlightState,
+    target_ft: np.ndarray,
+    due: np.ndarray,
+    log: Log,
+    step: np.ndarray | int = -1,
+) -> FlightState:
+    """A step climb of the flights in `due` at the climb schedule: the IAS a cruise holds there
+    (the climb IAS, capped by VMO) up to its crossover with the climb Mach, then the climb
+    Mach; its rows carry the step's number (`step`)."""
+    inp = run.inputs
+    vmo_kt = float(run.pdb.aircraft.vmo_kt)
+    ias = cruise_ias_cap_kt(inp.climb_ias_kt, inp.low_climb_ias_kt, vmo_kt, st.altitude_ft)
+    crossover_ft = run.crossover_ft(ias, inp.climb_mach, due)
+    below = due & (st.altitude_ft < crossover_ft)
+    to_ft = np.minimum(crossover_ft, target_ft)
+    st = walk(run, run.pdb.climb_ias, "step_climb", Schedule.IAS, ias, st, to_ft, below, log, step)
+    mach = inp.climb_mach
+    return walk(
+        run, run.pdb.climb_mach, "step_climb", Schedule.MACH, mach, st, target_ft, due, log, step
+    )
 
 
 def _first_of_run(flight: np.ndarray, step: np.ndarray) -> np.ndarray:

@@ -31,6 +31,14 @@ class IsaSampler:
         """Every flight has one deviation for its whole route (and at every altitude)."""
         return self.at_nm.shape[1] == 1 and self.field is None
 
+    @property
+    def varies(self) -> np.ndarray:
+        """Per flight: its deviation changes along the route (a profile, or a field)."""
+        out = np.isfinite(self.at_nm[:, 1:]).any(axis=1)
+        if self.field is not None and len(self.field.rows):
+            out[self.field.rows] = True
+        return out
+
     def at(
         self,
         distance_nm: np.ndarray,
