@@ -23,6 +23,9 @@ from vnav_cli.wind import ground_speed_kt
 MAX_TOD_ITERATIONS = 30
 #: A rough descent gradient (nm per 1,000 ft) used only to guess the cruise length up front.
 _DESCENT_NM_PER_1000_FT = 3.2
+#: A rough step climb length (nm per 1,000 ft), only to guess which steps end before the TOD
+#: (a heavy aircraft near its ceiling climbs a 2,000 ft step at 500-1,000 ft/min: 15-30 nm).
+_STEP_CLIMB_NM_PER_1000_FT = 10.0
 #: How the descent's length grows with the TOD weight, d ln(distance) / d ln(weight): 0.18 to
 #: 0.56 over the batch benchmark's flights of the shipped PDBs (A320, A333, B738, E190), median
 #: 0.37. Only for the first TOD estimate, which the closing passes correct.
@@ -87,10 +90,13 @@ def fly(run: Run) -> Attempt:
 
 def _steps_before_descent(run: Run, toc: FlightState) -> np.ndarray:
     """Which step climbs (flights x steps) seem to be flown: those after the TOC that leave
-    room for a rough descent from their altitude."""
+    room for a rough step climb and a rough descent from its altitude after them."""
     inp = run.inputs
-    room_nm = inp.length_nm[:, None] - _rough_descent_nm(_step_ft(run))
-    return (inp.step_at_nm > toc.distance_nm[:, None]) & (inp.step_at_nm < room_nm)
+    step_ft = _step_ft(run)
+    below_ft = np.concatenate([toc.altitude_ft[:, None], step_ft[:, :-1]], axis=1)
+    climb_nm = np.maximum(step_ft - below_ft, 0.0) / BAND_FT * _STEP_CLIMB_NM_PER_1000_FT
+    room_nm = inp.length_nm[:, None] - _rough_descent_nm(step_ft)
+    return (inp.step_at_nm > toc.distance_nm[:, None]) & (inp.step_at_nm + climb_nm < room_nm)
 
 
 def _step_ft(run: Run) -> np.ndarray:
