@@ -328,3 +328,21 @@ def test_build_force_rebuilds_a_pdb_folder_that_holds_a_readme(tmp_path: Path) -
     (folder / "holdng.csv").write_text("x\n")
     code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(folder), "--force")
     assert code == 2 and "holds holdng.csv" in err and "Traceback" not in err, (out, err)
+
+
+def test_info_shows_a_pdb_s_own_text_with_control_characters_escaped(tmp_path: Path) -> None:
+    """An aircraft.yaml's description, source and license are the PDB author's text: a terminal
+    escape or a line break in them is shown escaped, on one line, as `pdb list` shows it."""
+    folder = plain_copy(ROOT / "pdb" / "E190", tmp_path / "E190")
+    yaml_path = folder / "aircraft.yaml"
+    text = yaml_path.read_text(encoding="utf-8")
+    for key in ("description", "source", "license"):
+        text = re.sub(
+            rf"^{key}:.*$", f'{key}: "x\\\\e[31m{key}\\\\e[0m\\\\ny"', text, count=1, flags=re.M
+        )
+    yaml_path.write_text(text, encoding="utf-8")
+    code, out, err = run("pdb", "info", str(folder))
+    assert code == 0, err
+    assert "\x1b" not in out
+    for key in ("description", "source", "license"):
+        assert f"x\\x1b[31m{key}\\x1b[0m\\ny" in out, out

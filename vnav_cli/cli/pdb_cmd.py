@@ -72,10 +72,11 @@ def info_cmd(name: str) -> None:
 
     p = load_pdb(name)
     ac = p.aircraft
-    click.echo(f"{ac.name}: {ac.description}")
-    click.echo(f"folder:  {p.path}")
-    click.echo(f"source:  {ac.source}")
-    click.echo(f"license: {ac.license}")
+    # (the PDB's own text, as `pdb list` shows it: on one line, control characters escaped)
+    click.echo(f"{show(ac.name)}: {show(ac.description)}")
+    click.echo(f"folder:  {show(p.path)}")
+    click.echo(f"source:  {show(ac.source)}")
+    click.echo(f"license: {show(ac.license)}")
     limits = [
         ("mtow_kg", ac.mtow_kg),
         ("oew_kg", ac.oew_kg),
