@@ -124,3 +124,15 @@ def test_one_exit_status_scheme_for_every_command(tmp_path: Path) -> None:
     assert run("pdb", "info", "NOSUCH")[0] == 2
     code, out, _ = run("--help")
     assert code == 0 and "Exit status" in out and "bad usage or bad input" in out
+
+
+def test_set_from_the_environment_is_one_key_value_a_line() -> None:
+    """VNAV_COST_SET gives --set values one a line: a value may hold spaces (click's default
+    split at every space cut `name=My flight` into `name=My` and `flight`, an error)."""
+    env = {"VNAV_COST_SET": "name=Montreal - Vancouver\n\ncruise_mach=0.79\n"}
+    result = CliRunner().invoke(cli, ["cost", str(E190), "--format", "json"], env=env)
+    assert result.exit_code == 0, result.stderr
+    got = flight(result.stdout)
+    assert got["name"] == "Montreal - Vancouver"
+    code, out, _ = run("cost", str(E190), "--format", "json", "--set", "cruise_mach=0.79")
+    assert code == 0 and got["totals"] == flight(out)["totals"]

@@ -19,6 +19,21 @@ from vnav_cli.cli.completion import complete_pdb, complete_plan
 PLAN_SUFFIXES = (".yaml", ".yml")
 
 
+class KeyValue(click.ParamType):
+    """A --set KEY=VALUE. From its environment variable (VNAV_COST_SET, ...) one a line: a
+    value may hold spaces (`name=Montreal - Vancouver`, `via=[CYWG, KORD]`), which click's
+    default, a split at every space, would have cut into pieces."""
+
+    name = "KEY=VALUE"
+    envvar_list_splitter = "\n"
+
+    def split_envvar_value(self, rv: str) -> list[str]:
+        return [line for line in rv.splitlines() if line.strip()]
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        return value
+
+
 def plan_value_options(command: Callable[..., Any]) -> Callable[..., Any]:
     """--aircraft, --weight-kg and --set KEY=VALUE (repeatable)."""
     for decorator in reversed(
@@ -37,9 +52,11 @@ def plan_value_options(command: Callable[..., Any]) -> Callable[..., Any]:
                 "--set",
                 "sets",
                 multiple=True,
+                type=KeyValue(),
                 metavar="KEY=VALUE",
                 help="A plan key's value (any key of docs/flight-plan.md, e.g. cruise_mach=0.79 "
-                "or 'via=[CYWG]'), over the plan file's; repeatable.",
+                "or 'via=[CYWG]'), over the plan file's; repeatable (from the environment "
+                "variable, one KEY=VALUE a line).",
             ),
         )
     ):
