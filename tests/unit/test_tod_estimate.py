@@ -97,3 +97,31 @@ def test_flights_along_an_isa_profile_close_at_the_first_pass(
 
     errors = _first_pass_errors_nm(monkeypatch, "a321-kjfk-klax.yaml", plans)
     assert _closed(errors) == 1.0, np.round(errors, 3)
+
+
+class _Length:
+    """A route of another length (its track and positions as the route's own)."""
+
+    def __init__(self, route: Any, length_nm: float) -> None:
+        self._route, self.length_nm = route, length_nm
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._route, name)
+
+
+@pytest.mark.parametrize(("length_nm", "flown_ft"), [(317.0, 37000.0), (312.0, 36000.0)])
+def test_a_route_that_fits_along_an_isa_profile_is_flown_at_its_altitude(
+    length_nm: float, flown_ft: float
+) -> None:
+    """An ISA from +15 C at the origin to -10 C at 400 nm: the descent's length was estimated
+    at the origin's deviation, 1.2 nm too long, and a 317 nm route that the engine closes at
+    FL370 was flown at FL360 as "too short" for FL370. Now the estimate takes the descent where
+    it is flown, and a route that fits only within FIT_SLACK_NM is tried all the same."""
+    base, pdb = read_plan(ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml")
+    plan = replace(base, cruise_altitude_ft=37000.0, isa_profile=((0.0, 15.0), (400.0, -10.0)))
+    route = _Length(build_route(base.places()), length_nm)
+    (result,) = cost_many(pdb, [plan], [route])
+    assert isinstance(result, FlightResult)
+    assert result.cruise_altitude_ft == flown_ft
+    too_short = [w for w in result.warnings if "too short for the planned cruise" in w]
+    assert bool(too_short) == (flown_ft < 37000.0)

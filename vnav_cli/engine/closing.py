@@ -21,7 +21,13 @@ from vnav_cli.errors import VnavError
 from vnav_cli.wind import ground_speed_kt
 
 MAX_TOD_ITERATIONS = 30
-#: A rough descent gradient (nm per 1,000 ft) used only to guess the cruise length up front.
+#: A route whose climb and estimated descent need up to this much more than its length (nm)
+#: is tried at the altitude all the same: the estimate is off by 0.1-0.5 nm (more along an ISA
+#: profile or in a wind), and a route it wrongly judged too short would be flown lower. One
+#: that does not fit ends its first pass with no room (a TOD at the TOC), as before.
+FIT_SLACK_NM = 1.0
+#: A rough descent gradient (nm per 1,000 ft): the first guess of the cruise length, of where a
+#: descent is flown and of which step climbs end before it.
 _DESCENT_NM_PER_1000_FT = 3.2
 #: A rough step climb length (nm per 1,000 ft), only to guess which steps end before the TOD
 #: (a heavy aircraft near its ceiling climbs a 2,000 ft step at 500-1,000 ft/min: 15-30 nm).
@@ -65,14 +71,16 @@ def fly(run: Run) -> Attempt:
     # at its real place, by the descents that close the flight.
     flown = _steps_before_descent(run, toc)
     est = _estimate_descent(run, toc, flown)
-    # Does the route fit this cruise altitude: the climb and the descent from it fit in it. A
+    # Does the route fit this cruise altitude: the climb and the descent from it fit in it, to
+    # within FIT_SLACK_NM (the closing passes decide a route that fits only as estimated). A
     # descent from a step's altitude is longer: a route that fits it fits the TOC altitude's.
     needed = toc.distance_nm + est.descent_nm
-    recheck = flown.any(axis=1) & (needed > inp.length_nm)
+    room_nm = inp.length_nm + FIT_SLACK_NM
+    recheck = flown.any(axis=1) & ~(needed <= room_nm)
     if recheck.any():
         from_toc = _estimate_descent(run, toc, np.zeros_like(flown), recheck)
         needed = np.where(recheck, toc.distance_nm + from_toc.descent_nm, needed)
-    fits = run.status.alive & (needed <= inp.length_nm)
+    fits = run.status.alive & (needed <= room_nm)
     before = list(run.status.warnings)  # (Status.warn makes a new list: these stay as they are)
     enroute = Enroute(run, toc, fits)
     enroute_warnings = [w[len(b) :] for w, b in zip(run.status.warnings, before, strict=True)]
@@ -96,7 +104,10 @@ def _steps_before_descent(run: Run, toc: FlightState) -> np.ndarray:
     below_ft = np.concatenate([toc.altitude_ft[:, None], step_ft[:, :-1]], axis=1)
     climb_nm = np.maximum(step_ft - below_ft, 0.0) / BAND_FT * _STEP_CLIMB_NM_PER_1000_FT
     room_nm = inp.length_nm[:, None] - _rough_descent_nm(step_ft)
-    return (inp.step_at_nm > toc.distance_nm[:, None]) & (inp.step_at_nm + climb_nm < room_nm)
+    after_toc = inp.step_at_nm > toc.distance_nm[:, None]
+    ends_in_time = inp.step_at_nm + climb_nm < room_nm
+    # (in order, as the engine flies them: none after the first that does not end in time)
+    return after_toc & np.logical_and.accumulate(ends_in_time | ~after_toc, axis=1)
 
 
 def _step_ft(run: Run) -> np.ndarray:
@@ -115,7 +126,7 @@ class _Estimate:
     descent_nm: np.ndarray
     rough_nm: np.ndarray  # the rough descent the weight was estimated for
     tod_kg: np.ndarray
-    kg_per_nm: np.ndarray  # the fuel of the cruise's last nm over the ground
+    kg_per_nm: np.ndarray  # fuel per ground nm as the cruise ends (its last piece's flow / GS)
 
     def corrected_nm(self) -> np.ndarray:
         """The descent corrected for the weight it really begins at: the cruise ends where this
@@ -129,7 +140,7 @@ class _Estimate:
 def _estimate_descent(
     run: Run, toc: FlightState, flown: np.ndarray, mask: np.ndarray | None = None
 ) -> _Estimate:
-    """A descent from the TOC altitude, or from the last step in flown, at the weight estimated
+    """A descent from the TOC altitude, or from the highest step in flown, at the weight estimated
     for a rough descent from there (the flights in mask; by default all alive ones)."""
     inp, m = run.inputs, run.m
     active = run.status.alive.copy() if mask is None else run.status.alive & mask
@@ -153,8 +164,8 @@ def _estimate_tod(
     run: Run, toc: FlightState, flown: np.ndarray, tod_nm: np.ndarray
 ) -> tuple[FlightState, np.ndarray]:
     """A guess of the state at a TOD at tod_nm (its weight, and through a field its time), and
-    the fuel of the cruise's last nm: from the TOC a cruise at the TOC altitude and, after each
-    step climb in flown, at the step's, each part at the fuel flow of its mid-point weight."""
+    the fuel per ground nm as the cruise ends: from the TOC a cruise at the TOC altitude and,
+    after each step climb in flown, at the step's, each at the flow of its mid-point weight."""
     alive = run.status.alive
     # a guess: what goes wrong in it is found, at its real place, by the cruise and descents
     run = run.with_status(Status(run.m))
@@ -178,7 +189,7 @@ def _cruise_estimate(
 ) -> tuple[FlightState, np.ndarray]:
     """A cruise of the flights in mask from st to to_nm at st's altitude (_cruise_piece), in
     pieces where the wind or the ISA deviation changes along the route, and the fuel of its
-    last nm over the ground. The others stay at st."""
+    end, per ground nm. The others stay at st."""
     inp = run.inputs
     if inp.wind.uniform and inp.isa.constant:
         return _cruise_piece(run, mask, st, to_nm)
@@ -201,13 +212,14 @@ def _cruise_piece(
     run: Run, mask: np.ndarray, st: FlightState, to_nm: np.ndarray
 ) -> tuple[FlightState, np.ndarray]:
     """A cruise of the flights in mask from st to to_nm at st's altitude, in one piece at the
-    flow of its mid-point weight, in the ISA deviation and wind of its mid-point (through a field,
-    as at its start), and the fuel of its last nm over the ground. The others stay at st."""
+    flow of its mid-point weight, in the ISA deviation and wind of its mid-point (through a
+    field, as at its start's time), and its fuel per ground nm (that flow over that ground
+    speed). The others stay at st (and are sampled there: their to_nm may be +inf)."""
     inp, table = run.inputs, run.pdb.cruise_mach
     alt_ft, weight_kg = st.altitude_ft, st.weight_kg
     mach, _shown, _schedule = run.cruise_speed(alt_ft)
-    cruise_nm = to_nm - st.distance_nm
-    cruising = mask & (cruise_nm > 0.0)
+    cruise_nm = np.where(mask, to_nm - st.distance_nm, 0.0)
+    cruising = cruise_nm > 0.0
     mid_nm = st.distance_nm + 0.5 * np.maximum(cruise_nm, 0.0)
     isa = run.isa_at(mid_nm, alt_ft, st.elapsed_s)
     gs = atm.mach_to_tas_kt(mach, alt_ft, isa)
