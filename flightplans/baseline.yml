@@ -382,18 +382,18 @@ plans:
     - {cost_kg: 56.85, distance_nm: 4.63, fuel_kg: 56.85, phase: acceleration, time_min: 0.878}
     - {cost_kg: 809.5, distance_nm: 94.25, fuel_kg: 809.5, phase: climb_ias, time_min: 14.897}
     - {cost_kg: 212.38, distance_nm: 27.08, fuel_kg: 212.38, phase: climb_mach, time_min: 4.604}
-    - {cost_kg: 9331.5, distance_nm: 1748.69, fuel_kg: 9331.5, phase: cruise, time_min: 291.091}
+    - {cost_kg: 9331.7, distance_nm: 1748.73, fuel_kg: 9331.7, phase: cruise, time_min: 291.098}
     - {cost_kg: 10.89, distance_nm: 7.81, fuel_kg: 10.89, phase: descent_mach, time_min: 1.28}
     - {cost_kg: 89.73, distance_nm: 59.43, fuel_kg: 89.73, phase: descent_ias, time_min: 9.467}
     - {cost_kg: 12.12, distance_nm: 5.91, fuel_kg: 12.12, phase: deceleration, time_min: 1.121}
     - {cost_kg: 79.71, distance_nm: 31.47, fuel_kg: 79.71, phase: descent_ias_250, time_min: 6.866}
     totals:
-      cost_kg: 10834.32
-      distance_nm: 1993.86
-      fuel_kg: 10834.32
-      time_min: 333.376
+      cost_kg: 10834.53
+      distance_nm: 1993.9
+      fuel_kg: 10834.53
+      time_min: 333.383
       toc_nm: 140.56
-      tod_nm: 1889.25
+      tod_nm: 1889.29
   e190-cyul-cyvr-headwind.yaml:
     aircraft: E190
     phases:

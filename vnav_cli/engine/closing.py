@@ -9,16 +9,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vnav_cli import atmosphere as atm
 from vnav_cli.engine.assemble import with_times
 from vnav_cli.engine.climb import climb
+from vnav_cli.engine.cruise import cruise_leg
 from vnav_cli.engine.descent import descend
 from vnav_cli.engine.enroute import Enroute, step_climb
 from vnav_cli.engine.log import Discard, Kept, Log, Rows
 from vnav_cli.engine.run import BAND_FT, START_ALTITUDE_FT, Run
 from vnav_cli.engine.state import FlightState, Status
 from vnav_cli.errors import VnavError
-from vnav_cli.wind import ground_speed_kt
 
 MAX_TOD_ITERATIONS = 30
 #: A route whose climb and estimated descent need up to this much more than its length (nm)
@@ -211,33 +210,17 @@ def _cruise_estimate(
 def _cruise_piece(
     run: Run, mask: np.ndarray, st: FlightState, to_nm: np.ndarray
 ) -> tuple[FlightState, np.ndarray]:
-    """A cruise of the flights in mask from st to to_nm at st's altitude, in one piece at the
-    flow of its mid-point weight, in the ISA deviation and wind of its mid-point (through a
-    field, as at its start's time), and its fuel per ground nm (that flow over that ground
-    speed). The others stay at st (and are sampled there: their to_nm may be +inf)."""
-    inp, table = run.inputs, run.pdb.cruise_mach
-    alt_ft, weight_kg = st.altitude_ft, st.weight_kg
-    mach, _shown, _schedule = run.cruise_speed(alt_ft)
-    cruise_nm = np.where(mask, to_nm - st.distance_nm, 0.0)
-    cruising = cruise_nm > 0.0
-    mid_nm = st.distance_nm + 0.5 * np.maximum(cruise_nm, 0.0)
-    isa = run.isa_at(mid_nm, alt_ft, st.elapsed_s)
-    gs = atm.mach_to_tas_kt(mach, alt_ft, isa)
-    if not inp.wind.calm:
-        along, cross = inp.wind.at(mid_nm, alt_ft, st.elapsed_s)
-        gs = np.where(cruising, np.maximum(ground_speed_kt(gs, along, cross), 1.0), gs)
-    hours = cruise_nm / gs
-    floor_kg = max(run.oew_kg, float(table.bounds("weight_kg")[0]))
-    (ff,) = run.lookup(table, [mach, weight_kg, isa, alt_ft], cruising)
-    mid_kg = np.maximum(weight_kg - 0.5 * ff * hours, floor_kg)
-    (ff,) = run.lookup(table, [mach, mid_kg, isa, alt_ft], cruising)
-    end = FlightState(
-        np.where(cruising, to_nm, st.distance_nm),
-        alt_ft,
-        np.where(cruising, np.maximum(weight_kg - ff * hours, floor_kg), weight_kg),
-        None if st.elapsed_s is None else st.elapsed_s + np.where(cruising, 3600.0 * hours, 0.0),
-    )
-    return end, np.where(cruising, ff / gs, 0.0)
+    """A cruise of the flights in mask from st to to_nm at st's altitude as one cruise leg
+    (cruise.cruise_leg: the flow at its mid-point weight, the ISA deviation and wind there),
+    its weight held at the PDB's lowest, and its fuel per ground nm. The others stay at st
+    (their to_nm may be +inf). run's status is the estimate's own: what fails is ignored."""
+    mach, _shown, _schedule = run.cruise_speed(st.altitude_ft)
+    cruising = mask & (to_nm > st.distance_nm)
+    cols, end = cruise_leg(run, st, np.where(cruising, to_nm, st.distance_nm), cruising, mach)
+    floor_kg = max(run.oew_kg, float(run.pdb.cruise_mach.bounds("weight_kg")[0]))
+    weight_kg = np.where(cruising, np.maximum(end.weight_kg, floor_kg), st.weight_kg)
+    at_end = FlightState(end.distance_nm, st.altitude_ft, weight_kg, end.elapsed_s)
+    return at_end, np.where(cruising, cols["flow"] / cols["gs"], 0.0)
 
 
 def _close(
