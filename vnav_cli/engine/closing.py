@@ -191,36 +191,45 @@ def _cruise_estimate(
     end, per ground nm. The others stay at st."""
     inp = run.inputs
     if inp.wind.uniform and inp.isa.constant:
-        return _cruise_piece(run, mask, st, to_nm)
+        return _cruise_piece(run, mask, st, to_nm)[:2]
     varies = inp.wind.varies | inp.isa.varies
     if not varies.any():
-        return _cruise_piece(run, mask, st, to_nm)
+        return _cruise_piece(run, mask, st, to_nm)[:2]
     from_nm = st.distance_nm
     length_nm = np.where(mask, np.maximum(to_nm - from_nm, 0.0), 0.0)
     n = np.where(varies, np.maximum(np.ceil(length_nm / _ESTIMATE_PIECE_NM), 1.0), 1.0)
     kg_per_nm = np.zeros(run.m)
+    gs_kt = None  # the piece before's ground speed (through a field, it places the mid-time)
     for k in range(int(n.max(initial=1.0))):
         go = mask & (k < n)
         end_nm = np.where(k + 1 >= n, to_nm, from_nm + length_nm * ((k + 1) / n))
-        st, last = _cruise_piece(run, go, st, end_nm)
+        st, last, gs_kt = _cruise_piece(run, go, st, end_nm, gs_kt)
         kg_per_nm = np.where(go, last, kg_per_nm)
     return st, kg_per_nm
 
 
 def _cruise_piece(
-    run: Run, mask: np.ndarray, st: FlightState, to_nm: np.ndarray
-) -> tuple[FlightState, np.ndarray]:
+    run: Run,
+    mask: np.ndarray,
+    st: FlightState,
+    to_nm: np.ndarray,
+    gs_estimate_kt: np.ndarray | None = None,
+) -> tuple[FlightState, np.ndarray, np.ndarray]:
     """A cruise of the flights in mask from st to to_nm at st's altitude as one cruise leg
-    (cruise.cruise_leg: the flow at its mid-point weight, the ISA deviation and wind there),
-    its weight held at the PDB's lowest, and its fuel per ground nm. The others stay at st
-    (their to_nm may be +inf). run's status is the estimate's own: what fails is ignored."""
+    (cruise.cruise_leg: the flow at its mid-point weight, the ISA deviation and wind there;
+    gs_estimate_kt as cruise_leg's), its weight held at the PDB's lowest, its fuel per ground
+    nm and its ground speed. The others stay at st (their to_nm may be +inf). run's status is
+    the estimate's own: what fails in it is ignored."""
     mach, _shown, _schedule = run.cruise_speed(st.altitude_ft)
     cruising = mask & (to_nm > st.distance_nm)
-    cols, end = cruise_leg(run, st, np.where(cruising, to_nm, st.distance_nm), cruising, mach)
+    end_nm = np.where(cruising, to_nm, st.distance_nm)
+    if gs_estimate_kt is not None:
+        gs_estimate_kt = np.where(gs_estimate_kt > 0.0, gs_estimate_kt, 1.0)
+    cols, end = cruise_leg(run, st, end_nm, cruising, mach, gs_estimate_kt=gs_estimate_kt)
     floor_kg = max(run.oew_kg, float(run.pdb.cruise_mach.bounds("weight_kg")[0]))
     weight_kg = np.where(cruising, np.maximum(end.weight_kg, floor_kg), st.weight_kg)
     at_end = FlightState(end.distance_nm, st.altitude_ft, weight_kg, end.elapsed_s)
-    return at_end, np.where(cruising, cols["flow"] / cols["gs"], 0.0)
+    return at_end, np.where(cruising, cols["flow"] / cols["gs"], 0.0), cols["gs"]
 
 
 def _close(
