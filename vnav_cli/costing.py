@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
-from vnav_cli.engine.api import cost_flight
+from vnav_cli.engine.api import cost_flight, cost_many
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import VnavError, one_line
 from vnav_cli.overrides import Override
@@ -20,12 +20,17 @@ def load_flight(
     """The plan in YAML text (`source` names it in error messages), with the values of
     `overrides` in place of the text's, the PDB it flies and its route (checked against it)."""
     plan, pdb = parse_plan(text, source, overrides=overrides)
+    return plan, pdb, routed(plan, source, overrides)
+
+
+def routed(plan: FlightPlan, source: str, overrides: Sequence[Override] = ()) -> Route:
+    """The route of a checked plan, checked against it (its steps on the route, its length)."""
     try:
         route = build_route(plan.places())
         check_against_route(plan, route.length_nm)
     except VnavError as exc:
         raise named(exc, source, overrides) from None
-    return plan, pdb, route
+    return route
 
 
 def alternate_route(plan: FlightPlan) -> Route | None:
@@ -63,10 +68,49 @@ def trip_plan(pdb: Any, plan: FlightPlan, route: Route) -> FlightPlan:
     )
 
 
+def cost_items(
+    items: Sequence[tuple[FlightPlan, Any, Route]],
+    route_of: Callable[[tuple[Any, ...]], Route] = build_route,
+) -> list[FlightResult | VnavError]:
+    """Cost (plan, PDB, route) items, in order: each gives a FlightResult or the VnavError it
+    raised. The flights of each PDB are costed together (engine.api.cost_many), those with
+    zfw_kg through their fuel plans (`route_of` builds their alternates' routes)."""
+    out: list[Any] = [None] * len(items)
+    groups: dict[int, list[int]] = {}
+    for index, (_plan, pdb, _route) in enumerate(items):
+        groups.setdefault(id(pdb), []).append(index)
+    for indices in groups.values():
+        pdb = items[indices[0]][1]
+        plain = [i for i in indices if items[i][0].zfw_kg is None]
+        plans = [items[i][0] for i in plain]
+        routes = [items[i][2] for i in plain]
+        for i, result in zip(plain, cost_many(pdb, plans, routes), strict=True):
+            out[i] = result
+        planned = [i for i in indices if items[i][0].zfw_kg is not None]
+        if planned:
+            from vnav_cli.fuel_plan import plan_many
+
+            plans = [items[i][0] for i in planned]
+            alternates = [
+                None if p.alternate is None else route_of((p.destination, p.alternate))
+                for p in plans
+            ]
+            fuel_plans = plan_many(pdb, plans, [items[i][2] for i in planned], alternates)
+            for i, result in zip(planned, fuel_plans, strict=True):
+                out[i] = result
+    return out
+
+
 def cost_plan_text(text: str, source: str, overrides: Sequence[Override] = ()) -> FlightResult:
     """Cost one flight plan given as YAML text (`source` names it in error messages), with
     the values of `overrides` in place of the text's."""
-    plan, pdb, route = load_flight(text, source, overrides)
+    return cost_checked(*load_flight(text, source, overrides), source, overrides)
+
+
+def cost_checked(
+    plan: FlightPlan, pdb: Any, route: Route, source: str, overrides: Sequence[Override] = ()
+) -> FlightResult:
+    """One checked plan costed (with zfw_kg through its fuel plan); its error named."""
     try:
         if plan.zfw_kg is not None:
             return fuel_plan_flight(pdb, plan, route)

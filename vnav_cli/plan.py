@@ -208,7 +208,10 @@ def _what(value: Any) -> str:
         return "a list"
     if isinstance(value, dict):
         return "a mapping"
-    return f"the number {str(value)[:20]}"
+    if isinstance(value, int | float):
+        return f"the number {str(value)[:20]}"
+    # (only a mapping made in Python holds other values: vnav_cli.api, plan_from_mapping)
+    return f"a value of Python type {type(value).__name__}"
 
 
 @dataclass(frozen=True)

@@ -74,9 +74,6 @@ def _route(places: tuple[Any, ...]) -> Any:
     return build_route(places)
 
 
-_route_of = _route  # _cost_plans names its items' routes `_route`
-
-
 def warm(job: BatchJob) -> None:
     """Load once, in a fresh worker, what its first chunk would: the engine, the geodesic
     solver, the airport index (when the routes or the template name airports) and the template
@@ -162,33 +159,10 @@ def _one_line(message: str) -> str:
 
 
 def _cost_plans(items: Sequence[tuple[Any, Any, Any]]) -> list[Any]:
-    """Cost (plan, PDB, route) items: each gives a FlightResult or the VnavError it raised."""
-    from vnav_cli.engine.api import cost_many
+    """Cost (plan, PDB, route) items (vnav_cli.costing.cost_items, the Python API's too)."""
+    from vnav_cli.costing import cost_items
 
-    out: list[Any] = [None] * len(items)
-    groups: dict[int, list[int]] = {}
-    for index, (_plan, pdb, _route) in enumerate(items):
-        groups.setdefault(id(pdb), []).append(index)
-    for indices in groups.values():
-        pdb = items[indices[0]][1]
-        plain = [i for i in indices if items[i][0].zfw_kg is None]
-        plans = [items[i][0] for i in plain]
-        routes = [items[i][2] for i in plain]
-        for i, result in zip(plain, cost_many(pdb, plans, routes), strict=True):
-            out[i] = result
-        planned = [i for i in indices if items[i][0].zfw_kg is not None]
-        if planned:
-            from vnav_cli.fuel_plan import plan_many
-
-            plans = [items[i][0] for i in planned]
-            alternates = [
-                None if p.alternate is None else _route_of((p.destination, p.alternate))
-                for p in plans
-            ]
-            fuel_plans = plan_many(pdb, plans, [items[i][2] for i in planned], alternates)
-            for i, result in zip(planned, fuel_plans, strict=True):
-                out[i] = result
-    return out
+    return cost_items(items, _route)
 
 
 def input_cells(row: RouteRow, job: BatchJob) -> dict[str, Any]:

@@ -11,8 +11,6 @@ import click
 
 from vnav_cli.cli.numbers import DecimalRange, plain_number
 
-#: The most initial altitude x Mach cells one optimisation may search (bounded work).
-MAX_CELLS = 2000
 # (re.ASCII: the digits 0-9, not ٣ or ４, which float() would read)
 _ALTITUDES = re.compile(
     r"^\s*(FL)?\s*(\d{1,5})\s*(?:-\s*(FL)?\s*(\d{1,5})\s*)?$", re.IGNORECASE | re.ASCII
@@ -187,7 +185,7 @@ def search_grid(
     flight_levels: str,
 ) -> Any:
     """The SearchGrid of the search options; UsageError for a combination that cannot be."""
-    from vnav_cli.planning.optimize import SearchGrid, mach_range
+    from vnav_cli.planning.optimize import MAX_CELLS, SearchGrid, mach_range
 
     step_ft = None if steps == "none" else float(steps)
     if flight_levels == "semicircular" and step_ft == 1000.0:
@@ -209,7 +207,7 @@ def search_grid(
             f"{n_levels} altitudes x {len(machs)} Mach numbers is more than {MAX_CELLS} "
             "candidates a plan: narrow --altitudes or --mach, or raise --mach-step"
         )
-    return SearchGrid(
+    grid = SearchGrid(
         low_ft=altitudes[0],
         high_ft=altitudes[1],
         machs=machs,
@@ -218,3 +216,7 @@ def search_grid(
         step_every_nm=step_every_nm,
         flight_levels=flight_levels,
     )
+    problem = grid.problem()  # (the options above say it first, of themselves)
+    if problem is not None:
+        raise click.UsageError(f"the search grid: {problem}")
+    return grid

@@ -34,6 +34,7 @@ is.
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 import re
 from collections import Counter
@@ -88,6 +89,40 @@ class SearchGrid:
     flight_levels: str = "any"
     #: Stop stepping from a prefix once its step's cost rises (see _Trend); False: every point.
     prune: bool = True
+
+    def problem(self) -> str | None:
+        """What makes this grid one the search cannot take (None: nothing). `vnav optimize`'s
+        options say it of themselves first; this is the rule for a grid made in Python."""
+        finite = (self.low_ft, self.high_ft, self.min_step_nm, self.step_every_nm, *self.machs)
+        if not all(isinstance(v, int | float) and math.isfinite(v) for v in finite):
+            return "every altitude, Mach number and distance must be a finite number"
+        for alt in (self.low_ft, self.high_ft):
+            if alt % 1000.0 or not 3000.0 <= alt <= 60000.0:
+                return f"{alt:g} ft is not a multiple of 1,000 ft from 3,000 to 60,000 ft"
+        if self.high_ft < self.low_ft:
+            return "high_ft is below low_ft"
+        if not self.machs or not all(0.4 <= m <= 0.99 for m in self.machs):
+            return "machs: give at least one Mach number, each from 0.4 to 0.99"
+        if any(b <= a for a, b in itertools.pairwise(self.machs)):
+            return "machs: give each Mach number once, in increasing order"
+        if self.step_ft not in STEP_SIZES_FT:
+            return f"step_ft: {self.step_ft!r} is not one of None (no steps), 1000, 2000, 4000"
+        if not 0.0 <= self.min_step_nm <= 5000.0 or not 10.0 <= self.step_every_nm <= 1000.0:
+            return "min_step_nm must be 0..5000 nm and step_every_nm 10..1000 nm"
+        if self.flight_levels not in ("any", "semicircular"):
+            return f"flight_levels: {self.flight_levels!r} is not 'any' or 'semicircular'"
+        if self.flight_levels == "semicircular" and self.step_ft == 1000.0:
+            return "a step of 1,000 ft leaves the semicircular flight levels"
+        cells = (int((self.high_ft - self.low_ft) // 1000.0) + 1) * len(self.machs)
+        if cells > MAX_CELLS:
+            return f"{cells} altitudes x Mach numbers is more than {MAX_CELLS} candidates"
+        return None
+
+
+#: The step sizes a search may take (None: no step climbs).
+STEP_SIZES_FT = (None, 1000.0, 2000.0, 4000.0)
+#: The most initial altitude x Mach cells one optimisation may search (bounded work).
+MAX_CELLS = 2000
 
 
 @dataclass(frozen=True, order=True)

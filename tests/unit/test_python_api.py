@@ -1,0 +1,175 @@
+"""vnav_cli.api, the Python API: the same figures and messages as the command line."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from vnav_cli import api
+from vnav_cli.costing import cost_plan_text
+from vnav_cli.engine.result import FlightResult
+from vnav_cli.errors import FlightPlanError, VnavError
+
+ROOT = Path(__file__).resolve().parents[2]
+PLANS = ROOT / "flightplans"
+E190 = PLANS / "e190-cyul-cyvr-4.yaml"
+FUEL_PLAN = PLANS / "a320-lfpg-lemd-fuel-plan.yaml"
+BASE = {
+    "aircraft": "E190",
+    "origin": "CYUL",
+    "destination": "CYVR",
+    "weight_kg": 47000,
+    "cruise_altitude_ft": 35000,
+    "cruise_mach": 0.78,
+}
+
+
+def _alone(path: Path) -> FlightResult:
+    return cost_plan_text(path.read_text(encoding="utf-8"), str(path))
+
+
+def test_cost_of_a_file_is_vnav_costs() -> None:
+    for path in (E190, FUEL_PLAN, PLANS / "b738-kjfk-kmia-steps.yaml"):
+        got, want = api.cost(path), _alone(path)
+        assert got.totals == want.totals
+        assert list(got.phases) == list(want.phases)
+        assert got.warnings == want.warnings
+    assert api.cost(str(FUEL_PLAN)).fuel_plan == _alone(FUEL_PLAN).fuel_plan
+
+
+def test_a_mapping_is_checked_and_costed_as_its_file() -> None:
+    given = yaml.safe_load(E190.read_text(encoding="utf-8"))
+    got, want = api.cost(given), api.cost(E190)
+    assert got.totals == want.totals
+    assert [p.fuel_kg for p in got.phases] == [p.fuel_kg for p in want.phases]
+
+
+def test_numpy_numbers_are_the_numbers_they_print_as() -> None:
+    as_numpy = {
+        **BASE,
+        "weight_kg": np.int64(47000),
+        "cruise_mach": np.float32(0.78),
+        "cruise_altitude_ft": np.float64(35000.0),
+        "step_climbs": (
+            {"at_nm": np.int32(900), "altitude_ft": np.int64(37000)},
+        ),  # a tuple, as a list
+    }
+    plain = {**BASE, "step_climbs": [{"at_nm": 900, "altitude_ft": 37000}]}
+    assert api.cost(as_numpy).totals == api.cost(plain).totals
+    assert api.flight(as_numpy).plan.cruise_mach == 0.78
+
+
+def test_cost_many_keeps_order_costs_each_as_alone_and_returns_errors_in_place() -> None:
+    plans = [
+        {**BASE, "cruise_mach": 0.76},
+        FUEL_PLAN,
+        {**BASE, "weight_kg": 60000},
+        ROOT / "no-such-plan.yaml",
+        api.flight(E190),
+        {**BASE, "aircraft": "A320", "origin": "LFPG", "destination": "LEMD", "weight_kg": 64000},
+        {**BASE, "destination": "CYUL"},
+    ]
+    got = api.cost_many(plans)
+    assert len(got) == len(plans)
+    for i in (0, 1, 4, 5):
+        result = got[i]
+        assert isinstance(result, FlightResult)
+        assert result.totals == api.cost(plans[i]).totals
+    assert isinstance(got[2], FlightPlanError)
+    assert str(got[2]).startswith("plans[2]:1: weight_kg: ") and "MTOW" in str(got[2])
+    assert isinstance(got[3], VnavError) and "no-such-plan.yaml" in str(got[3])
+    assert isinstance(got[6], VnavError) and str(got[6]).startswith("plans[6]")
+    assert api.cost_many([]) == []
+
+
+def test_bad_plans_raise_vnav_errors_naming_the_key() -> None:
+    with pytest.raises(FlightPlanError, match=r"^plan:1: bogus: unknown key 'bogus'"):
+        api.cost({**BASE, "bogus": 1})
+    with pytest.raises(FlightPlanError, match=r"^mine:1: weight_kg: .*got a value of Python type"):
+        api.flight({**BASE, "weight_kg": np.array([47000, 48000])}, source="mine")
+    with pytest.raises(FlightPlanError, match=r"weight_kg: nan is not a finite number"):
+        api.cost({**BASE, "weight_kg": float("nan")})
+    with pytest.raises(VnavError, match=re.escape(str(ROOT / "nope.yaml"))):
+        api.cost(ROOT / "nope.yaml")
+    for not_a_plan in (42, None, b"plan.yaml", ["CYUL"]):
+        with pytest.raises(TypeError, match="a plan is a file's path, a mapping"):
+            api.cost(not_a_plan)
+
+
+def test_a_flight_that_cannot_be_flown_raises_its_engine_error_named() -> None:
+    short = {**BASE, "weight_kg": 28500, "origin": "CYUL", "destination": "CYVR"}
+    with pytest.raises(VnavError, match=r"^plan: the weight falls to \d+ kg, below"):
+        api.cost(short)
+
+
+def test_optimize_finds_no_worse_than_the_plan_and_checks_its_grid() -> None:
+    grid = api.SearchGrid(low_ft=33000, high_ft=37000, machs=(0.76, 0.78), step_ft=None)
+    run = api.optimize(E190, cost_index_kg_h=[0, 600], grid=grid)
+    assert [o.cost_index_kg_h for o in run.optima] == [0.0, 600.0]
+    for o in run.optima:
+        assert o.best_result is not None and o.saving_kg is not None
+        assert o.saving_kg >= 0.0
+        assert o.best.profile.altitude_ft in (33000.0, 34000.0, 35000.0, 36000.0, 37000.0)
+    assert api.optimize(E190, 0, grid).optima[0].best == run.optima[0].best
+    bad_grids = {
+        "high_ft is below low_ft": api.SearchGrid(low_ft=39000, high_ft=35000),
+        "from 0.4 to 0.99": api.SearchGrid(machs=(0.78, 1.2)),
+        "in increasing order": api.SearchGrid(machs=(0.78, 0.76)),
+        "step_ft": api.SearchGrid(step_ft=1500.0),
+        "flight_levels": api.SearchGrid(flight_levels="odd"),
+        "semicircular": api.SearchGrid(flight_levels="semicircular", step_ft=1000.0),
+        "finite": api.SearchGrid(min_step_nm=float("nan")),
+        "more than 2000": api.SearchGrid(low_ft=3000, high_ft=60000, machs=tuple(
+            round(0.4 + 0.01 * k, 2) for k in range(40)
+        )),
+    }  # fmt: skip
+    for message, bad in bad_grids.items():
+        with pytest.raises(VnavError, match=f"^the search grid: .*{re.escape(message)}"):
+            api.optimize(E190, 0, bad)
+    for ci in (-1.0, float("inf"), float("nan")):
+        with pytest.raises(VnavError, match="a cost index is a finite number >= 0"):
+            api.optimize(E190, ci, grid)
+    with pytest.raises(VnavError, match="give each one once"):
+        api.optimize(E190, [30, 30], grid)
+
+
+def test_the_default_grid_is_one_the_search_takes() -> None:
+    assert api.SearchGrid().problem() is None
+
+
+def test_the_examples_of_docs_python_api_run() -> None:
+    text = (ROOT / "docs" / "python-api.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.DOTALL)
+    assert len(blocks) == 3
+    import contextlib
+    import io
+    import os
+
+    here = os.getcwd()
+    os.chdir(ROOT)  # (the examples name the sample plans from the project's folder)
+    try:
+        for block in blocks:
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                exec(compile(block, "docs/python-api.md", "exec"), {})
+            assert out.getvalue().strip()
+    finally:
+        os.chdir(here)
+
+
+def test_the_readme_example_prints_what_its_comment_says() -> None:
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    (block,) = re.findall(r"```python\n(.*?)```", text, flags=re.DOTALL)
+    said = re.search(r"# (\d+\.\d kg, \d+\.\d min) \.\.\.", block)
+    assert said is not None
+    import contextlib
+    import io
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        exec(compile(block, "README.md", "exec"), {})
+    assert out.getvalue().splitlines()[0] == said.group(1)
