@@ -30,7 +30,7 @@ from typing import Any, NamedTuple
 from vnav_cli.costing import cost_checked, cost_items, load_flight, named, routed
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import VnavError
-from vnav_cli.plan import FlightPlan, plan_from_mapping
+from vnav_cli.plan import MAX_COST_INDEX_KG_H, FlightPlan, plan_from_mapping
 from vnav_cli.plan import read_plan_text as _read_plan_text
 from vnav_cli.planning.optimize import Optimization, SearchGrid
 from vnav_cli.route import Route
@@ -110,14 +110,18 @@ def optimize(
     if problem is not None:
         raise VnavError(f"the search grid: {problem}")
     if cost_index_kg_h is None:
-        indexes: list[float] = [f.plan.cost_index_kg_h]
+        given: Sequence[Any] = [f.plan.cost_index_kg_h]
     elif isinstance(cost_index_kg_h, int | float):
-        indexes = [float(cost_index_kg_h)]
+        given = [cost_index_kg_h]
     else:
-        indexes = [float(ci) for ci in cost_index_kg_h]
+        given = list(cost_index_kg_h)
+    indexes = [_plain(ci) + 0.0 for ci in given]  # (+ 0.0: -0 is cost index 0)
     for ci in indexes:
-        if not 0.0 <= ci < float("inf"):
-            raise VnavError(f"cost index {ci:g} kg/h: a cost index is a finite number >= 0")
+        if not 0.0 <= ci <= MAX_COST_INDEX_KG_H:
+            raise VnavError(
+                f"cost index {ci:g} kg/h: a cost index is a number from 0 to "
+                f"{MAX_COST_INDEX_KG_H:g} kg/h (an Airbus CI in kg/min is x 60)"
+            )
     if len(set(indexes)) != len(indexes) or not indexes:
         raise VnavError("cost indexes: give each one once, at least one")
     try:

@@ -130,9 +130,10 @@ def test_optimize_finds_no_worse_than_the_plan_and_checks_its_grid() -> None:
     for message, bad in bad_grids.items():
         with pytest.raises(VnavError, match=f"^the search grid: .*{re.escape(message)}"):
             api.optimize(E190, 0, bad)
-    for ci in (-1.0, float("inf"), float("nan")):
-        with pytest.raises(VnavError, match="a cost index is a finite number >= 0"):
+    for ci in (-1.0, float("inf"), float("nan"), 1e9):
+        with pytest.raises(VnavError, match="a cost index is a number from 0 to 60000 kg/h"):
             api.optimize(E190, ci, grid)
+    assert str(api.optimize(E190, -0.0, grid).optima[0].cost_index_kg_h) == "0.0"
     with pytest.raises(VnavError, match="give each one once"):
         api.optimize(E190, [30, 30], grid)
 
