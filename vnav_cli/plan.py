@@ -892,15 +892,21 @@ def decode_plan(data: bytes, source: str) -> str:
         ) from None
 
 
-def read_plan_text(path: Path) -> str:
-    """The text of the plan file at path, read no further than 1 MiB and decoded."""
+def read_plan_text(path: Path, source: str | None = None) -> str:
+    """The text of the plan file at path, read no further than 1 MiB (the path may be a pipe or
+    a device) and decoded; `source` names it in messages (default: the path)."""
+    name = str(path) if source is None else source
+    if path.is_dir():
+        raise FlightPlanError(f"{name}: a folder, not a flight plan file")
     try:
         with path.open("rb") as stream:
             data = stream.read(MAX_PLAN_BYTES + 1)
+    except FileNotFoundError:
+        raise FlightPlanError(f"{name}: no such flight plan file") from None
     except (OSError, ValueError) as exc:
         reason = getattr(exc, "strerror", None) or exc
-        raise FlightPlanError(f"{path}: cannot read the flight plan: {reason}") from None
-    return decode_plan(data, str(path))
+        raise FlightPlanError(f"{name}: cannot read the flight plan: {reason}") from None
+    return decode_plan(data, name)
 
 
 def read_plan(path: Path, load_pdb: Callable[[str], Any] | None = None) -> tuple[FlightPlan, Any]:

@@ -414,8 +414,11 @@ def test_read_plan_refuses_a_file_over_one_mebibyte(tmp_path: Path) -> None:
 
 
 def test_read_plan_reports_a_missing_file_and_bad_text(tmp_path: Path) -> None:
-    with pytest.raises(FlightPlanError, match="cannot read the flight plan"):
+    # (as `vnav cost` says it: the command line reads a plan file through read_plan_text)
+    with pytest.raises(FlightPlanError, match=r"missing.yaml: no such flight plan file$"):
         read_plan(tmp_path / "missing.yaml", FakeLoader())
+    with pytest.raises(FlightPlanError, match=r": a folder, not a flight plan file$"):
+        read_plan(tmp_path, FakeLoader())
     path = tmp_path / "latin1.yaml"
     path.write_bytes(b"aircraft: E190\nname: caf\xe9\n")
     with pytest.raises(FlightPlanError, match=rf"^{path}:2: not UTF-8 text"):

@@ -117,13 +117,13 @@ def test_optimize_finds_no_worse_than_the_plan_and_checks_its_grid() -> None:
     assert api.optimize(E190, 0, grid).optima[0].best == run.optima[0].best
     bad_grids = {
         "high_ft is below low_ft": api.SearchGrid(low_ft=39000, high_ft=35000),
-        "from 0.4 to 0.99": api.SearchGrid(machs=(0.78, 1.2)),
+        "Mach 1.2 is outside 0.4..0.99": api.SearchGrid(machs=(0.78, 1.2)),
         "in increasing order": api.SearchGrid(machs=(0.78, 0.76)),
         "step_ft": api.SearchGrid(step_ft=1500.0),
         "flight_levels": api.SearchGrid(flight_levels="odd"),
         "semicircular": api.SearchGrid(flight_levels="semicircular", step_ft=1000.0),
         "finite": api.SearchGrid(min_step_nm=float("nan")),
-        "more than 2000": api.SearchGrid(low_ft=3000, high_ft=60000, machs=tuple(
+        "is more than 2000 candidates": api.SearchGrid(low_ft=3000, high_ft=60000, machs=tuple(
             round(0.4 + 0.01 * k, 2) for k in range(40)
         )),
     }  # fmt: skip
@@ -131,10 +131,10 @@ def test_optimize_finds_no_worse_than_the_plan_and_checks_its_grid() -> None:
         with pytest.raises(VnavError, match=f"^the search grid: .*{re.escape(message)}"):
             api.optimize(E190, 0, bad)
     for ci in (-1.0, float("inf"), float("nan"), 1e9):
-        with pytest.raises(VnavError, match="a cost index is a number from 0 to 60000 kg/h"):
+        with pytest.raises(VnavError, match=r"^cost index \S+ is outside 0\.\.60000 kg/h"):
             api.optimize(E190, ci, grid)
     assert str(api.optimize(E190, -0.0, grid).optima[0].cost_index_kg_h) == "0.0"
-    with pytest.raises(VnavError, match="give each one once"):
+    with pytest.raises(VnavError, match="30 is given twice; give each once"):
         api.optimize(E190, [30, 30], grid)
 
 
@@ -174,3 +174,79 @@ def test_the_readme_example_prints_what_its_comment_says() -> None:
     with contextlib.redirect_stdout(out):
         exec(compile(block, "README.md", "exec"), {})
     assert out.getvalue().splitlines()[0] == said.group(1)
+
+
+def test_a_mapping_has_a_plan_files_bounds_and_key_rules() -> None:
+    many = [{"lat": 45.0 + 0.001 * k, "lon": -80.0} for k in range(1001)]
+    with pytest.raises(FlightPlanError, match=r"^plan:1: via: a list of more than 1,000 items"):
+        api.flight({**BASE, "via": many})
+    deep: list[object] = []
+    for _ in range(30):
+        deep = [deep]
+    with pytest.raises(FlightPlanError, match="nested too deeply"):
+        api.flight({**BASE, "via": deep})
+    loop: dict[str, object] = {**BASE}
+    loop["wind"] = loop  # a mapping that holds itself: no RecursionError
+    with pytest.raises(FlightPlanError, match="nested too deeply"):
+        api.flight(loop)
+    with pytest.raises(FlightPlanError, match=r"^plan:1: 1: a key must be a name such as"):
+        api.flight({**BASE, 1: 2})
+
+    import enum
+
+    class Key(str, enum.Enum):  # noqa: UP042 (the (str, Enum) of older code)
+        WEIGHT = "weight_kg"
+
+    as_enum = {k: v for k, v in BASE.items() if k != "weight_kg"} | {Key.WEIGHT: 47000}
+    assert api.flight(as_enum).plan.weight_kg == 47000
+
+
+def test_a_path_value_is_a_path_and_source_places_a_mappings_paths(tmp_path: Path) -> None:
+    import os
+    import shutil
+
+    shutil.copytree(ROOT / "pdb" / "E190", tmp_path / "A320")  # an E190 in a folder named A320
+    here = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        assert api.flight({**BASE, "aircraft": Path("A320")}).pdb.aircraft.name == "E190"
+        assert api.flight({**BASE, "aircraft": "A320", "weight_kg": 64000}).pdb.aircraft.name == (
+            "A320"
+        )  # (a name: the shipped PDB)
+        (tmp_path / "runs").mkdir()
+        shutil.copytree(ROOT / "pdb" / "E190", tmp_path / "runs" / "mine")
+        got = api.flight({**BASE, "aircraft": "./mine"}, source="runs/study.yaml")
+        assert got.pdb.aircraft.name == "E190" and got.plan.source == "runs/study.yaml"
+    finally:
+        os.chdir(here)
+    with pytest.raises(TypeError, match="source names a mapping"):
+        api.flight(E190, source="other")
+
+
+def test_cost_many_takes_a_list_and_not_one_plan() -> None:
+    for one in (str(E190), E190, BASE, api.flight(E190)):
+        with pytest.raises(TypeError, match="cost_many takes a list of plans"):
+            api.cost_many(one)
+    got = api.cost_many(p for p in (E190, BASE))  # any iterable
+    assert [r.totals for r in got] == [api.cost(E190).totals, api.cost(BASE).totals]  # type: ignore[union-attr]
+
+
+def test_optimize_reads_numbers_as_vnav_optimize_does_and_says_when_nothing_flies() -> None:
+    grid = api.SearchGrid(low_ft=35000, high_ft=36000, machs=(0.78,), step_ft=None)
+    want = api.optimize(E190, [0.0, 600.0], grid).optima
+    as_numpy = api.SearchGrid(
+        low_ft=np.int64(35000),  # type: ignore[arg-type]
+        high_ft=36000,
+        machs=np.array([0.78]),  # type: ignore[arg-type]
+        step_ft=None,
+    )
+    got = api.optimize(E190, np.array([0.0, 600.0]), as_numpy).optima
+    assert [o.best.profile for o in got] == [o.best.profile for o in want]  # type: ignore[union-attr]
+    for bad in (True, "600", [None], {0: 1}):
+        with pytest.raises(VnavError, match="cost index: expected a number"):
+            api.optimize(E190, bad, grid)
+    with pytest.raises(TypeError, match="grid is a SearchGrid"):
+        api.optimize(E190, 0, {"low_ft": 35000})  # type: ignore[arg-type]
+    light = {**BASE, "weight_kg": 28500}
+    with pytest.raises(VnavError, match=r"^plan: no candidate profile can be flown at CI 0 kg/h"):
+        api.optimize(light, 0, grid)

@@ -103,13 +103,8 @@ def optimize(
             ),
             err=True,
         )
-        for op in run.optima:
-            if op.best is None or op.best_result is None:
-                reasons = "; ".join(f"{n} {why}" for why, n in op.left_out.items())
-                raise VnavError(
-                    f"{source}: no candidate profile can be flown at CI "
-                    f"{op.cost_index_kg_h:g} kg/h ({reasons}); widen --altitudes or --mach"
-                )
+        if (unflyable := run.unflyable()) is not None:
+            raise VnavError(f"{source}: {unflyable}; widen --altitudes or --mach")
         runs.append(run)
     if best_output is not None:
         _write_best(runs[0], None if to_stdout else best_output, write_text, emit)

@@ -13,7 +13,7 @@ STDIN = "<stdin>"
 def plan_text(spec: str) -> tuple[str, str]:
     """The text of the plan `spec` (a file, or - for stdin) and the name messages give it."""
     # Imported here: the command modules import this one, and `vnav --help` should stay light.
-    from vnav_cli.plan import MAX_PLAN_BYTES, decode_plan
+    from vnav_cli.plan import MAX_PLAN_BYTES, decode_plan, read_plan_text
 
     if spec == "-":
         if sys.stdin is None:  # `vnav cost - <&-`
@@ -24,16 +24,4 @@ def plan_text(spec: str) -> tuple[str, str]:
             reason = getattr(exc, "strerror", None) or exc
             raise FlightPlanError(f"{STDIN}: cannot read the flight plan: {reason}") from None
         return decode_plan(data, STDIN), STDIN
-    path = Path(spec)
-    if path.is_dir():
-        raise FlightPlanError(f"{spec}: a folder, not a flight plan file")
-    try:
-        # Read no further than the bound: the path may be a pipe or a device.
-        with path.open("rb") as stream:
-            data = stream.read(MAX_PLAN_BYTES + 1)
-    except FileNotFoundError:
-        raise FlightPlanError(f"{spec}: no such flight plan file") from None
-    except (OSError, ValueError) as exc:
-        reason = getattr(exc, "strerror", None) or exc
-        raise FlightPlanError(f"{spec}: cannot read the flight plan: {reason}") from None
-    return decode_plan(data, spec), spec
+    return read_plan_text(Path(spec), spec), spec

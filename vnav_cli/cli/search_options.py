@@ -10,6 +10,7 @@ from typing import Any
 import click
 
 from vnav_cli.cli.numbers import DecimalRange, plain_number
+from vnav_cli.planning.limits import MIN_STEP_LIMITS_NM, STEP_EVERY_LIMITS_NM
 
 # (re.ASCII: the digits 0-9, not ٣ or ４, which float() would read)
 _ALTITUDES = re.compile(
@@ -23,9 +24,9 @@ def _cost_indexes(
 ) -> list[float] | None:
     if value is None:
         return None
-    from vnav_cli.plan import MAX_COST_INDEX_KG_H
+    from vnav_cli.planning.limits import cost_index_problem
 
-    out = []
+    out: list[float] = []
     for part in value.split(","):
         ci = plain_number(part)
         if ci is None:
@@ -33,13 +34,8 @@ def _cost_indexes(
                 f"{part.strip()!r} is not a number in plain decimal (finite); give cost "
                 "indexes in kg/h, e.g. 0,30,60"
             )
-        if not 0.0 <= ci <= MAX_COST_INDEX_KG_H:
-            raise click.BadParameter(
-                f"{part.strip()} is outside 0..{MAX_COST_INDEX_KG_H:g} kg/h (an Airbus CI in "
-                "kg/min is x 60: CI 30 is 1800 kg/h)"
-            )
-        if ci in out:
-            raise click.BadParameter(f"{ci:g} is given twice; give each once")
+        if (problem := cost_index_problem(ci, out)) is not None:
+            raise click.BadParameter(problem)
         out.append(ci)
     return out
 
@@ -58,11 +54,11 @@ def _altitudes(_ctx: click.Context, _param: click.Parameter, value: str) -> tupl
         )
     low = _feet(m[1], m[2])
     high = _feet(m[3] or m[1], m[4]) if m[4] else low
+    from vnav_cli.planning.limits import altitude_problem
+
     for alt in (low, high):
-        if alt % 1000.0 or not 3000.0 <= alt <= 60000.0:
-            raise click.BadParameter(
-                f"{value!r}: {alt:.0f} ft is not a multiple of 1,000 ft from 3,000 to 60,000 ft"
-            )
+        if (problem := altitude_problem(alt)) is not None:
+            raise click.BadParameter(f"{value!r}: {problem}")
     if high < low:
         raise click.BadParameter(f"{value!r}: the highest altitude is below the lowest")
     return low, high
@@ -74,9 +70,11 @@ def _mach_bounds(_ctx: click.Context, _param: click.Parameter, value: str) -> tu
         raise click.BadParameter(f"{value!r}: expected LOW-HIGH Mach numbers, e.g. 0.72-0.82")
     low = float(m[1])
     high = float(m[2]) if m[2] else low
+    from vnav_cli.planning.limits import mach_problem
+
     for mach in (low, high):
-        if not 0.4 <= mach <= 0.99:
-            raise click.BadParameter(f"{value!r}: Mach {mach:g} is outside 0.4..0.99")
+        if (problem := mach_problem(mach)) is not None:
+            raise click.BadParameter(f"{value!r}: {problem}")
     if high < low:
         raise click.BadParameter(f"{value!r}: the highest Mach is below the lowest")
     return low, high
@@ -152,14 +150,14 @@ _SEARCH_OPTIONS = (
     ),
     click.option(
         "--min-step-nm",
-        type=DecimalRange(0.0, 5000.0),
+        type=DecimalRange(*MIN_STEP_LIMITS_NM),
         default=200.0,
         show_default=True,
         help="Least distance between two step climbs (nm).",
     ),
     click.option(
         "--step-every-nm",
-        type=DecimalRange(10.0, 1000.0),
+        type=DecimalRange(*STEP_EVERY_LIMITS_NM),
         default=100.0,
         show_default=True,
         help="Spacing of the points along the route where a step climb may begin (nm).",
@@ -185,13 +183,13 @@ def search_grid(
     flight_levels: str,
 ) -> Any:
     """The SearchGrid of the search options; UsageError for a combination that cannot be."""
-    from vnav_cli.planning.optimize import MAX_CELLS, SearchGrid, mach_range
+    from vnav_cli.planning.limits import SEMICIRCULAR_STEP, cells_problem
+    from vnav_cli.planning.optimize import SearchGrid, mach_range
 
     step_ft = None if steps == "none" else float(steps)
     if flight_levels == "semicircular" and step_ft == 1000.0:
         raise click.UsageError(
-            "--steps 1000 leaves the semicircular flight levels (a step from an odd level "
-            "reaches an even one): use --steps 2000 or 4000, or --flight-levels any"
+            f"--steps 1000: {SEMICIRCULAR_STEP}: use --steps 2000 or 4000, or --flight-levels any"
         )
     machs = mach_range(*mach_bounds, mach_step)
     low, high = mach_bounds
@@ -201,12 +199,8 @@ def search_grid(
             f"{mach_step:g} (the last would be {machs[-1]:g}); give --mach {low:g}-{machs[-1]:g} "
             "or another --mach-step"
         )
-    n_levels = int((altitudes[1] - altitudes[0]) // 1000.0) + 1
-    if n_levels * len(machs) > MAX_CELLS:
-        raise click.UsageError(
-            f"{n_levels} altitudes x {len(machs)} Mach numbers is more than {MAX_CELLS} "
-            "candidates a plan: narrow --altitudes or --mach, or raise --mach-step"
-        )
+    if (problem := cells_problem(*altitudes, len(machs))) is not None:
+        raise click.UsageError(f"{problem}: narrow --altitudes or --mach, or raise --mach-step")
     grid = SearchGrid(
         low_ft=altitudes[0],
         high_ft=altitudes[1],

@@ -48,6 +48,7 @@ from vnav_cli.engine.assemble import MIN_USEFUL_ROC_FPM
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import VnavError
 from vnav_cli.plan import FlightPlan, StepClimb, made_plan
+from vnav_cli.planning import limits
 from vnav_cli.speeds import cruise_mach as cruise_speed
 
 #: A climb slower than this (ft/min) at the top of climb or after a step is beyond the aircraft:
@@ -91,38 +92,43 @@ class SearchGrid:
     prune: bool = True
 
     def problem(self) -> str | None:
-        """What makes this grid one the search cannot take (None: nothing). `vnav optimize`'s
-        options say it of themselves first; this is the rule for a grid made in Python."""
-        finite = (self.low_ft, self.high_ft, self.min_step_nm, self.step_every_nm, *self.machs)
-        if not all(isinstance(v, int | float) and math.isfinite(v) for v in finite):
+        """What makes this grid one the search cannot take (None: nothing): `vnav optimize`'s
+        options say it of themselves first; this is the rule for a grid made in Python
+        (vnav_cli/planning/limits.py holds both's rules)."""
+        numbers = (self.low_ft, self.high_ft, self.min_step_nm, self.step_every_nm)
+        if not isinstance(self.machs, tuple) or not all(_real(v) for v in (*numbers, *self.machs)):
+            return "low_ft, high_ft, min_step_nm, step_every_nm and machs (a tuple) are numbers"
+        if not limits.finite(*numbers, *self.machs):
             return "every altitude, Mach number and distance must be a finite number"
         for alt in (self.low_ft, self.high_ft):
-            if alt % 1000.0 or not 3000.0 <= alt <= 60000.0:
-                return f"{alt:g} ft is not a multiple of 1,000 ft from 3,000 to 60,000 ft"
+            if (problem := limits.altitude_problem(alt)) is not None:
+                return problem
         if self.high_ft < self.low_ft:
             return "high_ft is below low_ft"
-        if not self.machs or not all(0.4 <= m <= 0.99 for m in self.machs):
-            return "machs: give at least one Mach number, each from 0.4 to 0.99"
+        if not self.machs:
+            return "machs: give at least one Mach number"
+        for mach in self.machs:
+            if (problem := limits.mach_problem(mach)) is not None:
+                return f"machs: {problem}"
         if any(b <= a for a, b in itertools.pairwise(self.machs)):
             return "machs: give each Mach number once, in increasing order"
-        if self.step_ft not in STEP_SIZES_FT:
+        if self.step_ft not in limits.STEP_SIZES_FT or isinstance(self.step_ft, bool):
             return f"step_ft: {self.step_ft!r} is not one of None (no steps), 1000, 2000, 4000"
-        if not 0.0 <= self.min_step_nm <= 5000.0 or not 10.0 <= self.step_every_nm <= 1000.0:
-            return "min_step_nm must be 0..5000 nm and step_every_nm 10..1000 nm"
-        if self.flight_levels not in ("any", "semicircular"):
+        (lo, hi), (lo_every, hi_every) = limits.MIN_STEP_LIMITS_NM, limits.STEP_EVERY_LIMITS_NM
+        if not lo <= self.min_step_nm <= hi or not lo_every <= self.step_every_nm <= hi_every:
+            return (
+                f"min_step_nm must be {lo:g}..{hi:g} nm, step_every_nm {lo_every:g}..{hi_every:g}"
+            )
+        if self.flight_levels not in limits.FLIGHT_LEVELS:
             return f"flight_levels: {self.flight_levels!r} is not 'any' or 'semicircular'"
         if self.flight_levels == "semicircular" and self.step_ft == 1000.0:
-            return "a step of 1,000 ft leaves the semicircular flight levels"
-        cells = (int((self.high_ft - self.low_ft) // 1000.0) + 1) * len(self.machs)
-        if cells > MAX_CELLS:
-            return f"{cells} altitudes x Mach numbers is more than {MAX_CELLS} candidates"
-        return None
+            return limits.SEMICIRCULAR_STEP
+        return limits.cells_problem(self.low_ft, self.high_ft, len(self.machs))
 
 
-#: The step sizes a search may take (None: no step climbs).
-STEP_SIZES_FT = (None, 1000.0, 2000.0, 4000.0)
-#: The most initial altitude x Mach cells one optimisation may search (bounded work).
-MAX_CELLS = 2000
+def _real(value: object) -> bool:
+    """A Python number (not a yes/no value): what a SearchGrid holds."""
+    return isinstance(value, int | float) and not isinstance(value, bool)
 
 
 @dataclass(frozen=True, order=True)
@@ -433,6 +439,18 @@ class Optimization:
     n_flights: int  # flights costed (each profile once across cost indexes)
     n_batches: int
     outcomes: tuple[Outcome, ...] = ()  # every profile costed, in the order costed
+
+    def unflyable(self) -> str | None:
+        """`no candidate profile can be flown at CI ... kg/h (why)` for the first cost index
+        at which none can (None: each has its optimum)."""
+        for op in self.optima:
+            if op.best is None or op.best_result is None:
+                reasons = "; ".join(f"{n} {why}" for why, n in op.left_out.items())
+                return (
+                    f"no candidate profile can be flown at CI {op.cost_index_kg_h:g} kg/h "
+                    f"({reasons})"
+                )
+        return None
 
 
 def optimize(
