@@ -23,10 +23,16 @@ def load_flight(
     return plan, pdb, routed(plan, source, overrides)
 
 
-def routed(plan: FlightPlan, source: str, overrides: Sequence[Override] = ()) -> Route:
-    """The route of a checked plan, checked against it (its steps on the route, its length)."""
+def routed(
+    plan: FlightPlan,
+    source: str,
+    overrides: Sequence[Override] = (),
+    route_of: Callable[[tuple[Any, ...]], Route] = build_route,
+) -> Route:
+    """The route of a checked plan (built by `route_of`, e.g. a batch's cache), checked against
+    it (its steps on the route, its length); an error names `source`."""
     try:
-        route = build_route(plan.places())
+        route = route_of(plan.places())
         check_against_route(plan, route.length_nm)
     except VnavError as exc:
         raise named(exc, source, overrides) from None

@@ -16,7 +16,7 @@ from typing import Any
 from vnav_cli.batch.routes import RouteRow, Template
 from vnav_cli.batch.row_plan import RowPlans, mapping
 from vnav_cli.errors import FlightPlanError, VnavError
-from vnav_cli.plan import check_against_route, plan_from_mapping
+from vnav_cli.plan import plan_from_mapping
 from vnav_cli.report.writers import (
     FUEL_PLAN_FIELDS,
     ROW_FIELDS,
@@ -130,9 +130,9 @@ def _validate(
         given = mapping(row, job.template, job.kind, name)
         found = plan_from_mapping(given, job.source, row.line, _pdb)
     plan, pdb = found
-    route = _route(plan.places())
-    check_against_route(plan, route.length_nm)
-    return plan, pdb, route
+    from vnav_cli.costing import routed
+
+    return plan, pdb, routed(plan, job.source, route_of=_route)
 
 
 def _located(message: str, row: RouteRow, job: BatchJob) -> str:

@@ -7,14 +7,13 @@ import time
 from dataclasses import dataclass
 from typing import Any
 
+from vnav_cli.costing import load_flight
 from vnav_cli.engine.api import cost_flight
 from vnav_cli.engine.result import PHASE_NAMES, FlightResult
 from vnav_cli.errors import ModelError
 from vnav_cli.model.bada import BadaModel
 from vnav_cli.model.physics import load_openap_model
-from vnav_cli.plan import check_against_route, parse_plan
 from vnav_cli.reference.simulate import DEFAULT_STEP_S, ReferenceResult, simulate
-from vnav_cli.route import build_route
 
 
 @dataclass(frozen=True)
@@ -129,9 +128,7 @@ def validate_plan_text(
     """Cost a plan with the PDB method and with a reference and compare them: vnav's own
     point-mass simulation of the PDB's aircraft model, or (`reference="pybada"`, a PDB built
     from BADA) pyBADA's trajectory segments flying the same schedule."""
-    plan, pdb = parse_plan(text, source)
-    route = build_route(plan.places())
-    check_against_route(plan, route.length_nm)
+    plan, pdb, route = load_flight(text, source)
     model = model_of(pdb, bada_dir)
     if reference == "pybada" and not isinstance(model, BadaModel):
         raise ModelError(
