@@ -28,7 +28,14 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from vnav_cli.costing import cost_checked, cost_items, load_flight, named, routed
+from vnav_cli.costing import (
+    cached_route,
+    cost_checked,
+    cost_items,
+    load_flight,
+    named,
+    routed,
+)
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import FlightPlanError, VnavError
 from vnav_cli.plan import PLAN_YAML, FlightPlan, plan_from_mapping
@@ -62,7 +69,7 @@ def flight(plan: Any, source: str | None = None) -> Flight:
     if isinstance(plan, Mapping):
         label = "plan" if source is None else source
         checked, pdb = plan_from_mapping(_plain_mapping(plan, label), label)
-        return Flight(checked, pdb, routed(checked, label))
+        return Flight(checked, pdb, routed(checked, label, route_of=cached_route))
     if isinstance(plan, str | os.PathLike):
         if source is not None:
             raise TypeError("source names a mapping; a plan file is named by its path")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -12,6 +13,16 @@ from vnav_cli.errors import VnavError, one_line
 from vnav_cli.overrides import Override
 from vnav_cli.plan import FlightPlan, Reserves, check_against_route, parse_plan
 from vnav_cli.route import Route, build_route
+
+#: Routes kept by cached_route: a batch or a study flies the same few thousand pairs again and
+#: again (a route is read only, and shared by the flights that fly it).
+ROUTE_CACHE_SIZE = 4096
+
+
+@functools.lru_cache(maxsize=ROUTE_CACHE_SIZE)
+def cached_route(places: tuple[Any, ...]) -> Route:
+    """build_route, once per process for each route."""
+    return build_route(places)
 
 
 def load_flight(

@@ -38,7 +38,6 @@ USED = (
 USED_COLUMNS = tuple(column for column, _ in USED)
 _LINE = re.compile(r"\d+: ")
 _TOP_KEY = re.compile(r"[^.\[:]*")
-ROUTE_CACHE_SIZE = 4096
 
 
 @dataclass(frozen=True)
@@ -67,11 +66,10 @@ def _pdb(name_or_path: str) -> Any:
     return _load_by_default(name_or_path)
 
 
-@functools.lru_cache(maxsize=ROUTE_CACHE_SIZE)
 def _route(places: tuple[Any, ...]) -> Any:
-    from vnav_cli.route import build_route
+    from vnav_cli.costing import cached_route
 
-    return build_route(places)
+    return cached_route(places)
 
 
 def warm(job: BatchJob) -> None:
