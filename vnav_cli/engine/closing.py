@@ -223,7 +223,8 @@ def _cruise_piece(
     mach, _shown, _schedule = run.cruise_speed(st.altitude_ft)
     cruising = mask & (to_nm > st.distance_nm)
     end_nm = np.where(cruising, to_nm, st.distance_nm)
-    if gs_estimate_kt is not None:
+    if gs_estimate_kt is not None:  # (a flight the piece before left no ground speed has
+        # failed there; 1 kt only keeps its mid-time finite, as the estimate ignores it)
         gs_estimate_kt = np.where(gs_estimate_kt > 0.0, gs_estimate_kt, 1.0)
     cols, end = cruise_leg(run, st, end_nm, cruising, mach, gs_estimate_kt=gs_estimate_kt)
     floor_kg = max(run.oew_kg, float(run.pdb.cruise_mach.bounds("weight_kg")[0]))
