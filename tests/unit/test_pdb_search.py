@@ -163,3 +163,27 @@ def test_a_batch_with_a_vnav_pdb_path_folder_not_there_stops_before_any_route(
     assert result.exit_code == 2, result.output
     assert result.output.startswith(f"Error: VNAV_PDB_PATH: {tmp_path / 'pdbs'}: no such folder")
     assert not out.exists() and not list(tmp_path.glob("results.csv*"))
+
+
+def test_a_name_finds_the_folder_list_pdbs_lists_first(
+    shipped: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """find_pdb looks a name up folder by folder, without listing every PDB (which was most of
+    the time of checking a plan made in Python): the folder it finds is the one list_pdbs
+    gives the name, the first on the search path; a case-folded name and an entry that is not
+    a PDB folder are as before."""
+    first, second = tmp_path / "first", tmp_path / "second"
+    write_tiny_pdb(second, "A320")
+    write_tiny_pdb(second, "E190")
+    first.mkdir()
+    (first / "A320").mkdir()  # no aircraft file: not a PDB, skipped
+    (first / "E190").write_text("a file, not a folder", encoding="utf-8")
+    write_tiny_pdb(first, "B738")
+    monkeypatch.setenv("VNAV_PDB_PATH", os.pathsep.join([str(first), str(second)]))
+    listed = dict(list_pdbs())
+    for name in ("A320", "B738", "E190"):
+        assert find_pdb(name) == listed[name]
+    assert find_pdb("B738") == first / "B738" and find_pdb("A320") == second / "A320"
+    assert find_pdb("e190") == listed["E190"]  # (the case-folded name)
+    with pytest.raises(PdbError, match="unknown aircraft 'A999'"):
+        find_pdb("A999")

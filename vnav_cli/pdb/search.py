@@ -6,6 +6,7 @@ takes the place of the shipped one of the same name; `vnav pdb list` shows both,
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import importlib.resources
 import importlib.util
@@ -21,8 +22,10 @@ ENV_VAR = "VNAV_PDB_PATH"
 _SHIPPED_PACKAGE = "vnav_cli.shipped_pdb"
 
 
+@functools.cache
 def shipped_pdb_dir() -> Path:
-    """The folder of the open PDBs that ship with vnav (the repository's top-level pdb/)."""
+    """The folder of the open PDBs that ship with vnav (the repository's top-level pdb/), found
+    once per process (an install does not move under it)."""
     try:
         folder = importlib.resources.files(_SHIPPED_PACKAGE)
     except ModuleNotFoundError:
@@ -101,10 +104,14 @@ def find_pdb(name_or_path: str, allow_path: bool = True) -> Path:
         if not folder.is_dir():
             raise PdbError(f"{name_or_path}: no such PDB folder")
         return folder
+    for folder in search_path():  # the first folder holding the name, as list_pdbs has it
+        with contextlib.suppress(OSError):
+            if (
+                name_or_path in os.listdir(folder)
+                and (folder / name_or_path / AIRCRAFT_FILE).is_file()
+            ):
+                return folder / name_or_path
     available = list_pdbs()
-    by_name = dict(available)
-    if name_or_path in by_name:
-        return by_name[name_or_path]
     # Aircraft types are often typed in lower case (a320): accept that when it is unambiguous.
     folded = [p for n, p in available if n.casefold() == name_or_path.casefold()]
     if len(folded) == 1:
