@@ -308,3 +308,17 @@ def test_a_value_given_twice_in_a_list_option_is_refused(
 ) -> None:
     code, out, err = run(*args)
     assert_usage_error(code, out, err, option, "is given twice; give each once")
+
+
+def test_minus_zero_on_the_command_line_is_zero(tmp_path: Path) -> None:
+    """`vnav optimize plan --ci -0` printed 'CI -0 kg/h', wrote 'at cost index -0 kg/h' into
+    the best plan and -0.0 into its CSV: -0 is 0 on the command line as in a plan."""
+    best = tmp_path / "best.yaml"
+    args = ("optimize", PLAN, "--ci", "-0", "--altitudes", "FL350", "--mach", "0.78")
+    code, out, err = run(*args, "-o", best)
+    assert code == 0, err
+    assert "CI 0 kg/h" in out and "-0" not in out
+    assert "cost index 0 kg/h" in best.read_text()
+    code, out, err = run(*args, "-f", "csv")
+    assert code == 0, err
+    assert ",E190,0.0,35000.0," in out and "-0.0" not in out

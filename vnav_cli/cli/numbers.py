@@ -17,7 +17,8 @@ def plain_number(text: str) -> float | None:
     from vnav_cli.safe_yaml import decimal
 
     number = decimal(text.strip())
-    return number if number is not None and math.isfinite(number) else None
+    # + 0.0 turns -0.0 into 0.0, as a plan's numbers are: `--ci -0` is cost index 0
+    return number + 0.0 if number is not None and math.isfinite(number) else None
 
 
 class DecimalRange(click.FloatRange):
@@ -33,7 +34,7 @@ class DecimalRange(click.FloatRange):
                 param,
                 ctx,
             )
-        return super().convert(value, param, ctx)
+        return super().convert(value, param, ctx) + 0.0  # -0.0 is 0.0
 
 
 #: The most processes --jobs starts: more than any machine has cores, fewer than would stop it.
