@@ -205,3 +205,56 @@ def test_the_table_s_summary_line_shows_a_name_s_control_characters_escaped(
     code, out, err = run("cost", plan)
     assert code == 0, err
     assert out.splitlines()[0].startswith("x\\x1b[31mRED\\x1b[0m\\ny (E190): fuel ")
+
+
+SAMPLE_FIELD = Path(__file__).resolve().parents[2] / "flightplans" / "weather"
+FIELD_PLAN = Path(__file__).resolve().parents[2] / "flightplans" / "e190-cyul-cyvr-field.yaml"
+
+
+def _edited_field(tmp_path: Path, edit: object) -> Path:
+    """The plan of the sample field, flown through a copy of its field edited by edit(nc)."""
+    import shutil
+
+    import netCDF4
+
+    field = tmp_path / "field.nc"
+    shutil.copy(SAMPLE_FIELD / "jet-2026-12-15-era5-layout.nc", field)
+    with netCDF4.Dataset(field, "a") as nc:
+        edit(nc)  # type: ignore[operator]
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        FIELD_PLAN.read_text().replace("weather/jet-2026-12-15-era5-layout.nc", str(field))
+    )
+    return plan
+
+
+def _set_attr(variable: str, name: str, value: object) -> object:
+    return lambda nc: nc[variable].setncattr(name, value)
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("edit", "reason"),
+    [
+        # the 5 times were read as seconds since 1970 (right here, by chance); hours since 1900
+        # without their units would be too
+        (lambda nc: nc["valid_time"].delncattr("units"), "the times are plain numbers, without"),
+        # a missing time (NaT) was sorted first, as the year -292 billion: a flight before the
+        # field's first time was costed on it, one after a field's gap, across the gap
+        (_set_attr("valid_time", "missing_value", 1797336000), "the times have missing values"),
+        # a 360-day year's dates were read as days of the standard calendar
+        (_set_attr("valid_time", "calendar", "360_day"), "dates in the calendar '360_day'"),
+        # seconds labelled hours: the year 207007 crashed the message (a traceback)
+        (_set_attr("valid_time", "units", "hours since 1970-01-01"), "beyond the years 1900"),
+        (_set_attr("valid_time", "units", "seconds since 1700-01-01"), "beyond the years 1900"),
+    ],
+)
+def test_a_field_s_times_are_cf_times_or_refused(
+    tmp_path: Path, edit: object, reason: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    plan = _edited_field(tmp_path, edit)
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: "), err
+    assert reason in err, err

@@ -152,7 +152,7 @@ def _field(ds: Any, source: str) -> WeatherField:
         hpa = hpa / 100.0
     lat = np.asarray(ds["latitude"].values, dtype=np.float64)
     lon = np.asarray(ds["longitude"].values, dtype=np.float64)
-    time_s = ds["time"].values.astype("datetime64[s]").astype(np.int64).astype(np.float64)
+    time_s = _times_s(ds["time"], source)
     try:
         altitude_ft = np.asarray(atm.pressure_altitude_ft(hpa * 100.0))
     except AtmosphereError:
@@ -195,6 +195,43 @@ def _field(ds: Any, source: str) -> WeatherField:
         north_kt=arrays[1],
         isa_dev_c=arrays[2],
     )
+
+
+#: The times a field may hold (UTC, years): ERA5 begins in 1940; a time beyond these is a
+#: misread unit (hours counted as seconds), not weather.
+TIME_YEARS = (1900, 2200)
+STANDARD_CALENDARS = ("standard", "gregorian", "proleptic_gregorian")
+
+
+def _times_s(time: Any, source: str) -> np.ndarray:
+    """The field's valid times as POSIX seconds: CF times in the standard calendar, decoded
+    (numbers without units, text or another calendar's dates are refused, not guessed at)."""
+    values = np.asarray(time.values)
+    beyond = (
+        f"{source}: the times run beyond the years {TIME_YEARS[0]}..{TIME_YEARS[1] - 1}; are "
+        "the time units right?"
+    )
+    if values.dtype.kind != "M":
+        calendar = str(time.encoding.get("calendar") or time.attrs.get("calendar") or "")
+        if values.dtype.kind == "O" and calendar.lower() in STANDARD_CALENDARS:
+            raise WeatherError(beyond)  # (dates beyond numpy's datetime64 are left as objects)
+        if values.dtype.kind == "O" and calendar:
+            found = f"dates in the calendar {calendar[:40]!r}"
+        elif values.dtype.kind in "iufb":
+            found = "plain numbers, without units"
+        else:
+            found = "text" if values.dtype.kind in "US" else f"values of type {values.dtype}"
+        raise WeatherError(
+            f"{source}: the times are {found}; vnav reads CF times in the standard calendar "
+            "(numbers with units such as 'hours since 1900-01-01', as ERA5 and GFS write them)"
+        )
+    if np.isnat(values).any():
+        raise WeatherError(f"{source}: the times have missing values; ask for a field without gaps")
+    seconds = values.astype("datetime64[s]")
+    low, high = (np.datetime64(f"{year}-01-01", "s") for year in TIME_YEARS)
+    if not (low <= seconds.min() and seconds.max() < high):
+        raise WeatherError(beyond)
+    return seconds.astype(np.int64).astype(np.float64)
 
 
 def _time_dimension(ds: Any, source: str) -> Any:
