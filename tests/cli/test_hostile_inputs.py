@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
+from typing import Any
 
 import pytest
 from click.testing import CliRunner
@@ -258,3 +259,49 @@ def test_a_field_s_times_are_cf_times_or_refused(
     assert code == 2 and out == "" and "Traceback" not in err, err
     assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: "), err
     assert reason in err, err
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("edit", "reason"),
+    [
+        # levels in atm (1..0.15) were read as hPa; in kPa, refused only as beyond the
+        # atmosphere model
+        (_set_attr("pressure_level", "units", "atm"), "the pressure levels (pressure_level) are"),
+        (_set_attr("pressure_level", "units", "kPa"), "are in 'kPa'; vnav reads them in hPa"),
+        # axes in radians were read as degrees
+        (_set_attr("longitude", "units", "radians"), "the longitude axis is in 'radians'"),
+        (_set_attr("latitude", "units", "radians"), "the latitude axis is in 'radians'"),
+        # a latitude of 120..165 was a field, and only its flights failed
+        (lambda nc: nc["latitude"].__setitem__(slice(None), nc["latitude"][:] + 100.0),
+         "the latitude axis runs 120..165, beyond -90..90 degrees"),
+    ],
+)  # fmt: skip
+def test_a_field_s_axes_are_in_the_units_vnav_reads_or_refused(
+    tmp_path: Path, edit: object, reason: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    plan = _edited_field(tmp_path, edit)
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: "), err
+    assert reason in err, err
+
+
+@pytest.mark.needs_extra("weather")
+def test_a_field_s_levels_in_pa_or_mbar_read_as_in_hpa(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    costs = []
+    for units, scale in (("hPa", 1.0), ("millibars", 1.0), ("Pa", 100.0)):
+
+        def edit(nc: Any, units: str = units, scale: float = scale) -> None:
+            nc["pressure_level"].units = units
+            nc["pressure_level"][:] = nc["pressure_level"][:] * scale
+
+        (tmp_path / units).mkdir()
+        code, out, err = run("cost", _edited_field(tmp_path / units, edit), "-f", "csv")
+        assert code == 0, err
+        costs.append(out)
+    assert costs[0] == costs[1] == costs[2]

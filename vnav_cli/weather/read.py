@@ -112,6 +112,35 @@ _BOUNDS = {"u": (-1000.0, 1000.0), "v": (-1000.0, 1000.0), "t": (150.0, 350.0)}
 _READ_AS = "wind components u, v in m/s and temperature t in K"
 
 
+#: The pressure levels' units, and how many of each make a hPa.
+_LEVEL_UNITS = dict.fromkeys(
+    ("hpa", "hectopascal", "hectopascals", "mbar", "millibar", "millibars", "mb"), 1.0
+) | dict.fromkeys(("pa", "pascal", "pascals"), 100.0)
+#: The units of the latitude and longitude axes (CF), and the values they may take.
+_DEGREES = {
+    "latitude": (("degrees_north", "degree_north", "degrees_n", "degree_n", "degreesn",
+                  "degreen"), 90.0),
+    "longitude": (("degrees_east", "degree_east", "degrees_e", "degree_e", "degreese",
+                   "degreee"), 360.0),
+}  # fmt: skip
+
+
+def _degrees(ds: Any, name: str, source: str) -> np.ndarray:
+    """The latitude or longitude axis in degrees: another unit (radians) or values beyond
+    +-90 (latitude) or +-360 (longitude) are refused, not read as degrees."""
+    values = np.asarray(ds[name].values, dtype=np.float64)
+    units = str(ds[name].attrs.get("units", "degrees")).strip()
+    allowed, bound = _DEGREES[name]
+    if units.lower() not in (*allowed, "degrees", "degree", "deg"):
+        raise WeatherError(f"{source}: the {name} axis is in {units[:40]!r}; vnav reads degrees")
+    if np.isfinite(values).all() and not (np.abs(values) <= bound).all():
+        raise WeatherError(
+            f"{source}: the {name} axis runs {values.min():g}..{values.max():g}, beyond "
+            f"-{bound:g}..{bound:g} degrees"
+        )
+    return values
+
+
 def _field(ds: Any, source: str) -> WeatherField:
     """Normalise a producer's dataset onto the field's axes, units and orders."""
     missing = [v for v in ("u", "v", "t") if v not in ds.data_vars]
@@ -147,11 +176,14 @@ def _field(ds: Any, source: str) -> WeatherField:
             "and times the flights need (docs/weather.md)"
         )
     hpa = np.asarray(ds[level].values, dtype=np.float64)
-    units = str(ds[level].attrs.get("units", "hPa")).strip().lower()
-    if units in ("pa", "pascal", "pascals"):
-        hpa = hpa / 100.0
-    lat = np.asarray(ds["latitude"].values, dtype=np.float64)
-    lon = np.asarray(ds["longitude"].values, dtype=np.float64)
+    units = str(ds[level].attrs.get("units", "hPa")).strip()
+    if units.lower() not in _LEVEL_UNITS:
+        raise WeatherError(
+            f"{source}: the pressure levels ({level}) are in {units[:40]!r}; vnav reads them in "
+            "hPa (hPa, mbar, millibar) or Pa"
+        )
+    hpa = hpa / _LEVEL_UNITS[units.lower()]
+    lat, lon = (_degrees(ds, name, source) for name in ("latitude", "longitude"))
     time_s = _times_s(ds["time"], source)
     try:
         altitude_ft = np.asarray(atm.pressure_altitude_ft(hpa * 100.0))
