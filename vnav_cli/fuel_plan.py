@@ -28,7 +28,7 @@ import numpy as np
 
 from vnav_cli.engine.api import cost_many
 from vnav_cli.engine.result import FlightResult
-from vnav_cli.errors import VnavError
+from vnav_cli.errors import PdbRangeError, VnavError
 
 #: Holding height above the airport of the final reserve and the contingency minimum (ft):
 #: ICAO Annex 6 Part I (4.3.6.3 in the editions with fuel components) and EASA AMC1
@@ -173,6 +173,11 @@ def plan_many(
     # From MTOW: the heaviest flight never runs out of weight on the way (a light first guess
     # on a long route would fall below OEW), and the first step lands near the answer.
     solves = [_Solve(p, mtow, at_mtow=True) for p in plans]
+    for i, p in enumerate(plans):  # the final reserve does not depend on the take-off weight
+        try:
+            _final_reserve_kg(pdb, p)
+        except VnavError as exc:
+            outcome[i] = exc
     for _iteration in range(MAX_ITERATIONS):
         active = [i for i, s in enumerate(solves) if not s.done and outcome[i] is None]
         if not active:
@@ -335,14 +340,7 @@ def _fuel_plan(
         landing = _lto(pdb, "approach", at_alt_2000)
         alternate_kg = go_around[0] + alternate.totals.fuel_kg + landing[0]
         alternate_min = go_around[1] + alternate.totals.time_min + landing[1]
-    final_place = plan.alternate if plan.alternate is not None else plan.destination
-    final_kg = _hold_kg(
-        pdb,
-        reserves.final_reserve_minutes,
-        _holding_altitude_ft(final_place),
-        float(plan.zfw_kg) + reserves.extra_kg,
-        True,
-    )
+    final_kg = _final_reserve_kg(pdb, plan)
     return FuelPlan(
         taxi_kg=plan.taxi_kg or 0.0,
         takeoff_kg=takeoff[0],
@@ -366,6 +364,31 @@ def _fuel_plan(
         alternate=plan.alternate.label() if plan.alternate is not None else None,
         lto=bool(pdb.aircraft.lto),
     )
+
+
+def _final_reserve_kg(pdb: Any, plan: Any) -> float:
+    """The final reserve: final_reserve_minutes holding above the alternate (the destination
+    without one), ending at ZFW + extra; the same at every take-off weight."""
+    reserves = plan.reserves
+    final_place = plan.alternate if plan.alternate is not None else plan.destination
+    end_kg = float(plan.zfw_kg) + reserves.extra_kg
+    try:
+        return _hold_kg(
+            pdb, reserves.final_reserve_minutes, _holding_altitude_ft(final_place), end_kg, True
+        )
+    except PdbRangeError as exc:
+        # ZFW + extra near MTOW: the holding would begin above the table's heaviest weight
+        table = pdb.holding
+        heaviest = float(table.grids[table.axes.index("weight_kg")][-1])
+        mtow = float(pdb.aircraft.mtow_kg)
+        limit = f", the aircraft's MTOW {mtow:.0f} kg" if heaviest >= mtow else ""
+        raise plan.error(
+            "zfw_kg",
+            f"ZFW {plan.zfw_kg:.0f} kg plus extra fuel {reserves.extra_kg:.0f} kg and the final "
+            f"reserve's {reserves.final_reserve_minutes:g} min of holding weigh more than "
+            f"{heaviest:.0f} kg, the heaviest weight of the PDB's holding table{limit} ({exc}): "
+            "cut the payload or the extra fuel",
+        ) from None
 
 
 def _checked(pdb: Any, plan: Any, fp: FuelPlan, trip: FlightResult) -> FlightResult | VnavError:

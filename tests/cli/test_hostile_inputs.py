@@ -305,3 +305,26 @@ def test_a_field_s_levels_in_pa_or_mbar_read_as_in_hpa(
         assert code == 0, err
         costs.append(out)
     assert costs[0] == costs[1] == costs[2]
+
+
+@pytest.mark.parametrize(
+    ("keys", "start"),
+    [
+        ("zfw_kg: 78000\n", "ZFW 78000 kg plus extra fuel 0 kg and the final reserve's 30 min"),
+        ("zfw_kg: 77900\n", "ZFW 77900 kg plus extra fuel 0 kg"),
+        ("zfw_kg: 50000\nreserves: {extra_kg: 30000}\n", "ZFW 50000 kg plus extra fuel 30000 kg"),
+    ],
+)
+def test_a_fuel_plan_whose_final_reserve_is_heavier_than_the_aircraft_names_zfw_kg(
+    tmp_path: Path, keys: str, start: str
+) -> None:
+    """ZFW + extra at or near MTOW failed as `plan.yaml: holding: weight_kg 78127.836863 is
+    outside the table's grid 42600..78000`, naming no key, no line and nothing to change."""
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("aircraft: A320\norigin: LFPG\ndestination: LEMD\n" + keys)
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:4: zfw_kg: {start}"), err
+    assert "the heaviest weight of the PDB's holding table, the aircraft's MTOW 78000 kg" in err
+    assert err.rstrip().endswith("cut the payload or the extra fuel"), err
+    assert len(err.splitlines()) == 1, err
