@@ -328,3 +328,22 @@ def test_a_fuel_plan_whose_final_reserve_is_heavier_than_the_aircraft_names_zfw_
     assert "the heaviest weight of the PDB's holding table, the aircraft's MTOW 78000 kg" in err
     assert err.rstrip().endswith("cut the payload or the extra fuel"), err
     assert len(err.splitlines()) == 1, err
+
+
+def test_a_route_csv_of_fuel_plans_needs_no_weight_kg_column(tmp_path: Path) -> None:
+    """A route file whose rows are all fuel plans (zfw_kg instead of weight_kg, as a plan
+    gives it) was refused whole: 'no weight_kg column and no template giving it'."""
+    routes = tmp_path / "fuel.csv"
+    routes.write_text("origin,destination,aircraft,zfw_kg\nLFPG,LEMD,A320,60000\nLFPG,LEMD,A320,\n")
+    out = tmp_path / "out.csv"
+    code, _, err = run("batch", routes, "-j", "1", "-q", "-o", out)
+    assert code == 1, err
+    rows = list(csv.DictReader(out.open()))
+    assert [r["status"] for r in rows] == ["ok", "error"]
+    assert rows[0]["block_fuel_kg"] and rows[0]["weight_kg"]
+    assert rows[1]["error"].startswith(f"{routes}:3: weight_kg: missing"), rows[1]["error"]
+    routes.write_text("origin,destination,aircraft\nLFPG,LEMD,A320\n")
+    code, _, err = run("batch", routes, "-j", "1", "-q")
+    assert code == 2 and "Traceback" not in err, err
+    assert err.startswith(f"Error: {routes}: no weight_kg column and no template giving it"), err
+    assert "(or a zfw_kg column, for fuel plans)" in err, err

@@ -207,10 +207,11 @@ class RouteFile:
         given = set(self.columns) | set(template.values)
         if self.kind == "csv":
             for key in ("aircraft", "weight_kg"):
-                if key not in given:
+                if key not in given and not (key == "weight_kg" and "zfw_kg" in given):
                     raise BatchError(
                         f"{self.source}: no {key} column and no template giving it; add the "
                         f"column or --template PLAN.yaml"
+                        + (" (or a zfw_kg column, for fuel plans)" if key == "weight_kg" else "")
                     )
 
     def _open(self) -> Any:
