@@ -322,3 +322,30 @@ def test_minus_zero_on_the_command_line_is_zero(tmp_path: Path) -> None:
     code, out, err = run(*args, "-f", "csv")
     assert code == 0, err
     assert ",E190,0.0,35000.0," in out and "-0.0" not in out
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("cost", PLAN, "-o", ""),  # was '.: cannot write: Device or resource busy', status 1
+        ("optimize", PLAN, "--altitudes", "FL350", "--mach", "0.78", "-o", ""),  # after the work
+        ("batch", "{routes}", "-o", ""),  # was a traceback
+        ("batch", ""),
+        ("check", PLAN, "--baseline", ""),  # was '.: the file name must end in .yaml, ...'
+        ("validate", PLAN, "--report", ""),  # after the work
+        ("plot", PLAN, "-o", ""),
+        ("schema", "plan", "-o", ""),
+        ("pdb", "check", ""),  # checked the current folder
+        ("pdb", "build", "E190", "-o", ""),
+        ("cost", ""),  # was ': a folder, not a flight plan file'
+        ("check", "", "--baseline", BASELINE),
+    ],
+)
+def test_an_empty_file_name_is_refused_not_read_as_the_current_folder(
+    tmp_path: Path, args: tuple[object, ...]
+) -> None:
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\n")
+    code, out, err = run(*(str(a).format(routes=routes) for a in args))
+    assert_usage_error(code, out, err, "", "an empty file name; give a")
+    assert list(tmp_path.iterdir()) == [routes]

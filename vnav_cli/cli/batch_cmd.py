@@ -15,6 +15,7 @@ import click
 # A light import (no numpy, no tables): `vnav --help` loads this module.
 from vnav_cli.batch.output import FORMATS
 from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
 from vnav_cli.cli.stdout import output_format, stdout_if_dash
@@ -27,19 +28,19 @@ if TYPE_CHECKING:
 
 @click.command()
 @click.argument(
-    "routes", type=click.Path(exists=True, dir_okay=False, allow_dash=True, path_type=Path)
+    "routes", type=FilePath(exists=True, dir_okay=False, allow_dash=True, path_type=Path)
 )
 @click.option(
     "-t",
     "--template",
     "template_path",
-    type=click.Path(exists=True, dir_okay=False, path_type=Path),
+    type=FilePath(exists=True, dir_okay=False, path_type=Path),
     help="A flight plan (YAML) whose values every route takes unless it gives its own.",
 )
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     callback=stdout_if_dash,
     help="Write the results here (through OUTPUT.partial, renamed when complete); "
     "default (and `-`): standard output.",
@@ -68,7 +69,7 @@ if TYPE_CHECKING:
 @click.option(
     "--weather",
     "weather_path",
-    type=click.Path(exists=True, dir_okay=False, path_type=Path),
+    type=FilePath(exists=True, dir_okay=False, path_type=Path),
     help="A weather field (ERA5 NetCDF, GFS GRIB2; weather extra) every route flies, from its "
     "departure_time column. See docs/weather.md.",
 )

@@ -9,6 +9,7 @@ import click
 from vnav_cli.baseline import ABS_FLOOR, DECIMALS, DEFAULT_RTOL_PCT, SUFFIXES, Difference
 from vnav_cli.cli.completion import complete_plan
 from vnav_cli.cli.numbers import DecimalRange
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.stdout import output_file, stdout_if_dash
 
 
@@ -24,7 +25,7 @@ def _baseline_path(ctx: click.Context, param: click.Parameter, value: Path) -> P
 @click.option(
     "--baseline",
     "baseline_path",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     required=True,
     callback=_baseline_path,
     help="The baseline file, YAML (.yaml, .yml) or JSON (.json), committed beside the plans.",
@@ -53,7 +54,7 @@ def _baseline_path(ctx: click.Context, param: click.Parameter, value: Path) -> P
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     callback=stdout_if_dash,
     help="Write the report to this file instead of standard output (`-`: standard output).",
 )

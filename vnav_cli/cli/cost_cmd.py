@@ -6,6 +6,7 @@ from pathlib import Path
 
 import click
 
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.plan_options import plan_value_options, plans_argument
 from vnav_cli.cli.stdout import output_format, stdout_if_dash
 from vnav_cli.outputs import show
@@ -37,7 +38,7 @@ _BY_SUFFIX = {".csv": "csv", ".json": "json", ".jsonl": "jsonl", ".geojson": "ge
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     callback=stdout_if_dash,
     help="Write to this file instead of standard output (`-`: standard output).",
 )

@@ -9,6 +9,7 @@ from typing import Any
 
 import click
 
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.plan_options import plan_value_options, plans_argument
 from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
 from vnav_cli.cli.stdout import output_file
@@ -33,7 +34,7 @@ from vnav_cli.cli.stdout import output_file
     "-o",
     "--output",
     "best_output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     callback=output_file,
     help="Write the best profile as a flight plan (YAML) that `vnav cost` reproduces; one plan "
     "and one cost index only (`-`: standard output, instead of the report).",

@@ -9,6 +9,7 @@ import click
 
 from vnav_cli.cli.completion import complete_pdb
 from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.tables import echo_rows, table_or_tsv
 from vnav_cli.outputs import show
@@ -127,7 +128,7 @@ def _fmt(value: float) -> str:
 
 
 @pdb.command("check")
-@click.argument("path", type=click.Path(path_type=Path))
+@click.argument("path", type=FilePath(path_type=Path))
 def check_cmd(path: Path) -> None:
     """Validate a PDB folder: exit 0 when valid, 2 with every problem listed otherwise.
 
@@ -195,7 +196,7 @@ def _refuse_with_list(ctx: click.Context) -> None:
     "-o",
     "--output",
     "out_dir",
-    type=click.Path(path_type=Path),
+    type=FilePath(path_type=Path),
     help="Folder to write the PDB into (created); with --all, the folder of the PDB folders.",
 )
 @click.option(

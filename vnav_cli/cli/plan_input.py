@@ -24,6 +24,8 @@ def plan_text(spec: str) -> tuple[str, str]:
             reason = getattr(exc, "strerror", None) or exc
             raise FlightPlanError(f"{STDIN}: cannot read the flight plan: {reason}") from None
         return decode_plan(data, STDIN), STDIN
+    if spec == "":  # Path("") is the current folder
+        raise FlightPlanError("'': an empty file name; give a flight plan file, or - for stdin")
     path = Path(spec)
     if path.is_dir():
         raise FlightPlanError(f"{spec}: a folder, not a flight plan file")

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import click
 
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.plan_options import plan_value_options, plans_argument
 from vnav_cli.cli.stdout import stdout_if_dash
 from vnav_cli.outputs import show
@@ -19,7 +20,7 @@ FORMATS = ("png", "svg")
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     required=True,
     callback=stdout_if_dash,
     help="The image file to write (`-`: standard output).",

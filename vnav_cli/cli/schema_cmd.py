@@ -6,6 +6,7 @@ from pathlib import Path
 
 import click
 
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.stdout import stdout_if_dash
 
 
@@ -14,7 +15,7 @@ from vnav_cli.cli.stdout import stdout_if_dash
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     callback=stdout_if_dash,
     help="Write the schema to this file instead of standard output (`-`: standard output).",
 )

@@ -9,6 +9,7 @@ import click
 
 from vnav_cli.cli.completion import complete_plan
 from vnav_cli.cli.numbers import DecimalRange, plain_number
+from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.plan_input import plan_text
 from vnav_cli.cli.progress import stderr_is_terminal
 from vnav_cli.cli.stdout import output_file, stdout_if_dash
@@ -74,14 +75,14 @@ def _spacings(_ctx: click.Context, _param: click.Parameter, value: str | None) -
 )
 @click.option(
     "--report",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     callback=output_file,
     help="Write the Markdown validation report (docs/validation.md) to this file.",
 )
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FilePath(dir_okay=False, path_type=Path),
     callback=stdout_if_dash,
     help="Write the table or CSV to this file instead of standard output (`-`: standard output).",
 )

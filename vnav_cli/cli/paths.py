@@ -1,0 +1,27 @@
+"""File and folder names given on the command line.
+
+An empty name (`-o ""`, `VNAV_COST_OUTPUT=` spelt out as an empty argument) is refused: Python
+reads Path("") as the current folder, so `-o ""` failed as '.: cannot write' after the work,
+`vnav batch -o ""` with a traceback, and `vnav pdb check ""` checked the current folder."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import click
+
+
+class FilePath(click.Path):
+    """click.Path that refuses an empty name instead of reading it as the current folder."""
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if isinstance(value, str) and value == "":
+            stream = "input" if self.exists else "output"
+            dash = f" (or - for standard {stream})" if self.allow_dash else ""
+            self.fail(f"an empty file name; give a {self._kind()}{dash}", param, ctx)
+        return super().convert(value, param, ctx)
+
+    def _kind(self) -> str:
+        if not self.dir_okay:
+            return "file"
+        return "folder" if not self.file_okay else "file or folder"
