@@ -347,3 +347,59 @@ def test_a_route_csv_of_fuel_plans_needs_no_weight_kg_column(tmp_path: Path) -> 
     assert code == 2 and "Traceback" not in err, err
     assert err.startswith(f"Error: {routes}: no weight_kg column and no template giving it"), err
     assert "(or a zfw_kg column, for fuel plans)" in err, err
+
+
+def _rewritten_field(tmp_path: Path, leave_out: str = "", t_at_first_time: bool = False) -> Path:
+    """The plan of the sample field through a copy of its field without the variable
+    `leave_out`, or with t on (level, latitude, longitude) only."""
+    import netCDF4
+
+    field = tmp_path / "field.nc"
+    with (
+        netCDF4.Dataset(SAMPLE_FIELD / "jet-2026-12-15-era5-layout.nc") as src,
+        netCDF4.Dataset(field, "w") as nc,
+    ):
+        for name, dim in src.dimensions.items():
+            nc.createDimension(name, len(dim))
+        for name, var in src.variables.items():
+            if name == leave_out:
+                continue
+            dims, attrs = var.dimensions, {a: var.getncattr(a) for a in var.ncattrs()}
+            if name == "t" and t_at_first_time:
+                dims = dims[1:]
+            copy = nc.createVariable(
+                name, var.datatype, dims, fill_value=attrs.pop("_FillValue", None)
+            )
+            copy.setncatts(attrs)
+            if var.shape == ():
+                copy.assignValue(var.getValue())
+            else:
+                copy[:] = var[:][0] if dims != var.dimensions else var[:]
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        FIELD_PLAN.read_text().replace("weather/jet-2026-12-15-era5-layout.nc", str(field))
+    )
+    return plan
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("change", "reason"),
+    [
+        # the latitudes were the dimension's indexes, 0..45: a flight at 30-40 N was costed on
+        # the field's 30-40th rows (65-55 N)
+        ({"leave_out": "latitude"}, "the dimension latitude has no coordinate variable"),
+        ({"leave_out": "pressure_level"}, "the dimension pressure_level has no coordinate"),
+        # t without a time dimension: an IndexError traceback
+        ({"t_at_first_time": True}, "t is on the dimensions (pressure_level, latitude, longitude)"),
+    ],
+)
+def test_a_field_s_variables_are_on_its_four_coordinates_or_refused(
+    tmp_path: Path, change: dict[str, Any], reason: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    plan = _rewritten_field(tmp_path, **change)
+    code, out, err = run("cost", plan, "--set", "origin={lat: 30, lon: -80}",
+                         "--set", "destination={lat: 40, lon: -100}")  # fmt: skip
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: {reason}"), err

@@ -38,7 +38,7 @@ _CHUNK = 1 << 22
 MAX_CACHED_BYTES = 256 << 20
 KEEP_ENTRIES = 16
 #: What read.py makes of a file: a new value for every change to it.
-_VERSION = "weather-cache 4"  # 2: u, v, t units and bounds; 3: times; 4: axes units
+_VERSION = "weather-cache 5"  # 2: u, v, t units, bounds; 3: times; 4: axes units; 5: dims
 
 
 def _key(path: Path) -> str:

@@ -169,6 +169,15 @@ def _field(ds: Any, source: str) -> WeatherField:
                 "experiment versions); give a file with one"
             )
     ds = ds.isel({d: 0 for d in extra}).transpose("time", level, "latitude", "longitude")
+    for name in ("u", "v", "t"):  # (a variable without one of them is not broadcast over it)
+        if ds[name].dims != ("time", level, "latitude", "longitude"):
+            raise WeatherError(
+                f"{source}: {name} is on the dimensions ({', '.join(map(str, ds[name].dims))}); "
+                f"vnav reads u, v and t each on (time, {level}, latitude, longitude)"
+            )
+    for name in (level, "latitude", "longitude"):  # (a bare dimension's values are 0, 1, 2, ...)
+        if name not in ds.coords:
+            raise WeatherError(f"{source}: the dimension {name} has no coordinate variable")
     nodes = int(np.prod([ds.sizes[d] for d in ds.dims]))
     if nodes > MAX_NODES:
         raise WeatherError(
