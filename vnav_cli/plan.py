@@ -896,6 +896,8 @@ def read_plan_text(path: Path, source: str | None = None) -> str:
     """The text of the plan file at path, read no further than 1 MiB (the path may be a pipe or
     a device) and decoded; `source` names it in messages (default: the path)."""
     name = str(path) if source is None else source
+    if name == "":  # Path("") is the current folder
+        raise FlightPlanError("'': an empty file name; give a flight plan file")
     if path.is_dir():
         raise FlightPlanError(f"{name}: a folder, not a flight plan file")
     try:

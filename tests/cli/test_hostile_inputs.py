@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
+from typing import Any
 
 import pytest
 from click.testing import CliRunner
@@ -205,3 +206,200 @@ def test_the_table_s_summary_line_shows_a_name_s_control_characters_escaped(
     code, out, err = run("cost", plan)
     assert code == 0, err
     assert out.splitlines()[0].startswith("x\\x1b[31mRED\\x1b[0m\\ny (E190): fuel ")
+
+
+SAMPLE_FIELD = Path(__file__).resolve().parents[2] / "flightplans" / "weather"
+FIELD_PLAN = Path(__file__).resolve().parents[2] / "flightplans" / "e190-cyul-cyvr-field.yaml"
+
+
+def _edited_field(tmp_path: Path, edit: object) -> Path:
+    """The plan of the sample field, flown through a copy of its field edited by edit(nc)."""
+    import shutil
+
+    import netCDF4
+
+    field = tmp_path / "field.nc"
+    shutil.copy(SAMPLE_FIELD / "jet-2026-12-15-era5-layout.nc", field)
+    with netCDF4.Dataset(field, "a") as nc:
+        edit(nc)  # type: ignore[operator]
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        FIELD_PLAN.read_text().replace("weather/jet-2026-12-15-era5-layout.nc", str(field))
+    )
+    return plan
+
+
+def _set_attr(variable: str, name: str, value: object) -> object:
+    return lambda nc: nc[variable].setncattr(name, value)
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("edit", "reason"),
+    [
+        # the 5 times were read as seconds since 1970 (right here, by chance); hours since 1900
+        # without their units would be too
+        (lambda nc: nc["valid_time"].delncattr("units"), "the times are plain numbers, without"),
+        # a missing time (NaT) was sorted first, as the year -292 billion: a flight before the
+        # field's first time was costed on it, one after a field's gap, across the gap
+        (_set_attr("valid_time", "missing_value", 1797336000), "the times have missing values"),
+        # a 360-day year's dates were read as days of the standard calendar
+        (_set_attr("valid_time", "calendar", "360_day"), "dates in the calendar '360_day'"),
+        # seconds labelled hours: the year 207007 crashed the message (a traceback)
+        (_set_attr("valid_time", "units", "hours since 1970-01-01"), "beyond the years 1900"),
+        (_set_attr("valid_time", "units", "seconds since 1700-01-01"), "beyond the years 1900"),
+    ],
+)
+def test_a_field_s_times_are_cf_times_or_refused(
+    tmp_path: Path, edit: object, reason: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    plan = _edited_field(tmp_path, edit)
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: "), err
+    assert reason in err, err
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("edit", "reason"),
+    [
+        # levels in atm (1..0.15) were read as hPa; in kPa, refused only as beyond the
+        # atmosphere model
+        (_set_attr("pressure_level", "units", "atm"), "the pressure levels (pressure_level) are"),
+        (_set_attr("pressure_level", "units", "kPa"), "are in 'kPa'; vnav reads them in hPa"),
+        # axes in radians were read as degrees
+        (_set_attr("longitude", "units", "radians"), "the longitude axis is in 'radians'"),
+        (_set_attr("latitude", "units", "radians"), "the latitude axis is in 'radians'"),
+        # a latitude of 120..165 was a field, and only its flights failed
+        (lambda nc: nc["latitude"].__setitem__(slice(None), nc["latitude"][:] + 100.0),
+         "the latitude axis runs 120..165, beyond -90..90 degrees"),
+    ],
+)  # fmt: skip
+def test_a_field_s_axes_are_in_the_units_vnav_reads_or_refused(
+    tmp_path: Path, edit: object, reason: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    plan = _edited_field(tmp_path, edit)
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: "), err
+    assert reason in err, err
+
+
+@pytest.mark.needs_extra("weather")
+def test_a_field_s_levels_in_pa_or_mbar_read_as_in_hpa(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    costs = []
+    for units, scale in (("hPa", 1.0), ("millibars", 1.0), ("Pa", 100.0)):
+
+        def edit(nc: Any, units: str = units, scale: float = scale) -> None:
+            nc["pressure_level"].units = units
+            nc["pressure_level"][:] = nc["pressure_level"][:] * scale
+
+        (tmp_path / units).mkdir()
+        code, out, err = run("cost", _edited_field(tmp_path / units, edit), "-f", "csv")
+        assert code == 0, err
+        costs.append(out)
+    assert costs[0] == costs[1] == costs[2]
+
+
+@pytest.mark.parametrize(
+    ("keys", "start"),
+    [
+        ("zfw_kg: 78000\n", "ZFW 78000 kg plus extra fuel 0 kg and the final reserve's 30 min"),
+        ("zfw_kg: 77900\n", "ZFW 77900 kg plus extra fuel 0 kg"),
+        ("zfw_kg: 50000\nreserves: {extra_kg: 30000}\n", "ZFW 50000 kg plus extra fuel 30000 kg"),
+    ],
+)
+def test_a_fuel_plan_whose_final_reserve_is_heavier_than_the_aircraft_names_zfw_kg(
+    tmp_path: Path, keys: str, start: str
+) -> None:
+    """ZFW + extra at or near MTOW failed as `plan.yaml: holding: weight_kg 78127.836863 is
+    outside the table's grid 42600..78000`, naming no key, no line and nothing to change."""
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("aircraft: A320\norigin: LFPG\ndestination: LEMD\n" + keys)
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:4: zfw_kg: {start}"), err
+    assert "the heaviest weight of the PDB's holding table, the aircraft's MTOW 78000 kg" in err
+    assert err.rstrip().endswith("cut the payload or the extra fuel"), err
+    assert len(err.splitlines()) == 1, err
+
+
+def test_a_route_csv_of_fuel_plans_needs_no_weight_kg_column(tmp_path: Path) -> None:
+    """A route file whose rows are all fuel plans (zfw_kg instead of weight_kg, as a plan
+    gives it) was refused whole: 'no weight_kg column and no template giving it'."""
+    routes = tmp_path / "fuel.csv"
+    routes.write_text("origin,destination,aircraft,zfw_kg\nLFPG,LEMD,A320,60000\nLFPG,LEMD,A320,\n")
+    out = tmp_path / "out.csv"
+    code, _, err = run("batch", routes, "-j", "1", "-q", "-o", out)
+    assert code == 1, err
+    rows = list(csv.DictReader(out.open()))
+    assert [r["status"] for r in rows] == ["ok", "error"]
+    assert rows[0]["block_fuel_kg"] and rows[0]["weight_kg"]
+    assert rows[1]["error"].startswith(f"{routes}:3: weight_kg: missing"), rows[1]["error"]
+    routes.write_text("origin,destination,aircraft\nLFPG,LEMD,A320\n")
+    code, _, err = run("batch", routes, "-j", "1", "-q")
+    assert code == 2 and "Traceback" not in err, err
+    assert err.startswith(f"Error: {routes}: no weight_kg column and no template giving it"), err
+    assert "(or a zfw_kg column, for fuel plans)" in err, err
+
+
+def _rewritten_field(tmp_path: Path, leave_out: str = "", t_at_first_time: bool = False) -> Path:
+    """The plan of the sample field through a copy of its field without the variable
+    `leave_out`, or with t on (level, latitude, longitude) only."""
+    import netCDF4
+
+    field = tmp_path / "field.nc"
+    with (
+        netCDF4.Dataset(SAMPLE_FIELD / "jet-2026-12-15-era5-layout.nc") as src,
+        netCDF4.Dataset(field, "w") as nc,
+    ):
+        for name, dim in src.dimensions.items():
+            nc.createDimension(name, len(dim))
+        for name, var in src.variables.items():
+            if name == leave_out:
+                continue
+            dims, attrs = var.dimensions, {a: var.getncattr(a) for a in var.ncattrs()}
+            if name == "t" and t_at_first_time:
+                dims = dims[1:]
+            copy = nc.createVariable(
+                name, var.datatype, dims, fill_value=attrs.pop("_FillValue", None)
+            )
+            copy.setncatts(attrs)
+            if var.shape == ():
+                copy.assignValue(var.getValue())
+            else:
+                copy[:] = var[:][0] if dims != var.dimensions else var[:]
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        FIELD_PLAN.read_text().replace("weather/jet-2026-12-15-era5-layout.nc", str(field))
+    )
+    return plan
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize(
+    ("change", "reason"),
+    [
+        # the latitudes were the dimension's indexes, 0..45: a flight at 30-40 N was costed on
+        # the field's 30-40th rows (65-55 N)
+        ({"leave_out": "latitude"}, "the dimension latitude has no coordinate variable"),
+        ({"leave_out": "pressure_level"}, "the dimension pressure_level has no coordinate"),
+        # t without a time dimension: an IndexError traceback
+        ({"t_at_first_time": True}, "t is on the dimensions (pressure_level, latitude, longitude)"),
+    ],
+)
+def test_a_field_s_variables_are_on_its_four_coordinates_or_refused(
+    tmp_path: Path, change: dict[str, Any], reason: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("VNAV_CACHE_DIR", "off")
+    plan = _rewritten_field(tmp_path, **change)
+    code, out, err = run("cost", plan, "--set", "origin={lat: 30, lon: -80}",
+                         "--set", "destination={lat: 40, lon: -100}")  # fmt: skip
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: {reason}"), err

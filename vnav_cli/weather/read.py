@@ -112,6 +112,35 @@ _BOUNDS = {"u": (-1000.0, 1000.0), "v": (-1000.0, 1000.0), "t": (150.0, 350.0)}
 _READ_AS = "wind components u, v in m/s and temperature t in K"
 
 
+#: The pressure levels' units, and how many of each make a hPa.
+_LEVEL_UNITS = dict.fromkeys(
+    ("hpa", "hectopascal", "hectopascals", "mbar", "millibar", "millibars", "mb"), 1.0
+) | dict.fromkeys(("pa", "pascal", "pascals"), 100.0)
+#: The units of the latitude and longitude axes (CF), and the values they may take.
+_DEGREES = {
+    "latitude": (("degrees_north", "degree_north", "degrees_n", "degree_n", "degreesn",
+                  "degreen"), 90.0),
+    "longitude": (("degrees_east", "degree_east", "degrees_e", "degree_e", "degreese",
+                   "degreee"), 360.0),
+}  # fmt: skip
+
+
+def _degrees(ds: Any, name: str, source: str) -> np.ndarray:
+    """The latitude or longitude axis in degrees: another unit (radians) or values beyond
+    +-90 (latitude) or +-360 (longitude) are refused, not read as degrees."""
+    values = np.asarray(ds[name].values, dtype=np.float64)
+    units = str(ds[name].attrs.get("units", "degrees")).strip()
+    allowed, bound = _DEGREES[name]
+    if units.lower() not in (*allowed, "degrees", "degree", "deg"):
+        raise WeatherError(f"{source}: the {name} axis is in {units[:40]!r}; vnav reads degrees")
+    if np.isfinite(values).all() and not (np.abs(values) <= bound).all():
+        raise WeatherError(
+            f"{source}: the {name} axis runs {values.min():g}..{values.max():g}, beyond "
+            f"-{bound:g}..{bound:g} degrees"
+        )
+    return values
+
+
 def _field(ds: Any, source: str) -> WeatherField:
     """Normalise a producer's dataset onto the field's axes, units and orders."""
     missing = [v for v in ("u", "v", "t") if v not in ds.data_vars]
@@ -140,6 +169,15 @@ def _field(ds: Any, source: str) -> WeatherField:
                 "experiment versions); give a file with one"
             )
     ds = ds.isel({d: 0 for d in extra}).transpose("time", level, "latitude", "longitude")
+    for name in ("u", "v", "t"):  # (a variable without one of them is not broadcast over it)
+        if ds[name].dims != ("time", level, "latitude", "longitude"):
+            raise WeatherError(
+                f"{source}: {name} is on the dimensions ({', '.join(map(str, ds[name].dims))}); "
+                f"vnav reads u, v and t each on (time, {level}, latitude, longitude)"
+            )
+    for name in (level, "latitude", "longitude"):  # (a bare dimension's values are 0, 1, 2, ...)
+        if name not in ds.coords:
+            raise WeatherError(f"{source}: the dimension {name} has no coordinate variable")
     nodes = int(np.prod([ds.sizes[d] for d in ds.dims]))
     if nodes > MAX_NODES:
         raise WeatherError(
@@ -147,12 +185,15 @@ def _field(ds: Any, source: str) -> WeatherField:
             "and times the flights need (docs/weather.md)"
         )
     hpa = np.asarray(ds[level].values, dtype=np.float64)
-    units = str(ds[level].attrs.get("units", "hPa")).strip().lower()
-    if units in ("pa", "pascal", "pascals"):
-        hpa = hpa / 100.0
-    lat = np.asarray(ds["latitude"].values, dtype=np.float64)
-    lon = np.asarray(ds["longitude"].values, dtype=np.float64)
-    time_s = ds["time"].values.astype("datetime64[s]").astype(np.int64).astype(np.float64)
+    units = str(ds[level].attrs.get("units", "hPa")).strip()
+    if units.lower() not in _LEVEL_UNITS:
+        raise WeatherError(
+            f"{source}: the pressure levels ({level}) are in {units[:40]!r}; vnav reads them in "
+            "hPa (hPa, mbar, millibar) or Pa"
+        )
+    hpa = hpa / _LEVEL_UNITS[units.lower()]
+    lat, lon = (_degrees(ds, name, source) for name in ("latitude", "longitude"))
+    time_s = _times_s(ds["time"], source)
     try:
         altitude_ft = np.asarray(atm.pressure_altitude_ft(hpa * 100.0))
     except AtmosphereError:
@@ -195,6 +236,43 @@ def _field(ds: Any, source: str) -> WeatherField:
         north_kt=arrays[1],
         isa_dev_c=arrays[2],
     )
+
+
+#: The times a field may hold (UTC, years): ERA5 begins in 1940; a time beyond these is a
+#: misread unit (hours counted as seconds), not weather.
+TIME_YEARS = (1900, 2200)
+STANDARD_CALENDARS = ("standard", "gregorian", "proleptic_gregorian")
+
+
+def _times_s(time: Any, source: str) -> np.ndarray:
+    """The field's valid times as POSIX seconds: CF times in the standard calendar, decoded
+    (numbers without units, text or another calendar's dates are refused, not guessed at)."""
+    values = np.asarray(time.values)
+    beyond = (
+        f"{source}: the times run beyond the years {TIME_YEARS[0]}..{TIME_YEARS[1] - 1}; are "
+        "the time units right?"
+    )
+    if values.dtype.kind != "M":
+        calendar = str(time.encoding.get("calendar") or time.attrs.get("calendar") or "")
+        if values.dtype.kind == "O" and calendar.lower() in STANDARD_CALENDARS:
+            raise WeatherError(beyond)  # (dates beyond numpy's datetime64 are left as objects)
+        if values.dtype.kind == "O" and calendar:
+            found = f"dates in the calendar {calendar[:40]!r}"
+        elif values.dtype.kind in "iufb":
+            found = "plain numbers, without units"
+        else:
+            found = "text" if values.dtype.kind in "US" else f"values of type {values.dtype}"
+        raise WeatherError(
+            f"{source}: the times are {found}; vnav reads CF times in the standard calendar "
+            "(numbers with units such as 'hours since 1900-01-01', as ERA5 and GFS write them)"
+        )
+    if np.isnat(values).any():
+        raise WeatherError(f"{source}: the times have missing values; ask for a field without gaps")
+    seconds = values.astype("datetime64[s]")
+    low, high = (np.datetime64(f"{year}-01-01", "s") for year in TIME_YEARS)
+    if not (low <= seconds.min() and seconds.max() < high):
+        raise WeatherError(beyond)
+    return seconds.astype(np.int64).astype(np.float64)
 
 
 def _time_dimension(ds: Any, source: str) -> Any:
