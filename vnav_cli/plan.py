@@ -681,6 +681,23 @@ def _limits(info: Any) -> tuple[_Range, _Range, _Range, _Range]:
     )  # fmt: skip
 
 
+def default_problems(info: Any, file: str) -> list[str]:
+    """What of an aircraft.yaml's `defaults:` no plan could fly, one message each naming
+    FILE: defaults.KEY: each default is checked as a plan's value of its key (`vnav pdb
+    check`; a plan that leaves the key out is refused the same way, naming the default)."""
+    by_limit = dict(zip(("weight", "altitude", "mach", "ias"), _limits_of(info), strict=True))
+    check = _Checker(file, {0: file})
+    out = []
+    for key, value in (info.defaults or {}).items():
+        spec = PLAN_KEYS[key]
+        allowed = by_limit[spec.limit] if spec.limit else _bounds(spec)
+        try:
+            check.number(_Node(value, 0), f"defaults.{key}", allowed)
+        except FlightPlanError as exc:
+            out.append(str(exc))
+    return out
+
+
 def same_place(a: Place, b: Place) -> bool:
     """True when a and b are one place: the same coordinates, or longitudes 360 degrees apart
     (180 and -180), or the same pole at any longitude (the route would have a leg of 0 nm)."""

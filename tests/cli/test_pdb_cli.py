@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gzip
 import re
+import shutil
 from pathlib import Path
 
 import pytest
@@ -122,6 +123,33 @@ def small_grid(monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 @pytest.mark.needs_extra("model")
+def test_check_refuses_defaults_no_plan_could_fly(tmp_path: Path) -> None:
+    """`defaults.taxi_kg: -100` or a default cruise Mach above MMO passed `vnav pdb check`,
+    and every plan that left the key out was then refused for it: the check now says so, as a
+    plan's value of the key is checked. Reading the PDB still leaves it to the plans: a plan
+    that gives the key flies."""
+    folder = tmp_path / "E190"
+    shutil.copytree(ROOT / "pdb" / "E190", folder)
+    text = (folder / "aircraft.yaml").read_text(encoding="utf-8")
+    text = text.replace("  taxi_kg: 132.6", "  taxi_kg: -100")
+    text = text.replace("  cruise_mach: 0.78", "  cruise_mach: 0.95")
+    (folder / "aircraft.yaml").write_text(text, encoding="utf-8")
+    code, out, err = run("pdb", "check", str(folder))
+    assert code == 2, out
+    assert (
+        f"{folder / 'aircraft.yaml'}: defaults.cruise_mach: 0.95 is above the aircraft's MMO" in err
+    )
+    assert "defaults.taxi_kg: -100 is below the minimum 0 kg" in err
+    plan = tmp_path / "p.yaml"
+    plan.write_text(
+        f"aircraft: {folder}\norigin: CYUL\ndestination: CYYZ\nweight_kg: 45000\n"
+        "cruise_mach: 0.78\n",
+        encoding="utf-8",
+    )
+    code, out, err = run("cost", str(plan))
+    assert code == 0, err
+
+
 def test_build_small(tmp_path: Path, small_grid: None) -> None:
     out_dir = tmp_path / "B738"
     code, out, err = run(

@@ -63,8 +63,14 @@ def read_pdb(path: Path) -> Pdb:
 
 
 def check_pdb(path: Path) -> list[str]:
-    """Every problem of a PDB folder, one message each (empty when it is valid)."""
-    return _scan(Path(path))[0]
+    """Every problem of a PDB folder, one message each (empty when it is valid): what reading
+    it finds, and the defaults no plan could fly (which reading leaves to the plans)."""
+    problems, pdb = _scan(Path(path))
+    if pdb is None:
+        return problems
+    from vnav_cli.plan import default_problems
+
+    return default_problems(pdb.aircraft, str(Path(path) / AIRCRAFT_FILE))
 
 
 def read_aircraft_yaml(path: Path) -> AircraftInfo:
