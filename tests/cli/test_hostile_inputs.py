@@ -262,6 +262,27 @@ def test_a_field_s_times_are_cf_times_or_refused(
 
 
 @pytest.mark.needs_extra("weather")
+def test_a_field_the_readers_warn_of_is_one_line_and_no_warning(tmp_path: Path) -> None:
+    """Times in hours read as seconds: xarray's SerializationWarning (twice, with the source
+    line of vnav's reader) reached the terminal before vnav's one line; a library's warning
+    is never printed by the command (unless python -W asks)."""
+    import os
+    import subprocess
+    import sys
+
+    plan = _edited_field(tmp_path, _set_attr("valid_time", "units", "hours since 1970-01-01"))
+    env = {**os.environ, "VNAV_CACHE_DIR": "off"}
+    env.pop("PYTHONWARNINGS", None)
+    done = subprocess.run(
+        [sys.executable, "-m", "vnav_cli", "cost", str(plan)],
+        capture_output=True, text=True, env=env, check=False,
+    )  # fmt: skip
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.count("\n") == 1 and "beyond the years 1900" in done.stderr, done.stderr
+    assert "Warning" not in done.stderr
+
+
+@pytest.mark.needs_extra("weather")
 @pytest.mark.parametrize(
     ("edit", "reason"),
     [

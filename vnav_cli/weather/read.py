@@ -16,6 +16,7 @@ only here, only when a plan or batch names a field. A field is read once per pro
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -83,17 +84,21 @@ def _read(path: Path) -> WeatherField:
             f"{path}: not a weather file vnav reads; expected NetCDF "
             f"({', '.join(NETCDF_SUFFIXES)}) or GRIB2 ({', '.join(GRIB_SUFFIXES)})"
         )
-    try:
-        dataset = xr.open_dataset(path, engine=engine, decode_timedelta=True, **kwargs)
-    except ImportError as exc:
-        raise WeatherError(f"{path}: {exc}; {EXTRA}") from None
-    except (ValueError, OSError, KeyError, TypeError, RuntimeError, EOFError) as exc:
-        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise WeatherError(f"{path}: cannot read it as {engine} ({reason[:200]})") from None
-    try:
-        return _field(dataset, str(path))
-    finally:
-        dataset.close()
+    # The readers' own warnings (xarray's SerializationWarning of times it cannot decode,
+    # cfgrib's) are not printed: what they warn of is checked here, and said in one line.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            dataset = xr.open_dataset(path, engine=engine, decode_timedelta=True, **kwargs)
+        except ImportError as exc:
+            raise WeatherError(f"{path}: {exc}; {EXTRA}") from None
+        except (ValueError, OSError, KeyError, TypeError, RuntimeError, EOFError) as exc:
+            reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            raise WeatherError(f"{path}: cannot read it as {engine} ({reason[:200]})") from None
+        try:
+            return _field(dataset, str(path))
+        finally:
+            dataset.close()
 
 
 def _netcdf_engine(path: Path) -> str:
