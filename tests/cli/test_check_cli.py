@@ -217,3 +217,17 @@ def test_help_has_an_example() -> None:
     assert code == 0 and "Examples:" in out
     assert "vnav check flightplans/*.yaml --baseline flightplans/baseline.yml" in out
     assert "--rtol PCT" in out and "--update" in out
+
+
+def test_update_with_some_plans_left_off_is_refused_before_writing(folder: Path) -> None:
+    """`vnav check one.yaml --update` rewrote the baseline with that plan alone, dropping every
+    other (each listed as 'plan removed', after the fact): a plan of the baseline whose file
+    is still beside the plans given is now a usage error, and the baseline is not touched. A
+    plan whose file was deleted is still dropped (test_a_plan_added_or_removed_...)."""
+    baseline = folder / "baseline.yml"
+    before = baseline.read_bytes()
+    code, _, err = run("check", str(folder / E190.name), "--baseline", str(baseline), "--update")
+    assert code == 2 and "Traceback" not in err
+    assert f"--update would drop 1 plan of {baseline} whose file is there but not given" in err
+    assert A320.name in err
+    assert baseline.read_bytes() == before

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import click
 
@@ -119,9 +120,11 @@ def check(
     n = f"{len(current)} plan{'s' if len(current) != 1 else ''}"
     if update:
         try:
-            differences = compare(read_baseline(baseline_path), current, rtol)
+            before = read_baseline(baseline_path)
         except BaselineError:
-            differences = []  # absent or not valid: written afresh
+            before = {}  # absent or not valid: written afresh
+        _refuse_dropping_plans_that_are_there(before, current, keys, baseline_path)
+        differences = compare(before, current, rtol) if before else []
         write_baseline(baseline_path, current)
         if differences:
             click.echo(_table(differences, update=True))
@@ -163,6 +166,28 @@ def check(
             "the baseline with --update and commit it"
         )
         raise SystemExit(1)
+
+
+def _refuse_dropping_plans_that_are_there(
+    before: dict[str, Any], current: dict[str, Any], given: dict[str, str], baseline: Path
+) -> None:
+    """--update rewrites the baseline from the plans given: a plan of the baseline that is not
+    given is dropped, as it should be when its file was deleted. One whose file is still there
+    (beside a plan given, or the baseline) was most likely left off the command line (`vnav
+    check one.yaml --update` dropped every other plan): refused, naming them, before writing."""
+    folders = {Path(spec).parent for spec in given.values()} | {baseline.parent}
+    there = sorted(
+        name
+        for name in before
+        if name not in current and any((f / name).is_file() for f in folders)
+    )
+    if there:
+        shown = ", ".join(there[:5]) + (f" and {len(there) - 5} more" if len(there) > 5 else "")
+        raise click.UsageError(
+            f"--update would drop {len(there)} plan{'s' if len(there) != 1 else ''} of "
+            f"{baseline} whose file is there but not given ({shown}): give every plan (e.g. "
+            f"{baseline.parent / '*.yaml'}), or move a plan's file away to drop it"
+        )
 
 
 # How a difference reads once --update has written the new figures.
