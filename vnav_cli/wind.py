@@ -65,15 +65,18 @@ def ground_speed_kt(tas_kt: Any, along_kt: Any, cross_kt: Any) -> Any:
 def interp_rows(x: np.ndarray, y: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Row i of y (ascending nodes x[i], +inf padded, the last value repeated) at q[i]: linear
     between nodes, held before the first and after the last. Rows of one node give it."""
-    if x.shape[1] == 1:
+    n = x.shape[1]
+    if n == 1:
         return y[:, 0]
-    i = np.sum(x <= q[:, None], axis=1)
+    # (the array methods and no np.clip: on a flight or a few, numpy's dispatch is the cost)
+    i = (x <= q[:, None]).sum(axis=1)
     rows = np.arange(len(i))
-    j = np.clip(i, 1, x.shape[1] - 1)
-    x0, y0, x1, y1 = x[rows, j - 1], y[rows, j - 1], x[rows, j], y[rows, j]
+    j = np.minimum(np.maximum(i, 1), n - 1)
+    k = j - 1
+    x0, y0, x1, y1 = x[rows, k], y[rows, k], x[rows, j], y[rows, j]
     with np.errstate(invalid="ignore"):
         inside = y0 + (y1 - y0) * (q - x0) / (x1 - x0)
-    count = np.sum(np.isfinite(x), axis=1)
+    count = np.isfinite(x).sum(axis=1)
     return np.where(i == 0, y[:, 0], np.where(i >= count, y[rows, -1], inside))
 
 

@@ -102,9 +102,8 @@ def walk(
             winds[:used] = along
     for k in range(used):
         v = valid[k]
-        mid = mids[k]
         if not constant:  # (a field: its mid-band temperature when the band begins)
-            isa = isas[k] = run.isa_at(d, mid, e)
+            isa = isas[k] = run.isa_at(d, mids[k], e)
         at: list[np.ndarray | Placed] = [
             speed_at,
             w,
@@ -112,12 +111,14 @@ def walk(
             lowers_at[k],
         ]
         fuel, dist = run.lookup(table, at, v)
-        fuel = fuel * fractions[k]
-        dist = dist * fractions[k]
+        fraction = fractions[k]
+        fuel = fuel * fraction
+        dist = dist * fraction
         ground = dist
         if gs_all is not None and tas_all is not None:  # (both or neither)
             grounds[k] = ground = ground_nm(dist, gs_all[k], tas_all[k], v)
         elif not calm:  # the band's time at its mid-altitude TAS, over the ground
+            mid = mids[k]
             tas = schedule.tas_kt(speed, mid, isa) if tas_all is None else tas_all[k]
             ground, winds[k] = run.over_ground(dist, tas, d, mid, v, e)
             grounds[k] = ground

@@ -94,7 +94,7 @@ def cruise_leg(
     cols = {
         "start_nm": start.distance_nm,
         "end_nm": end_nm,
-        "dist": dist * (tas / gs),  # the air distance
+        "dist": dist if gs is tas else dist * (tas / gs),  # the air distance
         "start_alt": alt,
         "start_w": w,
         "fuel": fuel,
@@ -107,12 +107,15 @@ def cruise_leg(
         cols["start_s"] = e
     if wind is not None:  # (in still air the log's default, 0)
         cols["wind"] = wind
-    end = FlightState(
-        np.where(mask, end_nm, start.distance_nm),
-        alt,
-        np.where(mask, w - fuel, w),
-        None if e is None else np.where(mask, e + time_s, e),
-    )
+    if mask.all():  # (every flight flies the leg, as a flight alone does: no selection)
+        end = FlightState(end_nm, alt, w - fuel, None if e is None else e + time_s)
+    else:
+        end = FlightState(
+            np.where(mask, end_nm, start.distance_nm),
+            alt,
+            np.where(mask, w - fuel, w),
+            None if e is None else np.where(mask, e + time_s, e),
+        )
     run.check_weight(end.weight_kg, end.distance_nm, mask)
     return cols, end
 

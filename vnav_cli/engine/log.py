@@ -37,6 +37,7 @@ FLOAT_COLUMNS = (
 )
 INT_COLUMNS = ("flight", "phase", "schedule", "kind", "step")
 COLUMNS = INT_COLUMNS + FLOAT_COLUMNS
+_INT = frozenset(INT_COLUMNS)
 
 
 @dataclass
@@ -145,11 +146,17 @@ class Log:
         if not len(flight):
             return
         out: dict[str, np.ndarray] = {"flight": flight}
+        n = len(flight)
         for k in COLUMNS[1:]:
             v = cols[k] if k in cols else _DEFAULTS[k]
-            if np.ndim(v) == 0:
-                out[k] = np.full(len(flight), v, dtype=np.intp if k in INT_COLUMNS else float)
-            elif at is None or np.ndim(v) == 1:
+            ndim = v.ndim if isinstance(v, np.ndarray) else np.ndim(v)
+            if ndim == 0:
+                # (np.empty and fill, not np.full: the same values, at a third of its cost on
+                # the few rows of a flight alone)
+                full = np.empty(n, dtype=np.intp if k in _INT else np.float64)
+                full.fill(v)
+                out[k] = full
+            elif at is None or ndim == 1:
                 out[k] = np.asarray(v)[flight]
             else:
                 out[k] = np.asarray(v).take(at)

@@ -127,7 +127,10 @@ class Run:
         """A weight below the OEW (after a band, leg or speed change): the plan's weight cannot
         carry the fuel the route burns. The message says how short the flight is at least."""
         oew_kg = self.oew_kg
-        if not weight_kg.size or weight_kg.min() >= oew_kg:  # (one reduction, not two)
+        if weight_kg.size == 1:  # (a flight alone: a comparison costs a tenth of a reduction)
+            if not weight_kg[0] < oew_kg:
+                return
+        elif not weight_kg.size or weight_kg.min() >= oew_kg:  # (one reduction, not two)
             return
         low = mask & (weight_kg < oew_kg)
         for i in np.flatnonzero(low):

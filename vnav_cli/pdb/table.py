@@ -203,6 +203,31 @@ class _Kernel:
                 vals[j] = vals[2 * j] * u + vals[2 * j + 1] * t
         return vals[0]
 
+    def all_at(self, coords: Sequence[float]) -> list[float]:
+        """Every output at one point: the cell found once, and with 4 axes its corners' offsets
+        and the fractions' complements found once for all outputs (as _combine4 finds them,
+        so that the values are its values to the bit)."""
+        base, ts = self.bracket(coords)
+        if self.n != 4:
+            return [self._combine(f, base, ts) for f in self.flat_all]
+        s0, s1, s2, s3 = self.strides
+        t0, t1, t2, t3 = ts
+        u0, u1, u2, u3 = 1.0 - t0, 1.0 - t1, 1.0 - t2, 1.0 - t3
+        b = base
+        c, d = b + s2, b + s1
+        e = d + s2
+        B = b + s0
+        C, D = B + s2, B + s1
+        E = D + s2
+        out = []
+        for f in self.flat_all:
+            a0 = (f[b] * u3 + f[b + s3] * t3) * u2 + (f[c] * u3 + f[c + s3] * t3) * t2
+            a1 = (f[d] * u3 + f[d + s3] * t3) * u2 + (f[e] * u3 + f[e + s3] * t3) * t2
+            a2 = (f[B] * u3 + f[B + s3] * t3) * u2 + (f[C] * u3 + f[C + s3] * t3) * t2
+            a3 = (f[D] * u3 + f[D + s3] * t3) * u2 + (f[E] * u3 + f[E + s3] * t3) * t2
+            out.append((a0 * u1 + a1 * t1) * u0 + (a2 * u1 + a3 * t1) * t0)
+        return out
+
     def _combine4(self, f: Sequence[float], b: int, ts: list[float]) -> float:
         """The 4-axis case unrolled: most PDB tables have 4 axes and this halves the cost."""
         s0, s1, s2, s3 = self.strides
@@ -361,10 +386,7 @@ class Table:
 
     def lookup_all(self, *coords: float) -> tuple[float, ...]:
         """Every output (in `outputs` order) at one point, sharing the cell search."""
-        kn = self._kernel
-        base, ts = kn.bracket(coords)
-        combine = kn.combine
-        return tuple([combine(f, base, ts) for f in kn.flat_all])
+        return tuple(self._kernel.all_at(coords))
 
     def lookup_array(self, output: str, *coords: object) -> np.ndarray:
         """One output at many points: coordinates are arrays broadcast against each other."""
@@ -424,19 +446,18 @@ class Table:
         first = coords[0]
         n_pts = len(first.x if isinstance(first, Placed) else first)
         if n_pts == 1:
-            point = [float((c.x if isinstance(c, Placed) else c)[0]) for c in coords]
+            point = [(c.x if isinstance(c, Placed) else c).item() for c in coords]
             off_grid = False
             try:
-                at, fractions = kn.bracket(point)
+                values = kn.all_at(point)
             except PdbRangeError:  # clamped onto the grid, as below
                 off_grid = True
                 point = [
                     g[0] if x != x else min(max(x, g[0]), g[-1])  # NaN onto the first node
                     for x, g in zip(point, kn.grids, strict=True)
                 ]
-                at, fractions = kn.bracket(point)
-            combine = kn.combine
-            single = tuple(np.array([combine(f, at, fractions)]) for f in kn.flat_all)
+                values = kn.all_at(point)
+            single = tuple([np.array([v]) for v in values])
             return single, np.array([True]) if off_grid else None
         fast = self._fast_array()
         base: np.ndarray | None = None
