@@ -483,6 +483,9 @@ def test_flights_through_a_field_cost_in_a_batch_exactly_as_alone() -> None:
         ("t", "degC", 1.0, "t is in 'degC'; vnav reads"),  # was read as kelvin
         ("t", None, 0.01, "t is not within 150..350; wind components u, v in m/s"),
         ("v", None, 1e6, "v is not within -1000..1000"),
+        ("u", "-", 1.0, "u has no units attribute; vnav reads wind components u, v in m/s"),
+        ("v", "", 1.0, "v has no units attribute"),
+        ("t", " ", 1.0, "t has no units attribute"),
     ],
 )
 def test_a_variable_in_another_unit_or_beyond_any_atmosphere_is_refused(
@@ -494,7 +497,9 @@ def test_a_variable_in_another_unit_or_beyond_any_atmosphere_is_refused(
     path = _uniform(tmp_path, 20.0, 10.0, 0.0)
     with netCDF4.Dataset(path, "a") as nc:
         var = nc.variables[name]
-        if units is not None:
+        if units == "-":  # no units attribute at all (a wind in knots was read as m/s)
+            var.delncattr("units")
+        elif units is not None:
             var.units = units
         var[:] = np.asarray(var[:]) * scale + (1.0 if scale != 1.0 else 0.0)
     with pytest.raises(WeatherError, match=message.replace("(", r"\(").replace(".", r"\.")):

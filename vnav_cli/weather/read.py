@@ -212,7 +212,12 @@ def _field(ds: Any, source: str) -> WeatherField:
             raise WeatherError(f"{source}: {name} has missing values; ask for a field without gaps")
         # a unit other than the one read, or values no atmosphere has, is refused, not misread
         unit, (low, high) = str(ds[name].attrs.get("units", "")).strip(), _BOUNDS[name]
-        if unit and unit.lower().replace(" ", "") not in _UNITS[name]:
+        if not unit:  # (a wind in knots is within any bound a wind in m/s is: never guessed)
+            raise WeatherError(
+                f"{source}: {name} has no units attribute; vnav reads {_READ_AS} (as ERA5 and "
+                "GFS files say: 'm s**-1', 'K')"
+            )
+        if unit.lower().replace(" ", "") not in _UNITS[name]:
             raise WeatherError(f"{source}: {name} is in {unit!r}; vnav reads {_READ_AS}")
         if not (low <= values.min() and values.max() <= high):
             raise WeatherError(f"{source}: {name} is not within {low:g}..{high:g}; {_READ_AS}")
