@@ -162,6 +162,11 @@ def test_scalar_path_equals_array_path(table: Table, seed: int) -> None:
         point = [float(p[i]) for p in points]
         assert table.lookup("a", *point) == array_a[i]
         assert table.lookup("b", *point) == array_b[i]
+        # every output at once (the engine's lookups of a flight alone), and a batch of one
+        assert table.lookup_all(*point) == (array_a[i], array_b[i])
+        alone, outside = table.lookup_each(*(np.array([x]) for x in point))
+        assert outside is None
+        assert (alone[0][0], alone[1][0]) == (array_a[i], array_b[i])
 
 
 def test_array_path_broadcasts() -> None:

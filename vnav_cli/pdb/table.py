@@ -207,13 +207,36 @@ class _Kernel:
         """Every output at one point: the cell found once, and with 4 axes its corners' offsets
         and the fractions' complements found once for all outputs (as _combine4 finds them,
         so that the values are its values to the bit)."""
-        base, ts = self.bracket(coords)
-        if self.n != 4:
+        if self.n != 4 or len(coords) != 4:
+            base, ts = self.bracket(coords)
             return [self._combine(f, base, ts) for f in self.flat_all]
+        # bracket, unrolled (the same cells and fractions)
+        x0, x1, x2, x3 = coords
+        g0, g1, g2, g3 = self.grids
+        l0, l1, l2, l3 = self.last
+        i0 = bisect_right(g0, x0) - 1
+        if i0 < 0 or i0 > l0:
+            i0, x0 = self._edge(0, x0)
+        i1 = bisect_right(g1, x1) - 1
+        if i1 < 0 or i1 > l1:
+            i1, x1 = self._edge(1, x1)
+        i2 = bisect_right(g2, x2) - 1
+        if i2 < 0 or i2 > l2:
+            i2, x2 = self._edge(2, x2)
+        i3 = bisect_right(g3, x3) - 1
+        if i3 < 0 or i3 > l3:
+            i3, x3 = self._edge(3, x3)
+        lo = g0[i0]
+        t0 = (x0 - lo) / (g0[i0 + 1] - lo)
+        lo = g1[i1]
+        t1 = (x1 - lo) / (g1[i1 + 1] - lo)
+        lo = g2[i2]
+        t2 = (x2 - lo) / (g2[i2 + 1] - lo)
+        lo = g3[i3]
+        t3 = (x3 - lo) / (g3[i3 + 1] - lo)
         s0, s1, s2, s3 = self.strides
-        t0, t1, t2, t3 = ts
         u0, u1, u2, u3 = 1.0 - t0, 1.0 - t1, 1.0 - t2, 1.0 - t3
-        b = base
+        b = i0 * s0 + i1 * s1 + i2 * s2 + i3 * s3
         c, d = b + s2, b + s1
         e = d + s2
         B = b + s0
@@ -446,7 +469,10 @@ class Table:
         first = coords[0]
         n_pts = len(first.x if isinstance(first, Placed) else first)
         if n_pts == 1:
-            point = [(c.x if isinstance(c, Placed) else c).item() for c in coords]
+            try:
+                point = [c.item() for c in coords]  # type: ignore[union-attr]
+            except AttributeError:  # (some placed already)
+                point = [(c.x if isinstance(c, Placed) else c).item() for c in coords]
             off_grid = False
             try:
                 values = kn.all_at(point)
