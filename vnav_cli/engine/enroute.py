@@ -175,9 +175,12 @@ class Enroute:
             if not (legs_gs_kt > 0.0).all():
                 legs_gs_kt = None
         for k in range(int(np.count_nonzero(valid.any(axis=1)))):
-            v = valid[k] & status.alive
-            if not v.any():
-                break
+            # (with no flight failed, every flight is alive: row k of valid has one at least)
+            v = valid[k]
+            if status.n_failed:
+                v = v & status.alive
+                if not v.any():
+                    break
             failures = status.n_failed
             cols, st = cruise_leg(run, st, ends[k], v, mach, tas, flow, placed, gs, legs_gs_kt)
             flow, gs = cols.pop("flow"), cols.pop("gs")
