@@ -732,6 +732,12 @@ PDB_CASES: dict[str, tuple[Edit, str, int | str | None, str]] = {
         "vmo_kt:",
         "must be positive",
     ),
+    "limit-mmo-supersonic": (  # (passed, and the plans flew the subsonic relations at M2.5)
+        yaml_replace("mmo: 0.82", "mmo: 2.5"),
+        "aircraft.yaml",
+        "mmo:",
+        "limits.mmo: 2.5 is not below 1",
+    ),
     "limit-oew-above-mtow": (
         yaml_replace("oew_kg: 27753.0", "oew_kg: 60000"),
         "aircraft.yaml",

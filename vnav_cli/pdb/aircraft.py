@@ -215,6 +215,13 @@ def _read_limits(doc: dict[str, object], fail: Callable[..., None]) -> dict[str,
             out[key] = float(value)
     if not ok:
         return None
+    if not out["mmo"] < 1.0:  # (a Mach the plans may fly up to; the conversions are subsonic)
+        fail(
+            ("limits", "mmo"),
+            f"limits.mmo: {_n(out['mmo'])} is not below 1; vnav's speed conversions (the "
+            "compressible pitot relations, vnav_cli/atmosphere.py) hold below Mach 1",
+        )
+        return None
     mtow, oew, mlw = out["mtow_kg"], out["oew_kg"], out.get("mlw_kg")
     if oew >= mtow:
         fail(("limits", "oew_kg"), f"limits.oew_kg {_n(oew)} is not below mtow_kg {_n(mtow)}")

@@ -60,9 +60,9 @@ def content_digest(folder: Path) -> str:
 
 
 #: The version of the rules a cached PDB was read by: bumped when the reader refuses what it
-#: read before (4: a cell with a leading zero, an entry of the folder the format does not know),
-#: so that an entry cached before is read, and refused, again.
-_READER_RULES = 4
+#: read before (4: a cell with a leading zero, an entry of the folder the format does not know;
+#: 5: limits.mmo not below 1), so that an entry cached before is read, and refused, again.
+_READER_RULES = 5
 
 
 def _key(folder: Path) -> str:
