@@ -74,6 +74,22 @@ def _p_scalar(h_m: float) -> float:
     return P_TROPOPAUSE_PA * math.exp((TROPOPAUSE_M - h_m) / _STRAT_SCALE_M)
 
 
+def _t_p_scalar(h_m: float, isa_dev_c: float) -> tuple[float, float]:
+    """(temperature K, static pressure Pa) at a geopotential pressure altitude in metres with
+    an ISA deviation, the temperature checked: the atmosphere of the scalar speed conversions
+    (the reference simulation's; its pressure is _p_scalar's to within rounding)."""
+    if h_m <= TROPOPAUSE_M:
+        t_isa = T0_K - LAPSE_K_M * h_m
+        p = P0_PA * (t_isa / T0_K) ** _P_EXP
+    else:
+        t_isa = T_TROPOPAUSE_K
+        p = P_TROPOPAUSE_PA * math.exp((TROPOPAUSE_M - h_m) / _STRAT_SCALE_M)
+    t = t_isa + isa_dev_c
+    if not 0.0 < t < _INF:
+        _raise_temperature(isa_dev_c, t)
+    return t, p
+
+
 P_MIN_PA = _p_scalar(MAX_ALTITUDE_M)  # pressure at 20,000 m, ~5474.9 Pa
 P_MAX_PA = _p_scalar(MIN_ALTITUDE_FT * FT_M)  # pressure at -2,000 ft, ~108,866 Pa
 
@@ -304,21 +320,11 @@ def ias_to_tas_kt(
         and isinstance(altitude_ft, (float, int))
         and isinstance(isa_dev_c, (float, int))
     ):
-        # Inlined on purpose: this is the costing engine's hottest call.
         if not MIN_ALTITUDE_FT <= altitude_ft <= MAX_ALTITUDE_FT:
             _raise_altitude(altitude_ft)
         if not 0.0 <= ias_kt < _INF:
             _raise_speed("IAS", ias_kt)
-        h_m = altitude_ft * FT_M
-        if h_m <= TROPOPAUSE_M:
-            t_isa = T0_K - LAPSE_K_M * h_m
-            p = P0_PA * (t_isa / T0_K) ** _P_EXP
-        else:
-            t_isa = T_TROPOPAUSE_K
-            p = P_TROPOPAUSE_PA * math.exp((TROPOPAUSE_M - h_m) / _STRAT_SCALE_M)
-        t = t_isa + isa_dev_c
-        if not 0.0 < t < _INF:
-            _raise_temperature(isa_dev_c, t)
+        t, p = _t_p_scalar(altitude_ft * FT_M, isa_dev_c)
         r = ias_kt / A0_KT
         qc = P0_PA * ((1.0 + _HALF_GM1 * r * r) ** _Q_EXP - 1.0)
         return A0_KT * math.sqrt(t / T0_K * _TWO_OVER_GM1 * ((qc / p + 1.0) ** _INV_Q_EXP - 1.0))
@@ -348,16 +354,7 @@ def tas_to_ias_kt(
             _raise_altitude(altitude_ft)
         if not 0.0 <= tas_kt < _INF:
             _raise_speed("TAS", tas_kt)
-        h_m = altitude_ft * FT_M
-        if h_m <= TROPOPAUSE_M:
-            t_isa = T0_K - LAPSE_K_M * h_m
-            p = P0_PA * (t_isa / T0_K) ** _P_EXP
-        else:
-            t_isa = T_TROPOPAUSE_K
-            p = P_TROPOPAUSE_PA * math.exp((TROPOPAUSE_M - h_m) / _STRAT_SCALE_M)
-        t = t_isa + isa_dev_c
-        if not 0.0 < t < _INF:
-            _raise_temperature(isa_dev_c, t)
+        t, p = _t_p_scalar(altitude_ft * FT_M, isa_dev_c)
         m2 = tas_kt * tas_kt * T0_K / (A0_KT * A0_KT * t)  # Mach squared
         qc = p * ((1.0 + _HALF_GM1 * m2) ** _Q_EXP - 1.0)
         return A0_KT * math.sqrt(_TWO_OVER_GM1 * ((qc / P0_PA + 1.0) ** _INV_Q_EXP - 1.0))
