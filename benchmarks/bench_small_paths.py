@@ -4,8 +4,8 @@ Issue "One costing engine" asks that the twin kernels below the engine (scalar a
 lookups, scalar and array atmosphere forms) be one, unless a benchmark shows that a
 small-batch path is worth its lines. Two are kept, and this prints why:
 
-- `Table.lookup_each` of one point takes the scalar kernel (`_Kernel.all_at`; `bracket`/`combine`
-  for `Table.lookup`): the engine costing a single flight (a batch of one) looks up one point at a
+- `Table.lookup_each` of one point takes the scalar kernel (`_Kernel.all_at`, also
+  `Table.lookup`): the engine costing a single flight (a batch of one) looks up one point at a
   time. Shown: one point by each path, and `cost_flight` of a sample plan with the scalar
   kernel and with every one-point lookup sent through the array path instead.
 - The atmosphere's float forms (`vnav_cli/atmosphere.py`, e.g. `ias_to_tas_kt(float, ...)`):

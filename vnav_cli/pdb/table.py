@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from bisect import bisect_right
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any, cast
@@ -99,7 +99,6 @@ class _Kernel:
         "_values",
         "axes",
         "cell_offsets",
-        "combine",
         "gaps",
         "grids",
         "inner",
@@ -138,9 +137,6 @@ class _Kernel:
         self._values = table.values
         self._flat: dict[str, Sequence[float]] | None = None  # made on first use (see flat)
         self._flat_all: tuple[Sequence[float], ...] | None = None
-        self.combine: Callable[[Sequence[float], int, list[float]], float] = (
-            self._combine4 if self.n == 4 else self._combine
-        )
 
     @property
     def flat(self) -> dict[str, Sequence[float]]:
@@ -204,39 +200,17 @@ class _Kernel:
         return vals[0]
 
     def all_at(self, coords: Sequence[float]) -> list[float]:
-        """Every output at one point: the cell found once, and with 4 axes its corners' offsets
-        and the fractions' complements found once for all outputs (as _combine4 finds them,
-        so that the values are its values to the bit)."""
-        if self.n != 4 or len(coords) != 4:
-            base, ts = self.bracket(coords)
+        """Every output at one point, the cell found once. With 4 axes (most PDB tables) the
+        reduction is unrolled, and its corners' offsets and the fractions' complements are
+        found once for all outputs; it is _combine's arithmetic, operation for operation, and
+        the array path's (Table.lookup_each), so that a point gives the same bits either way."""
+        base, ts = self.bracket(coords)
+        if self.n != 4:
             return [self._combine(f, base, ts) for f in self.flat_all]
-        # bracket, unrolled (the same cells and fractions)
-        x0, x1, x2, x3 = coords
-        g0, g1, g2, g3 = self.grids
-        l0, l1, l2, l3 = self.last
-        i0 = bisect_right(g0, x0) - 1
-        if i0 < 0 or i0 > l0:
-            i0, x0 = self._edge(0, x0)
-        i1 = bisect_right(g1, x1) - 1
-        if i1 < 0 or i1 > l1:
-            i1, x1 = self._edge(1, x1)
-        i2 = bisect_right(g2, x2) - 1
-        if i2 < 0 or i2 > l2:
-            i2, x2 = self._edge(2, x2)
-        i3 = bisect_right(g3, x3) - 1
-        if i3 < 0 or i3 > l3:
-            i3, x3 = self._edge(3, x3)
-        lo = g0[i0]
-        t0 = (x0 - lo) / (g0[i0 + 1] - lo)
-        lo = g1[i1]
-        t1 = (x1 - lo) / (g1[i1 + 1] - lo)
-        lo = g2[i2]
-        t2 = (x2 - lo) / (g2[i2 + 1] - lo)
-        lo = g3[i3]
-        t3 = (x3 - lo) / (g3[i3 + 1] - lo)
         s0, s1, s2, s3 = self.strides
+        t0, t1, t2, t3 = ts
         u0, u1, u2, u3 = 1.0 - t0, 1.0 - t1, 1.0 - t2, 1.0 - t3
-        b = i0 * s0 + i1 * s1 + i2 * s2 + i3 * s3
+        b = base
         c, d = b + s2, b + s1
         e = d + s2
         B = b + s0
@@ -250,22 +224,6 @@ class _Kernel:
             a3 = (f[D] * u3 + f[D + s3] * t3) * u2 + (f[E] * u3 + f[E + s3] * t3) * t2
             out.append((a0 * u1 + a1 * t1) * u0 + (a2 * u1 + a3 * t1) * t0)
         return out
-
-    def _combine4(self, f: Sequence[float], b: int, ts: list[float]) -> float:
-        """The 4-axis case unrolled: most PDB tables have 4 axes and this halves the cost."""
-        s0, s1, s2, s3 = self.strides
-        t0, t1, t2, t3 = ts
-        u1, u2, u3 = 1.0 - t1, 1.0 - t2, 1.0 - t3
-        c, d = b + s2, b + s1
-        e = d + s2
-        a0 = (f[b] * u3 + f[b + s3] * t3) * u2 + (f[c] * u3 + f[c + s3] * t3) * t2
-        a1 = (f[d] * u3 + f[d + s3] * t3) * u2 + (f[e] * u3 + f[e + s3] * t3) * t2
-        b += s0
-        c, d = b + s2, b + s1
-        e = d + s2
-        a2 = (f[b] * u3 + f[b + s3] * t3) * u2 + (f[c] * u3 + f[c + s3] * t3) * t2
-        a3 = (f[d] * u3 + f[d + s3] * t3) * u2 + (f[e] * u3 + f[e + s3] * t3) * t2
-        return (a0 * u1 + a1 * t1) * (1.0 - t0) + (a2 * u1 + a3 * t1) * t0
 
 
 class Placed:
@@ -399,13 +357,9 @@ class Table:
 
     def lookup(self, output: str, *coords: float) -> float:
         """One output at one point, coordinates in axis order (the scalar fast path)."""
-        kn = self._kernel
-        try:
-            f = kn.flat[output]
-        except KeyError:
-            raise self._no_output(output) from None
-        base, ts = kn.bracket(coords)
-        return kn.combine(f, base, ts)
+        if output not in self.values:
+            raise self._no_output(output)
+        return self._kernel.all_at(coords)[self.outputs.index(output)]
 
     def lookup_all(self, *coords: float) -> tuple[float, ...]:
         """Every output (in `outputs` order) at one point, sharing the cell search."""
@@ -469,10 +423,7 @@ class Table:
         first = coords[0]
         n_pts = len(first.x if isinstance(first, Placed) else first)
         if n_pts == 1:
-            try:
-                point = [c.item() for c in coords]  # type: ignore[union-attr]
-            except AttributeError:  # (some placed already)
-                point = [(c.x if isinstance(c, Placed) else c).item() for c in coords]
+            point = [(c.x if isinstance(c, Placed) else c).item() for c in coords]
             off_grid = False
             try:
                 values = kn.all_at(point)
