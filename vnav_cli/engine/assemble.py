@@ -106,18 +106,19 @@ def warn_skipped_steps(rows: Rows, inputs: Any, status: Status) -> None:
         return
     c = rows.cols
     f, phase, step = c["flight"], c["phase"], c["step"]
-    flown = {(int(a), int(b)) for a, b in zip(f[step >= 0], step[step >= 0], strict=True)}
+    at_nm = inputs.step_at_nm  # (flights x steps; +inf past a flight's last)
+    flown = np.zeros(at_nm.shape, dtype=bool)
+    in_step = step >= 0
+    flown[f[in_step], step[in_step]] = True
     is_climb = _CLIMB_PHASES[phase]
     toc_nm = np.zeros(inputs.m)
     np.maximum.at(toc_nm, f[is_climb], c["end_nm"][is_climb])
-    for k in range(inputs.m):
-        for j, at_nm in enumerate(inputs.step_at_nm[k]):
-            if np.isfinite(at_nm) and at_nm > toc_nm[k] and (k, j) not in flown:
-                status.warn(
-                    k,
-                    f"step climb at {at_nm:g} nm skipped: it would not end before the top of "
-                    "descent",
-                )
+    # (in flight order, then step order, as the warnings of a flight alone are)
+    skipped = np.isfinite(at_nm) & (at_nm > toc_nm[:, None]) & ~flown
+    for k, at in zip(*(a.tolist() for a in (np.nonzero(skipped)[0], at_nm[skipped])), strict=True):
+        status.warn(
+            k, f"step climb at {at:g} nm skipped: it would not end before the top of descent"
+        )
 
 
 def warn_ias_cruise(rows: Rows, inputs: Any, vmo_kt: float, status: Status) -> None:
