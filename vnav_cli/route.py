@@ -217,6 +217,20 @@ class Route:
     leg_azimuths_deg: tuple[float, ...]
     length_nm: float
 
+    # A route is a key of the caches of a batch (its samples along the way, its places'
+    # positions) some eight times a flight: its hash, of every place's fields, is made once.
+    # It is not pickled: the hash of a text differs from one process to the next.
+    def __hash__(self) -> int:
+        cached: int | None = self.__dict__.get("_hash")
+        if cached is None:
+            legs = (self.leg_lengths_nm, self.leg_start_nm, self.leg_azimuths_deg)
+            cached = hash((self.places, *legs, self.length_nm))
+            object.__setattr__(self, "_hash", cached)
+        return cached
+
+    def __getstate__(self) -> dict[str, Any]:
+        return {k: v for k, v in self.__dict__.items() if k != "_hash"}
+
     def _checked(self, distances_nm: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
         if distances_nm.size == 0:
             return distances_nm

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import os
 import subprocess
 import sys
 
@@ -291,3 +292,27 @@ def test_positions_many_gives_each_routes_positions() -> None:
     ):
         want_lat, want_lon = route.positions(d)
         assert np.array_equal(lat, want_lat) and np.array_equal(lon, want_lon)
+
+
+def test_a_route_pickled_into_another_process_is_the_same_key_there() -> None:
+    """A route keeps its hash once made (it keys the batch's caches), but does not pickle it:
+    a text's hash differs between processes, and a stale one would miss every cache there."""
+    import pickle
+
+    route = build_route((find_airport("CYUL"), find_airport("CYVR")))
+    hash(route)  # made, and kept
+    assert "_hash" not in pickle.loads(pickle.dumps(route)).__dict__
+    code = (
+        "import pickle, sys; r = pickle.loads(sys.stdin.buffer.read()); "
+        "from vnav_cli.route import build_route, find_airport; "
+        "s = build_route((find_airport('CYUL'), find_airport('CYVR'))); "
+        "print(hash(r) == hash(s), {s: 'found'}.get(r))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        input=pickle.dumps(route),
+        capture_output=True,
+        check=True,
+        env={**os.environ, "PYTHONHASHSEED": "12345"},
+    )
+    assert out.stdout.decode().split() == ["True", "found"]
