@@ -10,15 +10,28 @@ touching it). Nothing here fails: a file that cannot be read or removed is left 
 from __future__ import annotations
 
 import contextlib
+import fnmatch
 import os
 from pathlib import Path
 
 
 def prune(folder: Path, pattern: str, keep: int) -> None:
     """Remove all but the `keep` most recently written or used files of `folder` that match
-    the glob `pattern`."""
+    the glob `pattern`.
+
+    The names are listed first and only a folder over the limit has its entries' times read:
+    a write of one entry used to stat them all (7.5 ms for 371 geodesic entries, 0.5 ms to
+    list them), and the first run of a plan writes a dozen."""
+    try:
+        with os.scandir(folder) as listing:
+            matching = [e.path for e in listing if fnmatch.fnmatchcase(e.name, pattern)]
+    except OSError:
+        return
+    if len(matching) <= keep:
+        return
     entries = []
-    for path in folder.glob(pattern):
+    for name in matching:
+        path = Path(name)
         with contextlib.suppress(OSError):
             entries.append((path.stat().st_mtime_ns, path))
     for _mtime, path in sorted(entries, reverse=True)[keep:]:
