@@ -40,6 +40,13 @@ _DIGEST_BYTES = 16
 _calls = [0]
 
 
+def memo_off() -> None:
+    """Ask pyproj for every problem from now on, as after the first MEMO_CALLS: for a batch,
+    whose problems are its routes', each asked once a process. Kept, they would be written
+    (0.1 s of a worker's first chunk) only to push out the entries of the plans costed alone."""
+    _calls[0] = max(_calls[0], MEMO_CALLS)
+
+
 @functools.cache
 def _geod() -> Geod:
     from pyproj import Geod

@@ -102,3 +102,21 @@ def test_a_plan_costed_before_imports_no_pyproj(tmp_path: Path) -> None:
     ]
     assert [o.stderr for o in outputs] == ["pyproj", "none"]
     assert outputs[0].stdout == outputs[1].stdout
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_a_batch_keeps_none_of_its_routes(tmp_path: Path, jobs: str) -> None:
+    """A batch's routes are its own, asked once a process: its workers (and the command, at
+    --jobs 1) ask pyproj, and leave the memo to the plans costed alone."""
+    routes = tmp_path / "routes.csv"
+    pairs = ["CYUL,CYVR", "KJFK,KORD", "EGLL,LIRF", "LFPG,LEMD", "KLAX,KMSP"]
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg\n"
+        + "".join(f"{pair},A320,{60000 + 100 * k}\n" for k, pair in enumerate(pairs)),
+        encoding="utf-8",
+    )
+    env = dict(os.environ, VNAV_CACHE_DIR=str(tmp_path / "cache"), PYTHONPATH=str(ROOT))
+    command = [sys.executable, "-m", "vnav_cli", "batch", str(routes), "-q", "--jobs", jobs]
+    subprocess.run([*command, "-o", str(tmp_path / "out.csv")], env=env, check=True)
+    assert _entries(tmp_path / "cache" / "geodesic") == []
+    assert (tmp_path / "out.csv").read_text(encoding="utf-8").count(",ok,") == len(pairs)

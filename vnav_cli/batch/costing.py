@@ -250,6 +250,9 @@ def _result_rows(inputs: dict[str, Any], job: BatchJob, result: Any) -> list[dic
 
 def cost_chunk(rows: Sequence[RouteRow], job: BatchJob) -> list[dict[str, Any]]:
     """The output rows of a chunk of routes, in order: one per route (or per phase), errors too."""
+    from vnav_cli import geodesic
+
+    geodesic.memo_off()  # (a batch's routes are its own: pyproj answers them)
     names = [_name(row, job) for row in rows]
     fast = RowPlans(job.template, job.source, _pdb) if job.kind == "csv" else None
     outcomes: list[Any] = [None] * len(rows)
