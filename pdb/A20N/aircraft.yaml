@@ -1,7 +1,7 @@
 format: vnav-pdb/1
 name: A20N
 description: Airbus A320neo, PW1127G-JM engines
-source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow model)
+source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, wing, engine, fuel-flow model)
 license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap; see pdb/LICENSE)
 limits:
   mtow_kg: 79000.0
@@ -69,19 +69,21 @@ build:
     thrust = drag in cruise
   energy_share_accel: 0.3
   min_rate_of_climb_fpm: 100.0
+  drag: OpenAP's clean polar (CD0 0.017, k 0.038) and wave drag 20 (M - Mcr)^4 above the Korn equation's
+    critical Mach (kappa 0.95, sweep 25 deg, t/c 0.12; Gur, Mason & Schetz 2010)
   cells:
     climb_ias: 55770
     climb_accel: 14040
-    climb_mach: 51480
-    cruise_mach: 83600
-    descent_mach: 18720
+    climb_mach: 77220
+    cruise_mach: 110000
+    descent_mach: 28080
     descent_decel: 20280
     descent_ias: 20280
   cells_beyond_envelope:
-    climb_ias: 184
-    climb_accel: 30
-    climb_mach: 5724
-    cruise_mach: 8270
+    climb_ias: 6029
+    climb_accel: 31
+    climb_mach: 10562
+    cruise_mach: 12795
     descent_mach: 0
     descent_decel: 0
     descent_ias: 0

@@ -1,7 +1,7 @@
 format: vnav-pdb/1
 name: B752
 description: Boeing 757-200, RB211-535E4 engines
-source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow model)
+source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, wing, engine, fuel-flow model)
 license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap; see pdb/LICENSE)
 limits:
   mtow_kg: 115600.0
@@ -69,19 +69,21 @@ build:
     thrust = drag in cruise
   energy_share_accel: 0.3
   min_rate_of_climb_fpm: 100.0
+  drag: OpenAP's clean polar (CD0 0.021, k 0.049) and wave drag 20 (M - Mcr)^4 above the Korn equation's
+    critical Mach (kappa 0.95, sweep 25 deg, t/c 0.12; Gur, Mason & Schetz 2010)
   cells:
     climb_ias: 55770
     climb_accel: 14040
-    climb_mach: 60060
-    cruise_mach: 92400
-    descent_mach: 21840
+    climb_mach: 94380
+    cruise_mach: 127600
+    descent_mach: 34320
     descent_decel: 20280
     descent_ias: 20280
   cells_beyond_envelope:
-    climb_ias: 4257
+    climb_ias: 8111
     climb_accel: 904
-    climb_mach: 18931
-    cruise_mach: 22380
+    climb_mach: 36609
+    cruise_mach: 39335
     descent_mach: 0
     descent_decel: 0
     descent_ias: 0

@@ -1,7 +1,7 @@
 format: vnav-pdb/1
 name: B77W
 description: Boeing 777-300ER, GE90-115B engines
-source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow model)
+source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, wing, engine, fuel-flow model)
 license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap; see pdb/LICENSE)
 limits:
   mtow_kg: 351500.0
@@ -69,19 +69,21 @@ build:
     thrust = drag in cruise
   energy_share_accel: 0.3
   min_rate_of_climb_fpm: 100.0
+  drag: OpenAP's clean polar (CD0 0.024, k 0.043) and wave drag 20 (M - Mcr)^4 above the Korn equation's
+    critical Mach (kappa 0.95, sweep 31.6 deg, t/c 0.12; Gur, Mason & Schetz 2010)
   cells:
     climb_ias: 57200
     climb_accel: 14040
-    climb_mach: 70400
-    cruise_mach: 103730
-    descent_mach: 25600
+    climb_mach: 110000
+    cruise_mach: 144320
+    descent_mach: 40000
     descent_decel: 20280
     descent_ias: 20800
   cells_beyond_envelope:
-    climb_ias: 5985
+    climb_ias: 8759
     climb_accel: 556
-    climb_mach: 25413
-    cruise_mach: 30270
+    climb_mach: 45659
+    cruise_mach: 49595
     descent_mach: 0
     descent_decel: 0
     descent_ias: 0

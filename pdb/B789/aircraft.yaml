@@ -1,7 +1,7 @@
 format: vnav-pdb/1
 name: B789
 description: Boeing 787-9, Trent 1000-K2 engines
-source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, engine, fuel-flow model)
+source: built by vnav 0.1.0 from OpenAP 2.6.2 aircraft data (drag polar, wing, engine, fuel-flow model)
 license: GPL-3.0-only (derived from OpenAP's aircraft data, https://github.com/junzis/openap; see pdb/LICENSE)
 limits:
   mtow_kg: 254000.0
@@ -69,19 +69,21 @@ build:
     thrust = drag in cruise
   energy_share_accel: 0.3
   min_rate_of_climb_fpm: 100.0
+  drag: OpenAP's clean polar (CD0 0.022, k 0.042) and wave drag 20 (M - Mcr)^4 above the Korn equation's
+    critical Mach (kappa 0.95, sweep 32.2 deg, t/c 0.094; Gur, Mason & Schetz 2010)
   cells:
     climb_ias: 57200
     climb_accel: 14040
-    climb_mach: 70400
-    cruise_mach: 103730
-    descent_mach: 25600
+    climb_mach: 114400
+    cruise_mach: 148830
+    descent_mach: 41600
     descent_decel: 20280
     descent_ias: 20800
   cells_beyond_envelope:
-    climb_ias: 8720
+    climb_ias: 9331
     climb_accel: 1455
-    climb_mach: 32292
-    cruise_mach: 35985
+    climb_mach: 59469
+    cruise_mach: 61865
     descent_mach: 0
     descent_decel: 0
     descent_ias: 0

@@ -65,7 +65,7 @@ def test_one_plan_is_titled_and_labelled(tmp_path: Path) -> None:
     assert run("plot", A320, "-o", target)[0] == 0
     root = ElementTree.parse(target).getroot()
     texts = {"".join(t.itertext()) for t in root.iter("{http://www.w3.org/2000/svg}text")}
-    assert "A320 LFPG-LEMD warm, step climb (A320): fuel 3944 kg, time 83 min, 574 nm" in texts
+    assert "A320 LFPG-LEMD warm, step climb (A320): fuel 3957 kg, time 83 min, 574 nm" in texts
     assert {"TOC", "TOD", "step 37000 ft"} <= texts
 
 

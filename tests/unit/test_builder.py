@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from vnav_cli import atmosphere as atm
 from vnav_cli.model import builder, physics
 from vnav_cli.pdb import load_pdb, read_pdb
 
@@ -86,3 +87,47 @@ def test_unknown_aircraft_is_a_model_error() -> None:
 
     with pytest.raises(ModelError, match="ZZZZ"):
         physics.load_openap_model("ZZZZ")
+
+
+def test_wave_drag_is_the_korn_and_lock_rise_by_hand(e190: physics.AircraftModel) -> None:
+    """C_Dw at M0.80 and C_L 0.5 for the E190's wing (sweep 23 deg, t/c 0.12), worked by hand:
+    M_dd = 0.95 / cos 23 - 0.12 / cos^2 23 - 0.5 / (10 cos^3 23) = 1.032042 - 0.141621
+    - 0.064105 = 0.826316; M_cr = M_dd - (0.1 / 80)^(1/3) = 0.826316 - 0.107722 = 0.718594;
+    C_Dw = 20 x (0.80 - 0.718594)^4 = 20 x 0.081406^4 = 0.00087832."""
+    assert (e190.wing_sweep_deg, e190.wing_tc) == (23.0, 0.12)
+    assert physics.wave_drag_coefficient(e190, 0.80, 0.5) == pytest.approx(0.00087832, rel=1e-4)
+    assert physics.wave_drag_coefficient(e190, 0.70, 0.5) == 0.0  # below M_cr
+
+
+def test_drag_is_openaps_with_its_wave_drag(e190: physics.AircraftModel) -> None:
+    """vnav's drag equals OpenAP's own `Drag(wave_drag=True).clean` (its implementation of the
+    same Gur et al. 2010 model, computed independently) in ISA, from M0.3 to M0.86."""
+    import warnings
+
+    from openap import Drag
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "wave drag is experimental"
+        openap_drag = Drag("E190", wave_drag=True)
+        mach = np.linspace(0.3, 0.86, 29)
+        for altitude_ft, mass_kg in ((10000.0, 50000.0), (37000.0, 45000.0), (41000.0, 40000.0)):
+            tas_kt = atm.mach_to_tas_kt(mach, altitude_ft, 0.0)
+            ours = physics.drag_n(e190, mass_kg, tas_kt, altitude_ft, 0.0)
+            theirs = openap_drag.clean(mass_kg, tas_kt, altitude_ft)
+            np.testing.assert_allclose(ours, theirs, rtol=2e-3)
+
+
+def test_the_fuel_per_mile_has_a_minimum_below_mmo() -> None:
+    """With the drag rise, the level-flight fuel per nm of a typical cruise is least at a Mach
+    below MMO, as airliners' maximum-range cruise is (M0.76-0.80 for the narrow bodies here,
+    M0.80-0.82 for the A330), and no longer falls all the way to MMO."""
+    for typecode, mass_kg, mrc in (
+        ("A320", 65000.0, (0.77, 0.80)),
+        ("A333", 200000.0, (0.79, 0.83)),
+    ):
+        model = physics.load_openap_model(typecode)
+        mach = np.round(np.arange(0.70, model.mmo + 1e-9, 0.01), 2)
+        tas_kt = atm.mach_to_tas_kt(mach, 37000.0, 0.0)
+        kg_per_nm = physics.cruise_fuel_flow_kg_s(model, mass_kg, tas_kt, 37000.0, 0.0) / tas_kt
+        best = mach[np.argmin(kg_per_nm)]
+        assert mrc[0] <= best <= mrc[1] < model.mmo, typecode

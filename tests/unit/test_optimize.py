@@ -76,6 +76,7 @@ EXHAUSTIVE = [
             step_ft=2000.0,
             min_step_nm=300.0,
             step_every_nm=300.0,
+            flight_levels="semicircular",  # eastbound: FL350, 370, 390 (FL380 needs no step)
         ),
         1800.0,
         True,
@@ -185,15 +186,18 @@ def test_on_the_default_grid_no_sampled_candidate_costs_less_than_the_optimum() 
 
 
 def test_higher_cost_index_never_a_lower_best_mach_nor_a_longer_time() -> None:
-    plan, pdb, route = flight(PLANS / "b738-kjfk-kmia-steps.yaml")
+    plan, pdb, route = flight(PLANS / "e190-cyul-cyvr-4.yaml")
     grid = SearchGrid()  # the default grid, step climbs included
-    run = optimize(plan, pdb, route, grid, [0.0, 3000.0, 10000.0, 40000.0])
+    run = optimize(plan, pdb, route, grid, [0.0, 600.0, 3000.0, 10000.0])
     assert run.optima[0].best is not None and run.optima[0].best.profile.steps
     bests = [(op.best.profile.mach, op.best.time_min) for op in run.optima if op.best]
     assert len(bests) == 4
     for (m0, t0), (m1, t1) in itertools.pairwise(bests):
         assert m1 >= m0 and t1 <= t0 + 1e-9
-    assert bests[-1][1] < bests[0][1]  # the time does move over this range
+    # the time and the Mach do move over this range (with the drag rise, the fuel is least
+    # below MMO: M0.79 at CI 0, M0.82 from CI 3000 kg/h)
+    assert bests[-1][1] < bests[0][1]
+    assert bests[0][0] < bests[-1][0] == 0.82
 
 
 def test_cost_index_0_gives_the_least_fuel_of_all_candidates() -> None:

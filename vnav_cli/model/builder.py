@@ -90,10 +90,14 @@ class BuildReport:
 
 
 def default_grid(model: phy.Model) -> BuildGrid:
-    """The grid vnav ships: IAS 220-340 kt, Mach 0.60-MMO (cruise from 0.32), OEW-MTOW, ISA
-    -20..+20 C, 2,000 ft up."""
+    """The grid vnav ships: IAS 220-340 kt, Mach 0.60-MMO (every 0.01 from M0.70; cruise from
+    0.32), OEW-MTOW, ISA -20..+20 C, 2,000 ft up."""
     max_alt_ft = math.floor(model.ceiling_ft / 1000.0) * 1000.0
-    machs = [round(0.60 + 0.02 * i, 2) for i in range(round((model.mmo - 0.60) / 0.02) + 1)]
+    # every 0.02 up to M0.70, then every 0.01: above the critical Mach (about M0.72 at a cruise
+    # lift coefficient) the wave drag rises as (M - Mcr)^4, which linear interpolation over
+    # 0.02 overestimated by up to 0.1 % of a flight's fuel between the nodes
+    machs = [round(0.60 + 0.02 * i, 2) for i in range(5)]
+    machs += [round(0.70 + 0.01 * i, 2) for i in range(round((model.mmo - 0.70) / 0.01) + 1)]
     if machs[-1] < model.mmo - 1e-9:
         machs.append(round(model.mmo, 3))
     weights = np.linspace(model.oew_kg, model.mtow_kg, 8)
@@ -359,7 +363,7 @@ def _aircraft_yaml(model: phy.Model, grid: BuildGrid, report: BuildReport) -> di
         openap_version = _openap_version()
         source = (
             f"built by vnav {__version__} from OpenAP {openap_version} aircraft data "
-            "(drag polar, engine, fuel-flow model)"
+            "(drag polar, wing, engine, fuel-flow model)"
         )
         license_ = (
             "GPL-3.0-only (derived from OpenAP's aircraft data, "
@@ -379,7 +383,14 @@ def _aircraft_yaml(model: phy.Model, grid: BuildGrid, report: BuildReport) -> di
             "maximum climb thrust in climb and acceleration, idle (7 % of take-off) "
             "in descent and deceleration, thrust = drag in cruise"
         )
-        extra: dict[str, Any] = {}
+        extra: dict[str, Any] = {
+            "drag": (
+                f"OpenAP's clean polar (CD0 {model.cd0:g}, k {model.k:g}) and wave drag "
+                f"20 (M - Mcr)^4 above the Korn equation's critical Mach (kappa "
+                f"{phy.KORN_KAPPA:g}, sweep {model.wing_sweep_deg:g} deg, t/c "
+                f"{model.wing_tc:g}; Gur, Mason & Schetz 2010)"
+            )
+        }
     else:
         from vnav_cli.model import bada
 

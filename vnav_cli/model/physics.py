@@ -105,6 +105,10 @@ class AircraftModel:
     typical_cruise_altitude_ft: float
     fuel_flow: Any  # openap.FuelFlow; its at_thrust(total thrust N) gives kg/s
     fuel_capacity_l: float | None = None  # usable fuel (OpenAP `mfc`, litres)
+    #: The wing's quarter-chord sweep (deg) and thickness-to-chord ratio, for the wave drag
+    #: (OpenAP's `wing.sweep` and `wing.t/c`; a type without t/c takes DEFAULT_TC).
+    wing_sweep_deg: float = 25.0
+    wing_tc: float = 0.12
 
 
 def load_openap_model(typecode: str) -> AircraftModel:
@@ -173,7 +177,35 @@ def _model_of(openap: Any, prop: Any, typecode: str) -> AircraftModel:
         typical_cruise_altitude_ft=float(ac["cruise"]["height"]) / 0.3048,
         fuel_flow=fuel,
         fuel_capacity_l=float(ac["mfc"]) if ac.get("mfc") else None,
+        wing_sweep_deg=float(ac["wing"]["sweep"]),
+        wing_tc=float(ac["wing"]["t/c"]) if ac["wing"].get("t/c") else DEFAULT_TC,
     )
+
+
+#: Compressibility (wave) drag, as Gur, Mason & Schetz (2010), "Full-configuration drag
+#: estimation", Journal of Aircraft 47(4), 1356-1367, eqs. 15, 17 and 18 (the model OpenAP
+#: offers as `Drag(wave_drag=True)`): the Korn equation's drag-divergence Mach,
+#: M_dd = kappa / cos L - (t/c) / cos^2 L - C_L / (10 cos^3 L), with kappa 0.95 for
+#: supercritical sections; the critical Mach M_cr = M_dd - (0.1 / 80)^(1/3), where Lock's
+#: rise dC_D/dM reaches 0.1; and above it C_Dw = 20 (M - M_cr)^4. OpenAP's parabolic polar alone
+#: has no drag rise, so the fuel per mile fell up to MMO and every cost index flew MMO.
+KORN_KAPPA = 0.95
+LOCK_FACTOR = 20.0
+CRITICAL_BELOW_DD = (0.1 / 80.0) ** (1.0 / 3.0)  # 0.108
+#: The thickness-to-chord ratio of a type whose OpenAP data gives none (Obert 2009, as OpenAP).
+DEFAULT_TC = 0.12
+
+
+def wave_drag_coefficient(model: AircraftModel, mach: Array, cl: Array) -> Array:
+    """C_Dw of the wing at a Mach number and lift coefficient (Gur et al. 2010, above)."""
+    cos_sweep = math.cos(math.radians(model.wing_sweep_deg))
+    m_dd = (
+        KORN_KAPPA / cos_sweep
+        - model.wing_tc / cos_sweep**2
+        - np.asarray(cl) / (10.0 * cos_sweep**3)
+    )
+    beyond = np.maximum(np.asarray(mach) - (m_dd - CRITICAL_BELOW_DD), 0.0)
+    return LOCK_FACTOR * beyond**4
 
 
 def drag_n(
@@ -184,16 +216,20 @@ def drag_n(
     isa_dev_c: Array,
     cos_gamma: Array = 1.0,
 ) -> Array:
-    """Clean-configuration drag from OpenAP's parabolic polar, lift = m g cos(gamma).
+    """Clean-configuration drag: OpenAP's parabolic polar, lift = m g cos(gamma), and the
+    wave drag of the Mach number (wave_drag_coefficient).
 
     Any other model's own drag (BADA's lift coefficient leaves out the flight-path angle)."""
     if not isinstance(model, AircraftModel):
         return model.drag_n(mass_kg, tas_kt, altitude_ft, isa_dev_c)
+    altitude_ft = np.asarray(altitude_ft, dtype=float)
+    isa_dev_c = np.asarray(isa_dev_c, dtype=float)
     v = np.asarray(tas_kt) * atm.KT_M_S
-    rho = atm.density_kg_m3(np.asarray(altitude_ft, dtype=float), np.asarray(isa_dev_c, float))
+    rho = atm.density_kg_m3(altitude_ft, isa_dev_c)
     qs = 0.5 * rho * v * v * model.wing_area_m2
     cl = mass_kg * atm.G0_M_S2 * cos_gamma / qs
-    return qs * (model.cd0 + model.k * cl * cl)
+    mach = v / atm.speed_of_sound_m_s(altitude_ft, isa_dev_c)
+    return qs * (model.cd0 + wave_drag_coefficient(model, mach, cl) + model.k * cl * cl)
 
 
 def max_climb_thrust_n(

@@ -493,6 +493,12 @@ DISCUSSION = """## Where the remaining error comes from
   weights every sample cruise came out 0.03-0.04 % high, whatever the spacing (B789 KSFO-PHNL:
   +9 kg). Weights bunched towards MTOW were tried and did worse for mid-weight flights. The
   other tables keep 8 weights, where the functions are nearly linear.
+- **The drag rise: interpolation in Mach.** Above the critical Mach (about M0.72 at a cruise lift
+  coefficient) the wave drag grows as (M - Mcr)^4 (Gur, Mason & Schetz 2010, the model in
+  `vnav_cli/model/physics.py`), so the fuel flow is convex in Mach there. With Mach nodes every
+  0.02 the flights between two nodes came out up to 0.14 % high (A359 LFPG-KJFK at M0.85,
+  between 0.84 and 0.86); the builder now puts a node every 0.01 from M0.70 to MMO, and every
+  sample flight is within 0.05 % again (B738 KJFK-KMIA, at M0.785 between two nodes, the most).
 - **Closing on the destination.** The PDB method stops iterating the top of descent as soon as the
   descent ends within the plan's tolerance short of the destination (default 0.1 nm, down from
   0.5 nm for this reason), while the reference closes to 0.01 nm; on a short cruise that gap is a
