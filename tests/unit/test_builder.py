@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -131,3 +132,16 @@ def test_the_fuel_per_mile_has_a_minimum_below_mmo() -> None:
         kg_per_nm = physics.cruise_fuel_flow_kg_s(model, mass_kg, tas_kt, 37000.0, 0.0) / tas_kt
         best = mach[np.argmin(kg_per_nm)]
         assert mrc[0] <= best <= mrc[1] < model.mmo, typecode
+
+
+@pytest.mark.parametrize("mmo", [0.62, 0.69, 0.705, 0.725, 0.785, 0.805, 0.82, 0.89])
+def test_the_mach_grid_ends_at_mmo(e190: physics.AircraftModel, mmo: float) -> None:
+    """Every 0.02 from M0.60, every 0.01 from M0.70, never a node above MMO, and MMO the last
+    (an MMO of 0.785 got a node at 0.79, of 0.62 nodes up to 0.68)."""
+    machs = builder.default_grid(dataclasses.replace(e190, mmo=mmo)).mach
+    assert machs[-1] == mmo and max(machs) == mmo
+    assert all(b > a for a, b in itertools.pairwise(machs))
+    steps = {round(b - a, 3) for a, b in itertools.pairwise(machs) if b <= 0.70}
+    assert steps <= {0.02, 0.01, 0.005}
+    above = [round(b - a, 3) for a, b in itertools.pairwise(machs) if a >= 0.70]
+    assert all(step <= 0.01 for step in above)

@@ -97,8 +97,11 @@ def default_grid(model: phy.Model) -> BuildGrid:
     # lift coefficient) the wave drag rises as (M - Mcr)^4, which linear interpolation over
     # 0.02 overestimated by up to 0.1 % of a flight's fuel between the nodes
     machs = [round(0.60 + 0.02 * i, 2) for i in range(5)]
-    machs += [round(0.70 + 0.01 * i, 2) for i in range(round((model.mmo - 0.70) / 0.01) + 1)]
-    if machs[-1] < model.mmo - 1e-9:
+    machs += [
+        round(0.70 + 0.01 * i, 2) for i in range(math.floor((model.mmo - 0.70) / 0.01 + 1e-9) + 1)
+    ]
+    machs = [m for m in machs if m <= model.mmo + 1e-9]  # (none above MMO, whatever it is)
+    if not machs or machs[-1] < model.mmo - 1e-9:
         machs.append(round(model.mmo, 3))
     weights = np.linspace(model.oew_kg, model.mtow_kg, 8)
     climb_weights = np.linspace(model.oew_kg, model.mtow_kg, CLIMB_WEIGHT_POINTS)
