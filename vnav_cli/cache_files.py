@@ -21,7 +21,8 @@ def prune(folder: Path, pattern: str, keep: int) -> None:
 
     The names are listed first and only a folder over the limit has its entries' times read:
     a write of one entry used to stat them all (7.5 ms for 371 geodesic entries, 0.5 ms to
-    list them), and the first run of a plan writes a dozen."""
+    list them), and the first run of a plan writes a dozen. (Once a cache is full, each write
+    still reads them all, to find the oldest.)"""
     try:
         with os.scandir(folder) as listing:
             matching = [e.path for e in listing if fnmatch.fnmatchcase(e.name, pattern)]

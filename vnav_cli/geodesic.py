@@ -43,7 +43,9 @@ _calls = [0]
 def memo_off() -> None:
     """Ask pyproj for every problem from now on, as after the first MEMO_CALLS: for a batch,
     whose problems are its routes', each asked once a process. Kept, they would be written
-    (0.1 s of a worker's first chunk) only to push out the entries of the plans costed alone."""
+    (0.1 s of a worker's first chunk) only to push out the entries of the plans costed alone.
+    It holds for the rest of the process (a Python session that costs a batch and then a plan
+    asks pyproj for the plan too: slower by pyproj's import, never different)."""
     _calls[0] = max(_calls[0], MEMO_CALLS)
 
 
