@@ -145,3 +145,24 @@ def test_the_mach_grid_ends_at_mmo(e190: physics.AircraftModel, mmo: float) -> N
     assert steps <= {0.02, 0.01, 0.005}
     above = [round(b - a, 3) for a, b in itertools.pairwise(machs) if a >= 0.70]
     assert all(step <= 0.01 for step in above)
+
+
+def test_the_wave_drag_takes_the_mach_number_at_the_real_temperature(
+    e190: physics.AircraftModel,
+) -> None:
+    """At ISA+15 a TAS is a lower Mach number than in ISA: the drag rise is the true Mach's
+    (the TAS over the speed of sound at ISA + 15 C), not the ISA Mach's."""
+    altitude_ft, isa_dev_c, mass_kg = 37000.0, 15.0, 45000.0
+    tas_kt = atm.mach_to_tas_kt(0.82, altitude_ft, isa_dev_c)  # M0.82 at ISA+15
+    rho = atm.density_kg_m3(altitude_ft, isa_dev_c)
+    qs = 0.5 * rho * (tas_kt * atm.KT_M_S) ** 2 * e190.wing_area_m2
+    cl = mass_kg * atm.G0_M_S2 / qs
+    by_hand = qs * (e190.cd0 + physics.wave_drag_coefficient(e190, 0.82, cl) + e190.k * cl * cl)
+    assert physics.drag_n(e190, mass_kg, tas_kt, altitude_ft, isa_dev_c) == pytest.approx(
+        by_hand, rel=1e-9
+    )
+    isa_mach = tas_kt / atm.speed_of_sound_kt(altitude_ft, 0.0)
+    assert isa_mach > 0.84  # the ISA Mach of that TAS would have more wave drag
+    assert physics.wave_drag_coefficient(e190, isa_mach, cl) > 1.5 * (
+        physics.wave_drag_coefficient(e190, 0.82, cl)
+    )
