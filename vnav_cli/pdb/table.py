@@ -199,14 +199,18 @@ class _Kernel:
                 vals[j] = vals[2 * j] * u + vals[2 * j + 1] * t
         return vals[0]
 
-    def all_at(self, coords: Sequence[float]) -> list[float]:
-        """Every output at one point, the cell found once. With 4 axes (most PDB tables) the
-        reduction is unrolled, and its corners' offsets and the fractions' complements are
-        found once for all outputs; it is _combine's arithmetic, operation for operation, and
-        the array path's (Table.lookup_each), so that a point gives the same bits either way."""
+    def all_at(
+        self, coords: Sequence[float], flats: Sequence[Sequence[float]] | None = None
+    ) -> list[float]:
+        """Every output (or those of `flats`, flattened values) at one point, the cell found
+        once. With 4 axes (most PDB tables) the reduction is unrolled, and its corners' offsets
+        and the fractions' complements are found once for all outputs; it is _combine's
+        arithmetic, operation for operation, and the array path's (Table.lookup_each), so that
+        a point gives the same bits either way."""
+        flats = self.flat_all if flats is None else flats
         base, ts = self.bracket(coords)
         if self.n != 4:
-            return [self._combine(f, base, ts) for f in self.flat_all]
+            return [self._combine(f, base, ts) for f in flats]
         s0, s1, s2, s3 = self.strides
         t0, t1, t2, t3 = ts
         u0, u1, u2, u3 = 1.0 - t0, 1.0 - t1, 1.0 - t2, 1.0 - t3
@@ -217,7 +221,7 @@ class _Kernel:
         C, D = B + s2, B + s1
         E = D + s2
         out = []
-        for f in self.flat_all:
+        for f in flats:
             a0 = (f[b] * u3 + f[b + s3] * t3) * u2 + (f[c] * u3 + f[c + s3] * t3) * t2
             a1 = (f[d] * u3 + f[d + s3] * t3) * u2 + (f[e] * u3 + f[e + s3] * t3) * t2
             a2 = (f[B] * u3 + f[B + s3] * t3) * u2 + (f[C] * u3 + f[C + s3] * t3) * t2
@@ -359,7 +363,8 @@ class Table:
         """One output at one point, coordinates in axis order (the scalar fast path)."""
         if output not in self.values:
             raise self._no_output(output)
-        return self._kernel.all_at(coords)[self.outputs.index(output)]
+        kn = self._kernel
+        return kn.all_at(coords, (kn.flat[output],))[0]
 
     def lookup_all(self, *coords: float) -> tuple[float, ...]:
         """Every output (in `outputs` order) at one point, sharing the cell search."""
