@@ -95,7 +95,7 @@ def default_grid(model: phy.Model) -> BuildGrid:
     max_alt_ft = math.floor(model.ceiling_ft / 1000.0) * 1000.0
     # every 0.02 up to M0.70, then every 0.01: above the critical Mach (about M0.72 at a cruise
     # lift coefficient) the wave drag rises as (M - Mcr)^4, which linear interpolation over
-    # 0.02 overestimated by up to 0.1 % of a flight's fuel between the nodes
+    # 0.02 put a flight between two nodes up to 0.14 % high (A359 LFPG-KJFK at M0.85)
     machs = [round(0.60 + 0.02 * i, 2) for i in range(5)]
     machs += [
         round(0.70 + 0.01 * i, 2) for i in range(math.floor((model.mmo - 0.70) / 0.01 + 1e-9) + 1)
