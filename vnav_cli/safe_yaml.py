@@ -9,7 +9,8 @@ It is PyYAML's safe loader with what could hurt or mislead refused, once for eve
   0b101, 1_000, 1:30 (base 60, 90); a number is written in plain decimal (31000, 0.78, 4.5e4),
   in YAML files and CSV cells alike;
 - tags other than the plain ones (!!python/..., !!binary, !custom); a value tagged !!str is
-  text, as if quoted.
+  text, as if quoted, and one tagged !!int or !!float meets the plain-decimal rule as an
+  untagged number does (`!!int "071000"` is refused, not read as octal).
 
 Every value comes back as a `Node` with its 1-based line and column, so that messages name them.
 """
@@ -279,7 +280,7 @@ def _scalar(node: yaml.ScalarNode, loader: _Loader, path: str) -> Any:
         if tag == "bool":
             return loader.construct_yaml_bool(node)
         if tag in ("int", "float"):  # quoted or tagged: !!int "5" and the like
-            return loader.construct_yaml_int(node) if tag == "int" else float(text)
+            return _tagged_number(text, tag, node, loader, path)
     except (ValueError, KeyError, IndexError):  # e.g. !!bool maybe, or 5,000 digits
         raise _RefusedError(
             node.start_mark,
@@ -287,6 +288,27 @@ def _scalar(node: yaml.ScalarNode, loader: _Loader, path: str) -> Any:
             f"{_short(node.tag)}",
         ) from None
     raise _RefusedError(node.start_mark, f"unsupported YAML tag {_short(node.tag)}")
+
+
+_INTEGER = re.compile(r"[-+]?(0|[1-9]\d*)", re.ASCII)
+
+
+def _tagged_number(
+    text: str, tag: str, node: yaml.ScalarNode, loader: _Loader, path: str
+) -> float | int:
+    """A scalar tagged !!int or !!float (`!!int "31000"`): the number it writes in plain
+    decimal, by the same rule as an untagged one; YAML 1.1 would read `!!int "071000"` as
+    octal (29,184) and `!!int "9:40:00"` in base 60, so such forms are refused here too."""
+    if tag == "float" and _INF_NAN.fullmatch(text):
+        return float(loader.construct_yaml_float(node))  # refused later as not finite
+    number = decimal(text)
+    if number is None or (tag == "int" and not _INTEGER.fullmatch(text)):
+        problem = number_problem(text) or (
+            f"{text[:20]!r} is not a{'n integer' if tag == 'int' else ' number'} in plain "
+            "decimal digits"
+        )
+        raise _RefusedError(node.start_mark, f"{path}: {problem}" if path else problem)
+    return int(text) if tag == "int" else number
 
 
 def _short(tag: str) -> str:

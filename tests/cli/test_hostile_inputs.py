@@ -424,3 +424,50 @@ def test_a_field_s_variables_are_on_its_four_coordinates_or_refused(
                          "--set", "destination={lat: 40, lon: -100}")  # fmt: skip
     assert code == 2 and out == "" and "Traceback" not in err, err
     assert err.startswith(f"Error: {plan}:13: weather: {tmp_path / 'field.nc'}: {reason}"), err
+
+
+@pytest.mark.parametrize(
+    ("value", "shown"),
+    [
+        ('!!int "071000"', "(YAML 1.1 reads it as 29184)"),  # octal: it flew at 29,184 ft
+        ('!!int "9:40:00"', "(YAML 1.1 reads it as 34800)"),  # base 60: at 34,800 ft
+        ('!!float "3_1000"', "(YAML 1.1 reads it as 31000)"),  # Python's float() reads it too
+        ('!!int "0x7918"', "(YAML 1.1 reads it as 31000)"),
+        ('!!int "3.1e4"', "is not an integer in plain decimal digits"),
+        ('!<tag:yaml.org,2002:int> "031000"', "(YAML 1.1 reads it as 12800)"),
+    ],
+)
+def test_a_number_tagged_int_or_float_is_read_by_the_plain_decimal_rule_too(
+    tmp_path: Path, value: str, shown: str
+) -> None:
+    """`cruise_altitude_ft: !!int "071000"` costed a flight at 29,184 ft (YAML 1.1's octal),
+    where the untagged 071000 is refused: a tag does not get a number past the rule."""
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        f"aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+        f"cruise_altitude_ft: {value}\n"
+    )
+    code, out, err = run("cost", plan)
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert err.startswith(f"Error: {plan}:5: cruise_altitude_ft: "), err
+    assert shown in err, err
+    code, out, err = run(
+        "cost", "CYUL", "CYVR", "--aircraft", "E190", "--weight-kg", "45000",
+        "--set", f"cruise_altitude_ft={value}",
+    )  # fmt: skip
+    assert code == 2 and out == "" and "Traceback" not in err, err
+    assert "cruise_altitude_ft" in err and shown in err, err
+
+
+@pytest.mark.parametrize("value", ['!!int "35000"', '!!float "35000"', '!!float "3.5e4"'])
+def test_a_tagged_number_in_plain_decimal_is_that_number(tmp_path: Path, value: str) -> None:
+    plan = tmp_path / "plan.yaml"
+    base = "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 45000\n"
+    plan.write_text(f"{base}cruise_altitude_ft: {value}\n")
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(f"{base}cruise_altitude_ft: 35000\n")
+    code, out, err = run("cost", plan, "--format", "csv", "--totals")
+    assert code == 0, err
+    _, plain_out, _ = run("cost", plain, "--format", "csv", "--totals")
+    # (the same figures: only the name, the file's, differs)
+    assert out.splitlines()[1].split(",")[1:] == plain_out.splitlines()[1].split(",")[1:]

@@ -1,0 +1,39 @@
+"""The one YAML loader (vnav_cli/safe_yaml.py) under every file kind's rules: a tagged number
+meets the plain-decimal rule as an untagged one does (plans, --set, baselines, aircraft.yaml
+and route lists all read through it)."""
+
+from __future__ import annotations
+
+import pytest
+
+from vnav_cli import baseline
+from vnav_cli.batch.routes import BatchError
+from vnav_cli.errors import VnavError
+from vnav_cli.pdb import aircraft
+from vnav_cli.safe_yaml import Rules, load
+
+KINDS = [
+    Rules(VnavError),
+    baseline._YAML_RULES,
+    aircraft._YAML_RULES,
+    Rules(BatchError, "a route file"),
+]
+
+
+@pytest.mark.parametrize("rules", KINDS)
+@pytest.mark.parametrize(
+    "text", ['!!int "0323"', '!!int "5:23"', '!!float "3_23"', '!!int "0o503"', '!!float "0x143"']
+)
+def test_a_tagged_number_not_in_plain_decimal_is_refused(rules: Rules, text: str) -> None:
+    with pytest.raises(VnavError, match=r"f\.yaml:1.*is not a"):
+        load(f"fuel_kg: {text}\n", "f.yaml", rules)
+
+
+@pytest.mark.parametrize("rules", KINDS)
+@pytest.mark.parametrize(
+    ("text", "value"),
+    [('!!int "323"', 323), ('!!float "323"', 323.0), ('!!float "-3.23e2"', -323.0), ("323", 323)],
+)
+def test_a_tagged_number_in_plain_decimal_is_read(rules: Rules, text: str, value: float) -> None:
+    got = load(f"fuel_kg: {text}\n", "f.yaml", rules)["fuel_kg"]
+    assert got == value and type(got) is type(value)
