@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import os
 import re
+import threading
 from pathlib import Path
 
 import pytest
@@ -57,6 +59,62 @@ def test_an_endless_file_is_read_no_further_than_the_bound(tmp_path: Path) -> No
     result = CliRunner().invoke(cli, ["pdb", "check", str(folder)])
     assert result.exit_code == 2
     assert f"{folder / 'climb_ias.csv'}: not a regular file" in result.stderr
+
+
+@pytest.mark.parametrize("kind", ["device", "fifo"])
+def test_a_weather_field_that_is_not_a_regular_file_is_refused_not_read_for_ever(
+    tmp_path: Path, kind: str
+) -> None:
+    """`weather: zero.nc` leading to /dev/zero hashed an endless stream (the field cache's key),
+    and a FIFO's open waited for a writer: in a plan, and with `vnav batch --weather -o`, whose
+    resume record digests the field first."""
+    field = tmp_path / "field.nc"
+    if kind == "fifo":
+        os.mkfifo(field)
+    elif Path("/dev/zero").exists():
+        field.symlink_to("/dev/zero")
+    else:
+        skip_unless_ci("needs /dev/zero")
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        "aircraft: E190\norigin: CYUL\ndestination: CYYZ\nweight_kg: 45000\n"
+        "weather: field.nc\ndeparture_time: 2026-12-15T10:00:00Z\n"
+    )
+    result = CliRunner().invoke(cli, ["cost", str(plan)])
+    assert result.exit_code == 2 and "Traceback" not in result.stderr, result.stderr
+    assert result.stderr.startswith(f"Error: {plan}:5: weather: ")
+    assert "field.nc: not a regular file; a weather field is read from a NetCDF or GRIB2" in (
+        result.stderr
+    )
+    routes = tmp_path / "routes.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,departure_time\n"
+        "CYUL,CYYZ,E190,45000,2026-12-15T10:00:00Z\n"
+    )
+    out = tmp_path / "out.csv"
+    args = ["batch", str(routes), "--weather", str(field), "-j", "1", "-q", "-o", str(out)]
+    result = CliRunner().invoke(cli, args)
+    assert result.exit_code == 1 and "Traceback" not in result.stderr, result.stderr
+    assert "not a regular file; a weather field is read from a NetCDF" in out.read_text()
+
+
+def test_a_template_read_from_a_pipe_is_recorded_by_its_values_for_resume(
+    tmp_path: Path,
+) -> None:
+    """`vnav batch routes.csv -t <(gen) -o out.csv` waited for ever: the resume record read the
+    template's pipe a second time, to digest it."""
+    fifo = tmp_path / "template.yaml"
+    os.mkfifo(fifo)
+    writer = threading.Thread(target=lambda: fifo.write_text("aircraft: E190\nweight_kg: 45000\n"))
+    writer.start()
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination\nCYUL,CYYZ\n")
+    out = tmp_path / "out.csv"
+    result = CliRunner().invoke(cli, ["batch", str(routes), "-t", str(fifo), "-q", "-j", "1",
+                                      "-o", str(out)])  # fmt: skip
+    writer.join(timeout=10)
+    assert result.exit_code == 0, result.stderr
+    assert out.read_text().count("\n") == 2
 
 
 @pytest.fixture

@@ -8,6 +8,7 @@ some result.
 from __future__ import annotations
 
 import hashlib
+import stat
 from pathlib import Path
 from typing import Any
 
@@ -17,7 +18,10 @@ from vnav_cli.errors import VnavError
 
 
 def file_digest(path: Path) -> str:
-    """The SHA-256 of a file's bytes, read in blocks."""
+    """The SHA-256 of a file's bytes, read in blocks; OSError for what is not a regular file
+    (a device such as /dev/zero would be read for ever, a FIFO's bytes taken from its reader)."""
+    if not stat.S_ISREG(path.stat().st_mode):  # (before opening: a FIFO's open waits)
+        raise OSError(f"{path}: not a regular file")
     h = hashlib.sha256()
     with path.open("rb") as stream:
         for block in iter(lambda: stream.read(1 << 20), b""):
@@ -42,10 +46,22 @@ def fingerprint(
         "format": fmt,
         "phases": phases,
         "route_file": file_digest(route_file.path),
-        "template": None if template_path is None else file_digest(template_path),
+        "template": None if template_path is None else _template_digest(template_path, template),
         "pdbs": _pdb_digests(route_file, template),
         "weather": _weather_digests(route_file, template),
     }
+
+
+def _template_digest(path: Path, template: Template) -> str:
+    """The template file's digest; for a template read from a pipe (`-t <(gen)`), which cannot
+    be read again, the digest of the values read from it."""
+    try:
+        return file_digest(path)
+    except OSError:
+        import json
+
+        text = json.dumps(template.values, sort_keys=True, default=repr)
+        return "values " + hashlib.sha256(text.encode()).hexdigest()
 
 
 def weather_paths(route_file: RouteFile, template: Template) -> dict[str, Path]:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import warnings
 from pathlib import Path
+from stat import S_ISREG
 from typing import Any
 
 import numpy as np
@@ -52,6 +53,10 @@ def read_field(path: Path) -> WeatherField:
         stat = path.stat()
     except OSError as exc:
         raise WeatherError(f"{path}: cannot read the weather file ({exc.strerror})") from None
+    if not S_ISREG(stat.st_mode):  # a device or FIFO would be read for ever (its digest first)
+        raise WeatherError(
+            f"{path}: not a regular file; a weather field is read from a NetCDF or GRIB2 file"
+        )
     key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
     field = _CACHE.get(key)
     if field is None:
