@@ -194,3 +194,54 @@ def test_a_byte_that_is_not_utf8_makes_its_row_an_error_row_naming_the_cell(
     assert first["status"] == "ok"
     assert second["status"] == "error"
     assert second["error"] == f"{routes}:3: {column}: not UTF-8 text (a byte cannot be decoded)"
+
+
+NUL_REFUSED = "not a route file: it holds a NUL byte (binary data); give a CSV or YAML route file"
+
+
+@pytest.mark.parametrize("how", ["file", "stdin", "fifo"])
+def test_binary_routes_are_refused_in_one_short_line(tmp_path: Path, how: str) -> None:
+    """3,000 NUL bytes as a route file printed the 'unknown key' message with the whole header
+    in it, twice (6 kB on one line); /dev/zero as the route file was copied into /tmp until the
+    disk was full, and as standard input read into memory without end."""
+    data = b"\0" * 3000
+    path = tmp_path / "zero.csv"
+    if how == "fifo":
+        import os
+        import threading
+
+        os.mkfifo(path)
+        threading.Thread(target=path.write_bytes, args=(data,), daemon=True).start()
+        result = CliRunner().invoke(cli, ["batch", str(path), "-q", "-j", "1"])
+    elif how == "stdin":
+        result = CliRunner().invoke(cli, ["batch", "-", "-q", "-j", "1"], input=data)
+    else:
+        path.write_bytes(data)
+        result = CliRunner().invoke(cli, ["batch", str(path), "-q", "-j", "1"])
+    source = "<stdin>" if how == "stdin" else str(path)
+    assert result.exit_code == 2 and "Traceback" not in result.stderr, result.stderr
+    assert result.stderr == f"Error: {source}:1: {NUL_REFUSED}\n"
+
+
+def test_a_nul_byte_after_the_first_block_of_a_stream_names_its_line(tmp_path: Path) -> None:
+    good = b"origin,destination,aircraft,weight_kg\n" + b"CYUL,CYYZ,E190,45000\n" * 60_000
+    result = CliRunner().invoke(cli, ["batch", "-", "-q", "-j", "1"], input=good + b"CY\0UL\n")
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr == f"Error: <stdin>:60002: {NUL_REFUSED}\n"
+
+
+@pytest.mark.parametrize(
+    ("header", "message"),
+    [
+        (b"origin,destination,aircraft,weight_kg,\x9cX\x01", "not UTF-8 text (a byte of the header cannot be decoded)"),
+        (b"origin,destination,aircraft,weight_kg," + b"x" * 300, "x" * 40 + "...: unknown key '" + "x" * 40 + "...'"),
+    ],
+)  # fmt: skip
+def test_a_header_the_file_cannot_mean_is_named_briefly(
+    tmp_path: Path, header: bytes, message: str
+) -> None:
+    path = tmp_path / "routes.csv"
+    path.write_bytes(header + b"\nCYUL,CYYZ,E190,45000,1\n")
+    code, _, err = run("batch", str(path), "-q", "-j", "1")
+    assert code == 2 and err.startswith(f"Error: {path}:1: {message}"), err
+    assert len(err) < 600

@@ -13,7 +13,6 @@ import csv
 import difflib
 import os
 import re
-import shutil
 import stat
 import tempfile
 from collections.abc import Iterator
@@ -21,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from vnav_cli.errors import EXIT_RESULT, FlightPlanError, VnavError
+from vnav_cli.errors import EXIT_RESULT, FlightPlanError, VnavError, one_line
 from vnav_cli.outputs import reason, show
 
 #: Keys that name a route rather than override the template; always shown in the results.
@@ -166,10 +165,33 @@ def readable(path: Path) -> Iterator[Path]:
         copy = Path(folder) / f"routes{path.suffix}"
         try:
             with path.open("rb") as stream, copy.open("wb") as out:
-                shutil.copyfileobj(stream, out, 1 << 20)
+                _copy_text(stream, out, show(path), b"")
         except OSError as exc:
             raise BatchError(f"{show(path)}: cannot read the route file: {reason(exc)}") from None
         yield copy
+
+
+_COPY_BLOCK = 1 << 20
+
+
+def _copy_text(stream: Any, out: Any, source: str, first: bytes) -> None:
+    """Copy a stream of route text (after its `first` bytes, already read) to out, refusing one
+    that holds a NUL byte: binary data, or a device such as /dev/zero, which would otherwise be
+    copied until the disk is full."""
+    block, line = first, 1
+    while True:
+        at = block.find(b"\0")
+        if at >= 0:
+            line += block.count(b"\n", 0, at)
+            raise BatchError(
+                f"{source}:{line}: not a route file: it holds a NUL byte (binary data); give a "
+                "CSV or YAML route file"
+            )
+        line += block.count(b"\n")
+        out.write(block)
+        block = stream.read(_COPY_BLOCK)
+        if not block:
+            return
 
 
 def _stdin_copy(folder: Path) -> Path:
@@ -180,12 +202,19 @@ def _stdin_copy(folder: Path) -> Path:
     if sys.stdin is None:
         raise BatchError("<stdin>: standard input is closed; give a route file")
     try:
-        data = sys.stdin.buffer.read()
+        stream = sys.stdin.buffer
+        data = stream.read(_COPY_BLOCK)
+        while data and not data.lstrip(b"\xef\xbb\xbf \t\r\n"):  # (only blank so far)
+            more = stream.read(_COPY_BLOCK)
+            if not more:
+                break
+            data += more
+        first = data.lstrip(b"\xef\xbb\xbf \t\r\n")[:1]
+        copy = folder / ("routes.yaml" if first in (b"-", b"[") else "routes.csv")
+        with copy.open("wb") as out:
+            _copy_text(stream, out, "<stdin>", data)
     except (OSError, ValueError) as exc:
         raise BatchError(f"<stdin>: cannot read the route file: {reason(exc)}") from None
-    first = data.lstrip(b"\xef\xbb\xbf \t\r\n")[:1]
-    copy = folder / ("routes.yaml" if first in (b"-", b"[") else "routes.csv")
-    copy.write_bytes(data)
     return copy
 
 
@@ -235,11 +264,21 @@ class RouteFile:
             raise BatchError(f"{self.source}:1: no header; the first line names the columns")
         names = [cell.strip() for cell in header]
         known = _keys() + tuple(CSV_ONLY)
+        if any("\0" in name for name in names):
+            raise BatchError(
+                f"{self.source}:1: not a route file: it holds a NUL byte (binary data); give a "
+                "CSV or YAML route file"
+            )
+        if any(_UNDECODED.search(name) for name in names):
+            raise BatchError(
+                f"{self.source}:1: not UTF-8 text (a byte of the header cannot be decoded)"
+            )
         for index, name in enumerate(names):
             if not name:
                 raise BatchError(f"{self.source}:1: column {index + 1} has no name")
             if name not in known:
-                raise BatchError(f"{self.source}:1: {name}: {unknown_key_hint(name)}")
+                short = name if len(name) <= 40 else name[:40] + "..."
+                raise BatchError(f"{self.source}:1: {one_line(short)}: {unknown_key_hint(short)}")
             if name in NOT_IN_CSV:
                 also = [c for c, (key, _) in CSV_ONLY.items() if key == name]
                 column = f"a {also[0]} column, or " if also else ""
