@@ -196,6 +196,7 @@ def test_a_byte_that_is_not_utf8_makes_its_row_an_error_row_naming_the_cell(
     assert second["error"] == f"{routes}:3: {column}: not UTF-8 text (a byte cannot be decoded)"
 
 
+HEAD = b"origin,destination,aircraft,weight_kg"
 NUL_REFUSED = "not a route file: it holds a NUL byte (binary data); give a CSV or YAML route file"
 
 
@@ -233,10 +234,10 @@ def test_a_nul_byte_after_the_first_block_of_a_stream_names_its_line(tmp_path: P
 @pytest.mark.parametrize(
     ("header", "message"),
     [
-        (b"origin,destination,aircraft,weight_kg,\x9cX\x01", "not UTF-8 text (a byte of the header cannot be decoded)"),
-        (b"origin,destination,aircraft,weight_kg," + b"x" * 300, "x" * 40 + "...: unknown key '" + "x" * 40 + "...'"),
+        (HEAD + b",\x9cX\x01", "not UTF-8 text (a byte of the header cannot be decoded)"),
+        (HEAD + b"," + b"x" * 300, "x" * 40 + "...: unknown key '" + "x" * 40 + "...'"),
     ],
-)  # fmt: skip
+)
 def test_a_header_the_file_cannot_mean_is_named_briefly(
     tmp_path: Path, header: bytes, message: str
 ) -> None:
