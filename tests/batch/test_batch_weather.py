@@ -118,3 +118,22 @@ def test_a_routes_zfw_replaces_the_templates_weight(tmp_path: Path) -> None:
     takeoff_kg = float(planned["tow_kg"]) - float(planned["weight_kg"])
     assert 100.0 < takeoff_kg < 300.0
     assert given["weight_kg"] == "70000" and given["tow_kg"] == ""
+
+
+def test_a_routes_own_wind_or_isa_beside_the_field_is_an_error_row(
+    tmp_path: Path, field: Path
+) -> None:
+    """--weather: a route giving its own ISA deviation or wind beside the field is refused, as a
+    plan giving both is; it was flown in still air at its own ISA deviation, dropping the field."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,departure_time,isa_dev_c,wind_component_kt\n"
+        "CYUL,CYYZ,E190,42000,2026-12-15T10:00:00Z,,\n"
+        "CYUL,CYYZ,E190,42000,2026-12-15T10:00:00Z,10,\n"
+        "CYUL,CYYZ,E190,42000,2026-12-15T10:00:00Z,,-30\n"
+    )
+    code, rows, err = _batch(str(routes), "--weather", str(field))
+    assert code == 1, err
+    assert [r["status"] for r in rows] == ["ok", "error", "error"]
+    for row in rows[1:]:
+        assert "--weather: every route flies its field" in row["error"], row["error"]

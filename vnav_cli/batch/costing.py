@@ -147,7 +147,14 @@ def _located(message: str, row: RouteRow, job: BatchJob) -> str:
         template = job.template
         if top in template.lines and top not in row.given:
             message += f" (the template's value, {template.source}:{template.lines[top]})"
+        elif "weather" in template.fixed and top in _FIELD_KEYS and "weather" not in row.given:
+            message += " (--weather: every route flies its field)"
     return message
+
+
+#: The keys of a message that --weather's field is part of (a route's wind or ISA deviation
+#: beside it, its departure time).
+_FIELD_KEYS = ("weather", "departure_time", "isa_dev_c", "wind")
 
 
 def _one_line(message: str) -> str:

@@ -72,6 +72,10 @@ class Template:
     source: str | None = None
     values: dict[str, Any] = field(default_factory=dict)
     lines: dict[str, int] = field(default_factory=dict)
+    #: Keys whose value no other column of a route replaces (row_plan.REPLACED_BY): the field
+    #: of `--weather`, which every route flies (a route's own `weather` cell still names its
+    #: field; its `isa_dev_c` or wind beside the field is an error, as in a plan).
+    fixed: frozenset[str] = frozenset()
 
 
 def _keys() -> tuple[str, ...]:

@@ -108,7 +108,8 @@ def mapping(row: RouteRow, template: Template, kind: str, name: str) -> dict[str
     out = {
         key: value
         for key, value in template.values.items()
-        if not any(other in row.given for other in REPLACED_BY.get(key, ()))
+        if key in template.fixed
+        or not any(other in row.given for other in REPLACED_BY.get(key, ()))
     }
     if kind == "csv":
         for key, text in row.given.items():
@@ -287,7 +288,8 @@ class RowPlans:
             kept = tuple(
                 (key, value)
                 for key, value in self.template.values.items()
-                if not any(other in given for other in REPLACED_BY.get(key, ()))
+                if key in self.template.fixed
+                or not any(other in given for other in REPLACED_BY.get(key, ()))
             )
             self._kept[keys] = kept
         return kept

@@ -166,11 +166,12 @@ def batch(
         refuse_inputs(partial, inputs, "the partial results file")
         refuse_inputs(partial.with_name(partial.name + INPUTS_SUFFIX), inputs, "the inputs record")
     template = read_template(template_path) if template_path is not None else Template()
-    if weather_path is not None:  # as if the template gave it (a route's own cell wins), and
-        # in place of the template's wind and ISA deviation, which the field gives
+    if weather_path is not None:  # as if the template gave it (a route's own weather cell
+        # wins), in place of the template's wind and ISA deviation, which the field gives; a
+        # route's own wind or ISA deviation beside it is an error row (Template.fixed)
         others = {k: v for k, v in template.values.items() if k not in ("wind", "isa_dev_c")}
         values = {**others, "weather": str(weather_path.resolve())}
-        template = dataclasses.replace(template, values=values)
+        template = dataclasses.replace(template, values=values, fixed=frozenset({"weather"}))
     # A pipe (`vnav batch <(gen)`) is read once, into a copy removed when the command ends.
     local = click.get_current_context().with_resource(readable(routes))
     source = "<stdin>" if str(routes) == "-" else str(routes)
