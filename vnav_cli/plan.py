@@ -917,6 +917,8 @@ def read_plan_text(path: Path, source: str | None = None) -> str:
         raise FlightPlanError("'': an empty file name; give a flight plan file")
     if path.is_dir():
         raise FlightPlanError(f"{name}: a folder, not a flight plan file")
+    if name.endswith("/"):  # Path("plan.yaml/") is Path("plan.yaml"), which the OS would refuse
+        raise FlightPlanError(f"{name}: ends in a slash, which names a folder; give a plan file")
     try:
         with path.open("rb") as stream:
             data = stream.read(MAX_PLAN_BYTES + 1)

@@ -349,3 +349,50 @@ def test_an_empty_file_name_is_refused_not_read_as_the_current_folder(
     code, out, err = run(*(str(a).format(routes=routes) for a in args))
     assert_usage_error(code, out, err, "", "an empty file name; give a")
     assert list(tmp_path.iterdir()) == [routes]
+
+
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("cost", PLAN, "-o", "{out}/"), "-o"),
+        (("batch", "{routes}", "-o", "{out}/"), "-o"),  # wrote a file named out
+        (("optimize", PLAN, "--steps", "none", "-o", "{out}/"), "-o"),
+        (("validate", PLAN, "--report", "{out}/"), "--report"),
+        (("check", PLAN, "--baseline", BASELINE, "-f", "json", "-o", "{out}/"), "-o"),
+        (("schema", "plan", "-o", "{out}/"), "-o"),
+        (("plot", PLAN, "-o", "{out}/"), "-o"),
+        (("cost", "{routes}/"), ""),  # read routes.csv as a plan
+    ],
+)
+def test_a_file_name_ending_in_a_slash_is_refused_not_read_without_it(
+    tmp_path: Path, args: tuple[object, ...], option: str
+) -> None:
+    """Path("out/") is Path("out"): `-o out/`, meant as a folder, wrote a file named out."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n")
+    names = {"out": tmp_path / "out", "routes": routes}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, option, "ends in a slash, which names a folder")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]
+
+
+def test_validate_refuses_one_file_for_both_outputs(tmp_path: Path) -> None:
+    """--report F -o F wrote the table, then the report over it: one output silently lost."""
+    target = tmp_path / "v.md"
+    alias = tmp_path / "." / "v.md"
+    code, out, err = run("validate", PLAN, "--report", target, "-o", alias)
+    assert_usage_error(code, out, err, "--report and -o", "the same file")
+    assert not target.exists()
+
+
+def test_cost_leaves_its_output_alone_when_no_plan_could_be_costed(tmp_path: Path) -> None:
+    """Every plan failing wrote an empty table over the output of an earlier run."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("aircraft: E190\n")
+    target = tmp_path / "k.txt"
+    target.write_text("an earlier run's results\n")
+    result = CliRunner().invoke(cli, ["cost", str(bad), str(bad), "-o", str(target)])
+    assert result.exit_code == 2, result.stderr
+    assert "2 of 2 plans could not be costed; " in result.stderr
+    assert "Traceback" not in result.stderr
+    assert target.read_text() == "an earlier run's results\n"

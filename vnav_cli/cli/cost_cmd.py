@@ -102,13 +102,14 @@ def cost(
             failed.append(exc)
     out = render(results, fmt, segments, totals) if results or fmt != "table" else ""
     if output is None:
-        emit(out)
-    else:
+        emit(out)  # an empty list, table or header when every plan failed: the pipe's reader
+    elif results:  # waits for it; -o's file is left as it was (an earlier run's results)
         write_text(output, out)
     for r in results:
         for w in r.warnings:
             if fmt != "table" or output is not None:
                 click.echo(show(f"warning: {r.name}: {w}"), err=True)
     if failed:
-        click.echo(f"{len(failed)} of {len(specs)} plans could not be costed", err=True)
+        kept = "" if results or output is None else f"; {show(output)} is left as it was"
+        click.echo(f"{len(failed)} of {len(specs)} plans could not be costed{kept}", err=True)
         raise SystemExit(max(exc.exit_code for exc in failed))

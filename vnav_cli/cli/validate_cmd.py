@@ -118,13 +118,17 @@ def validate(
       vnav validate j2m-egll-lirf.yaml --reference pybada
     """
     from vnav_cli.cli.stdout import emit
-    from vnav_cli.outputs import refuse_inputs, write_text
+    from vnav_cli.outputs import refuse_inputs, same_file, write_text
     from vnav_cli.reference.compare import validate_plan_text
     from vnav_cli.report import validation as writers
 
     for target, what in ((output, "the output (-o)"), (report, "the report (--report)")):
         if target is not None:
             refuse_inputs(target, plans, what)
+    if output is not None and report is not None and same_file(output, report):
+        raise click.UsageError(  # one would be written over the other
+            f"{show(report)}: --report and -o name the same file; give each its own file"
+        )
     results = []
     show_progress = stderr_is_terminal() if progress is None else progress
     started = time.monotonic()
