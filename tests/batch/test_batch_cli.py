@@ -239,6 +239,28 @@ def test_json_lines_output(mixed: Path) -> None:
             assert obj["fuel_kg"] is None and obj["error"] == row["error"]
 
 
+@pytest.mark.parametrize("phases", [(), ("--phases",)])
+def test_json_lines_write_a_routes_numbers_as_numbers(
+    tmp_path: Path, phases: tuple[str, ...]
+) -> None:
+    """A route's own cells of number keys were strings ("weight_kg": "45000"), the values
+    filled from the template or defaults numbers: a JSON reader saw two types in one column."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,cruise_mach,isa_dev_c,wind_component_kt,name\n"
+        "CYUL,CYYZ,E190,45000,0.78,-5,-20.5,007\n"
+        "CYUL,CYYZ,E190,45000.5,fast,,,\n"
+    )
+    code, out, err = run("batch", str(routes), "-f", "json", "-j", "1", "-q", *phases)
+    assert code == 1, err
+    first, second = (json.loads(line) for line in (out.splitlines()[0], out.splitlines()[-1]))
+    assert first["status"] == "ok" and second["status"] == "error"
+    assert (first["weight_kg"], first["cruise_mach"], first["isa_dev_c"]) == (45000, 0.78, -5)
+    assert first["wind_component_kt"] == -20.5 and first["climb_ias_kt"] == 290
+    assert first["name"] == "007"  # text stays text
+    assert second["weight_kg"] == 45000.5 and second["cruise_mach"] == "fast"
+
+
 def test_phases_rows(mixed: Path) -> None:
     code, out, _ = run("batch", str(mixed), "--phases", "--jobs", "1")
     assert code == 1
@@ -417,4 +439,4 @@ def test_rows_show_the_aircraft_defaults_flown(tmp_path: Path) -> None:
     row = json.loads(out.splitlines()[0])
     # pdb/E190/aircraft.yaml's defaults: 36,000 ft, M0.78 in climb; the plan's defaults: CI 0
     assert (row["cruise_altitude_ft"], row["climb_mach"], row["cost_index"]) == (36000, 0.78, 0)
-    assert row["weight_kg"] == "45000" and row["low_ias_kt"] == 250  # a CSV cell stays text
+    assert row["weight_kg"] == 45000 and row["low_ias_kt"] == 250  # numbers, given or flown

@@ -7,6 +7,7 @@ that an interrupted run leaves a file that `--resume` can continue (vnav_cli/bat
 from __future__ import annotations
 
 import json
+import math
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -57,15 +58,30 @@ def _csv_cell(value: Any) -> Any:
     return value
 
 
-def _json_value(value: Any) -> Any:
-    return one_line(value) if isinstance(value, str) else value
+def _json_value(key: str, value: Any, number_keys: frozenset[str]) -> Any:
+    """A JSON record's value: a route's CSV cell of a number key that is a plain decimal number
+    (as the plan read it: "45000") is that number, not a string; other text is one line."""
+    if not isinstance(value, str):
+        return value
+    if key in number_keys:
+        from vnav_cli.safe_yaml import decimal
+
+        number = decimal(value)
+        if number is not None and math.isfinite(number):
+            return int(number) if number.is_integer() and abs(number) < 2**53 else number
+    return one_line(value)
 
 
 def format_rows(rows: Iterable[dict[str, Any]], fmt: str) -> str:
     """The text of output rows: one CSV line, or one JSON object, per row."""
     if fmt == "json":
+        from vnav_cli.batch.row_plan import NUMBER_KEYS
+
         return "".join(
-            json.dumps({k: _json_value(v) for k, v in row.items()}, ensure_ascii=False) + "\n"
+            json.dumps(
+                {k: _json_value(k, v, NUMBER_KEYS) for k, v in row.items()}, ensure_ascii=False
+            )
+            + "\n"
             for row in rows
         )
     # The text csv.writer (minimal quoting, "\n" ends a line) writes, made here: it looks at
