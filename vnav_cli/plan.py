@@ -363,11 +363,23 @@ def _aircraft_path(aircraft: str, source: str) -> str:
     return _in_plan_folder(aircraft, source)
 
 
+#: The folders of the names a pipe or standard input is read by (`<(gen)` is /dev/fd/63).
+_PIPE_FOLDERS = frozenset({"/dev", "/dev/fd", "/proc/self/fd", "/proc/thread-self/fd"})
+_PROCESS_FDS = re.compile(r"/proc/\d+/fd")
+
+
+def source_folder(source: str) -> str:
+    """The folder that paths in the file named `source` are relative to: its own, or "" (the
+    current folder) for standard input and a pipe (`vnav cost <(gen)` reads /dev/fd/63)."""
+    base = os.path.dirname(source) if source != "<stdin>" else ""
+    return "" if base in _PIPE_FOLDERS or _PROCESS_FDS.fullmatch(base) else base
+
+
 def _in_plan_folder(path: str, source: str) -> str:
     """A path a plan gives, with ~ expanded and relative to the plan's directory. Joined as
     text, not through Path, so that './E190' keeps the './' that marks it a path."""
     expanded = os.path.expanduser(path)
-    base = os.path.dirname(source) if source != "<stdin>" else ""
+    base = source_folder(source)
     if base and not os.path.isabs(expanded):
         return os.path.join(base, expanded)
     return expanded

@@ -156,3 +156,37 @@ def test_an_explicit_path_opens_that_folder(here: Path, aircraft: str) -> None:
     _, pdb = parse_plan(PLAN.format(aircraft) + "cruise_altitude_ft: 5000\n", "plan.yaml")
     assert pdb.path == (here / aircraft).resolve()
     assert pdb.aircraft.mtow_kg == 78000.0
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "batch <(cat routes.csv) -q -j 1",  # the route file's aircraft column
+        "batch plain.csv -t <(cat template.yaml) -q -j 1",  # the template's aircraft
+        "cost <(cat plan.yaml) -f csv --totals",  # the plan's
+    ],
+)
+def test_paths_in_a_piped_file_are_relative_to_the_current_folder(
+    tmp_path: Path, command: str
+) -> None:
+    """A pipe is read as /dev/fd/63: './myE190' was looked for as /dev/fd/myE190, where no
+    file's folder is. As for standard input, the current folder is the pipe's."""
+    import shutil
+    import subprocess
+    import sys
+
+    shutil.copytree(ROOT / "pdb" / "E190", tmp_path / "myE190")
+    (tmp_path / "routes.csv").write_text(
+        "origin,destination,aircraft,weight_kg\nCYUL,CYYZ,./myE190,45000\n"
+    )
+    (tmp_path / "plain.csv").write_text("origin,destination,weight_kg\nCYUL,CYYZ,45000\n")
+    (tmp_path / "template.yaml").write_text("aircraft: ./myE190\n")
+    (tmp_path / "plan.yaml").write_text(PLAN.format("./myE190"))
+    if shutil.which("bash") is None:
+        skip_unless_ci("needs bash for a pipe (<(...))")
+    done = subprocess.run(
+        ["bash", "-c", f"{sys.executable} -m vnav_cli {command}"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert "1539.52" in done.stdout  # pdb/E190's fuel for the flight

@@ -112,7 +112,7 @@ def _read_text(path: Path, limit: int, what: str) -> str:
 
 def read_template(path: Path) -> Template:
     """The template plan at path: any plan keys (none required), checked for unknown keys."""
-    from vnav_cli.plan import compose_plan_yaml, read_plan_text
+    from vnav_cli.plan import compose_plan_yaml, read_plan_text, source_folder
     from vnav_cli.safe_yaml import plain as _plain
 
     source = str(path)
@@ -127,12 +127,13 @@ def read_template(path: Path) -> Template:
             raise FlightPlanError(f"{source}:{node.line}: {key}: {unknown_key_hint(key)}")
     # The template's name names the template, not the routes: each route has its own.
     values = {key: _plain(node) for key, node in root.value.items() if key != "name"}
+    folder = Path(source_folder(str(path)) or ".")  # a piped template's: the current one
     aircraft = values.get("aircraft")
     if isinstance(aircraft, str):
-        values["aircraft"] = _relative_to(aircraft.strip(), path.parent)
+        values["aircraft"] = _relative_to(aircraft.strip(), folder)
     weather = values.get("weather")
     if isinstance(weather, str) and weather.strip():  # a file relative to the template's folder
-        values["weather"] = _absolute(weather.strip(), path.parent)
+        values["weather"] = _absolute(weather.strip(), folder)
     return Template(source, values, {key: node.line for key, node in root.value.items()})
 
 

@@ -170,7 +170,7 @@ def batch(
         # wins), in place of the template's wind and ISA deviation, which the field gives; a
         # route's own wind or ISA deviation beside it is an error row (Template.fixed)
         others = {k: v for k, v in template.values.items() if k not in ("wind", "isa_dev_c")}
-        values = {**others, "weather": str(weather_path.resolve())}
+        values = {**others, "weather": os.path.abspath(weather_path)}
         template = dataclasses.replace(template, values=values, fixed=frozenset({"weather"}))
     # A pipe (`vnav batch <(gen)`) is read once, into a copy removed when the command ends.
     local = click.get_current_context().with_resource(readable(routes))
