@@ -12,9 +12,14 @@ import click
 from vnav_cli.cli.numbers import DecimalRange, plain_number
 from vnav_cli.planning.limits import MIN_STEP_LIMITS_NM, STEP_EVERY_LIMITS_NM
 
+# One end of --altitudes: FL and a flight level, or a number: a flight level below 1,000, else
+# feet. Each end is read on its own, so FL290-41000 is FL290-FL410, as 29000-FL410 is.
 # (re.ASCII: the digits 0-9, not ٣ or ４, which float() would read)
-_ALTITUDES = re.compile(
-    r"^\s*(FL)?\s*(\d{1,5})\s*(?:-\s*(FL)?\s*(\d{1,5})\s*)?$", re.IGNORECASE | re.ASCII
+_ALTITUDE = r"(FL)?\s*(\d+)"
+_ALTITUDES = re.compile(rf"^\s*{_ALTITUDE}\s*(?:-\s*{_ALTITUDE}\s*)?$", re.IGNORECASE | re.ASCII)
+_ALTITUDE_FORMS = (
+    "LOW-HIGH, each end a flight level (FL350, or 350) or feet (35000), e.g. FL290-FL410, "
+    "29000-41000 or FL290-41000 (one altitude: FL350)"
 )
 _MACHS = re.compile(r"^\s*(\d*\.\d+)\s*(?:-\s*(\d*\.\d+)\s*)?$", re.ASCII)
 
@@ -40,27 +45,37 @@ def _cost_indexes(
     return out
 
 
-def _feet(fl: str | None, digits: str) -> float:
-    value = float(digits)
-    return value * 100.0 if fl or value < 1000.0 else value
+def _feet(value: str, fl: str | None, digits: str) -> float:
+    """The altitude (ft) of one end of --altitudes."""
+    number = float(digits)
+    if fl:
+        if len(digits.lstrip("0")) > 3:
+            raise click.BadParameter(
+                f"{value!r}: FL{digits} is not a flight level (FL and at most 3 digits, in "
+                f"hundreds of feet: FL410 is 41,000 ft); expected {_ALTITUDE_FORMS}"
+            )
+        return number * 100.0
+    return number * 100.0 if number < 1000.0 else number
 
 
 def _altitudes(_ctx: click.Context, _param: click.Parameter, value: str) -> tuple[float, float]:
     m = _ALTITUDES.match(value)
     if m is None:
-        raise click.BadParameter(
-            f"{value!r}: expected LOW-HIGH in flight levels or feet, e.g. FL290-FL410 or "
-            "29000-41000 (one level: FL350)"
-        )
-    low = _feet(m[1], m[2])
-    high = _feet(m[3] or m[1], m[4]) if m[4] else low
+        negative = re.match(r"^\s*-|.*-\s*-", value) is not None and value.strip() != "-"
+        hint = "an altitude is not negative; " if negative else ""
+        raise click.BadParameter(f"{value!r}: {hint}expected {_ALTITUDE_FORMS}")
+    low = _feet(value, m[1], m[2])
+    high = _feet(value, m[3], m[4]) if m[4] else low
     from vnav_cli.planning.limits import altitude_problem
 
     for alt in (low, high):
         if (problem := altitude_problem(alt)) is not None:
             raise click.BadParameter(f"{value!r}: {problem}")
     if high < low:
-        raise click.BadParameter(f"{value!r}: the highest altitude is below the lowest")
+        raise click.BadParameter(
+            f"{value!r}: the highest altitude is below the lowest ({high:,.0f} ft < "
+            f"{low:,.0f} ft); give LOW-HIGH"
+        )
     return low, high
 
 
@@ -121,8 +136,9 @@ _SEARCH_OPTIONS = (
         default="FL290-FL410",
         show_default=True,
         callback=_altitudes,
-        help="Initial cruise altitudes searched (and the highest a step may reach), in flight "
-        "levels or feet; never above the aircraft's maximum altitude.",
+        help="Initial cruise altitudes searched (and the highest a step may reach), LOW-HIGH, "
+        "each end in flight levels (FL350, or 350) or feet (35000): FL290-41000 is "
+        "FL290-FL410. At least one must be at or below the aircraft's maximum altitude.",
     ),
     click.option(
         "--mach",
@@ -131,7 +147,8 @@ _SEARCH_OPTIONS = (
         default="0.72-0.82",
         show_default=True,
         callback=_mach_bounds,
-        help="Cruise Mach numbers searched, LOW-HIGH (never above MMO, nor VMO at the altitude).",
+        help="Cruise Mach numbers searched, LOW-HIGH (or one Mach number), e.g. 0.72-0.82; "
+        "never above MMO, nor VMO at the altitude: at least one must be at or below MMO.",
     ),
     click.option(
         "--mach-step",

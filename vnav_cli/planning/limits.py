@@ -31,8 +31,10 @@ SEMICIRCULAR_STEP = (
 
 def altitude_problem(altitude_ft: float) -> str | None:
     low, high = ALTITUDE_LIMITS_FT
-    if altitude_ft % 1000.0 or not low <= altitude_ft <= high:
-        return f"{altitude_ft:.0f} ft is not a multiple of 1,000 ft from 3,000 to 60,000 ft"
+    if not low <= altitude_ft <= high:  # (NaN too)
+        return f"{altitude_ft:.0f} ft is outside {low:,.0f}..{high:,.0f} ft"
+    if altitude_ft % 1000.0:
+        return f"{altitude_ft:.0f} ft is not a multiple of 1,000 ft"
     return None
 
 

@@ -16,7 +16,8 @@ programming over the step points of the cruise (method.md section 7):
   `min_step_nm` do not depend on each other and make one stage. A state stops stepping once
   its step's cost has risen two points in a row (_Trend).
 - The best profile of a cell is the cheapest one costed for it (the ECON table); the optimum
-  is the cheapest cell, or the plan's own profile when that is cheaper.
+  is the cheapest cell, or the plan's own profile when that is cheaper. A grid whose every
+  cell is left out before costing (beyond the aircraft's limits) has no optimum.
 - Searches (one per cost index, one per route of a batch) run in lockstep (`run_searches`):
   each round, what all of them ask is costed together, one batch per PDB.
 
@@ -409,7 +410,7 @@ class Optimum:
     """The search's answer for one cost index."""
 
     cost_index_kg_h: float
-    best: Outcome | None  # None: no candidate can be flown
+    best: Outcome | None  # None: no candidate can be flown, or no cell of the grid
     best_result: FlightResult | None  # the best profile costed as `vnav cost` costs it
     given: FlightResult | VnavError  # the plan as given, at this cost index
     econ: dict[tuple[float, float], Outcome | None]  # best per (initial altitude, Mach)
@@ -440,17 +441,64 @@ class Optimization:
     n_batches: int
     outcomes: tuple[Outcome, ...] = ()  # every profile costed, in the order costed
 
-    def unflyable(self) -> str | None:
+    def unflyable(self, pdb: Any = None) -> str | None:
         """`no candidate profile can be flown at CI ... kg/h (why)` for the first cost index
-        at which none can (None: each has its optimum)."""
+        at which none can (None: each has its optimum); with the plan's PDB, each reason that
+        is one of the aircraft's limits gives the limit."""
         for op in self.optima:
             if op.best is None or op.best_result is None:
-                reasons = "; ".join(f"{n} {why}" for why, n in op.left_out.items())
+                reasons = "; ".join(
+                    f"{n} {why}" + ("" if (lim := _limit(why, pdb)) is None else f" ({lim})")
+                    for why, n in op.left_out.items()
+                )
                 return (
                     f"no candidate profile can be flown at CI {op.cost_index_kg_h:g} kg/h "
                     f"({reasons})"
                 )
         return None
+
+
+def _limit(reason: str, pdb: Any) -> str | None:
+    """The aircraft's limit behind a reason a candidate is left out (None: none, or no PDB)."""
+    if pdb is None:
+        return None
+    info = pdb.aircraft
+    if reason == REASON_MMO:
+        return f"MMO M{float(info.mmo):g}"
+    if reason == REASON_MAX_ALTITUDE:
+        return f"{float(info.max_altitude_ft):,.0f} ft"
+    if reason == REASON_VMO:
+        return f"VMO {float(info.vmo_kt):g} kt"
+    return None
+
+
+def beyond_aircraft(grid: SearchGrid, pdb: Any, track_deg: float) -> list[tuple[str, str]]:
+    """What rules out every candidate of the grid before any is costed, as (what of the grid:
+    "altitudes" or "machs", why naming the limit): no level of the grid on the semicircular
+    rule for the initial track, every level above the aircraft's maximum altitude, every Mach
+    above its MMO (empty: some candidate is left to cost)."""
+    info = pdb.aircraft
+    out = []
+    east = eastbound(track_deg)
+    levels = levels_ft(grid, east)
+    max_ft, mmo = float(info.max_altitude_ft), float(info.mmo)
+    if not levels:
+        way = "eastbound" if east else "westbound"
+        out.append(
+            ("altitudes", f"no semicircular flight level for the {way} initial track "
+             f"({track_deg % 360.0:.0f} deg) in the range")
+        )  # fmt: skip
+    elif all(alt > max_ft + 1e-6 for alt in levels):
+        out.append(
+            ("altitudes", f"every altitude is above the {info.name}'s maximum altitude, "
+             f"FL{max_ft / 100.0:03.0f} ({max_ft:,.0f} ft, max_altitude_ft of its PDB)")
+        )  # fmt: skip
+    if all(mach > mmo + 1e-9 for mach in grid.machs):
+        out.append(
+            ("machs", f"every Mach number is above the {info.name}'s MMO, M{mmo:g} (mmo of "
+             "its PDB)")
+        )  # fmt: skip
+    return out
 
 
 def optimize(
@@ -642,7 +690,9 @@ def _search(
     econ: dict[tuple[float, float], Outcome | None] = {
         (a, m): best.get((a, m)) for a in levels for m in grid.machs
     }
-    top = min(best.values(), key=cost, default=None)
+    # A grid the aircraft cannot fly at all (every cell left out before costing: above its
+    # maximum altitude or MMO, ...) has no optimum: the plan as given, off the grid, is none.
+    top = min(best.values(), key=cost, default=None) if cells else None
     ahead_ok = final is not None and (
         final[0] is top if top is None or final[0] is None else final[0].profile == top.profile
     )

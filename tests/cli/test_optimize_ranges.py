@@ -1,0 +1,185 @@
+"""`vnav optimize --altitudes/--mach`: every form of a range read one way, each malformed range
+a one-line error with exit status 2, and a range the aircraft cannot fly at all an error naming
+the option and the aircraft's limit (in `vnav batch --optimize`: an error row)."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from vnav_cli.cli.main import cli
+
+ROOT = Path(__file__).resolve().parents[2]
+E190 = ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml"  # westbound (295 deg), FL350 M0.78
+QUICK = ("--mach", "0.78", "--steps", "none")  # one Mach, no step climbs: a quick search
+
+
+def run(*args: object) -> tuple[int, str, str]:
+    result = CliRunner().invoke(cli, [str(a) for a in args])
+    return result.exit_code, result.stdout, result.stderr
+
+
+def error_line(err: str) -> str:
+    """The one line of an error (after click's usage lines, for a bad option)."""
+    assert "Traceback" not in err
+    lines = [
+        line
+        for line in err.splitlines()
+        if line and not line.startswith(("Usage: ", "Try ")) and "flights costed" not in line
+    ]
+    assert len(lines) == 1, err
+    assert lines[0].startswith("Error: "), err
+    return lines[0]
+
+
+def searched_ft(*altitudes: str) -> list[float]:
+    code, out, err = run("optimize", E190, "--altitudes", *altitudes, *QUICK, "-f", "json")
+    assert code == 0, err
+    (report,) = json.loads(out)
+    return [float(a) for a in report["search"]["altitudes_ft"]]
+
+
+@pytest.mark.parametrize(
+    "mixed", ["FL290-41000", "29000-FL410", "FL290-410", "290-41000", "fl 290 - 41000"]
+)
+def test_each_end_of_altitudes_is_read_on_its_own(mixed: str) -> None:
+    # FL290-41000 was 29,000 to 4,100,000 ft (the FL of the low end taken for the high one too)
+    expected = [float(ft) for ft in range(29000, 41001, 1000)]
+    assert searched_ft("FL290-FL410") == expected
+    assert searched_ft(mixed) == expected
+
+
+def test_the_help_of_altitudes_gives_the_forms_and_the_mixed_one() -> None:
+    code, out, _ = run("optimize", "--help")
+    assert code == 0
+    text = " ".join(out.split())
+    assert "FL290-41000 is FL290-FL410" in text
+    assert "(FL350, or 350) or feet (35000)" in text
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "expected"),
+    [
+        ("--altitudes", "FL410-FL290", "the highest altitude is below the lowest (29,000 ft <"),
+        ("--altitudes", "41000-29000", "the highest altitude is below the lowest"),
+        ("--altitudes", "", "expected LOW-HIGH, each end a flight level"),
+        ("--altitudes", "-", "expected LOW-HIGH"),
+        ("--altitudes", "FL290-", "expected LOW-HIGH"),
+        ("--altitudes", "high-low", "expected LOW-HIGH"),
+        ("--altitudes", "FL290-FL410-FL450", "expected LOW-HIGH"),
+        ("--altitudes", "-FL290", "an altitude is not negative"),
+        ("--altitudes", "-29000--41000", "an altitude is not negative"),
+        ("--altitudes", "FL290--FL410", "an altitude is not negative"),
+        # was "4100000 ft is not a multiple of 1,000 ft ...": it is one
+        ("--altitudes", "FL290-FL41000", "FL41000 is not a flight level"),
+        ("--altitudes", "99999999", "99999999 ft is outside 3,000..60,000 ft"),
+        ("--altitudes", "FL0-FL10", "0 ft is outside 3,000..60,000 ft"),
+        ("--altitudes", "FL290-FL295", "29500 ft is not a multiple of 1,000 ft"),
+        ("--mach", "0.82-0.72", "the highest Mach is below the lowest"),
+        ("--mach", "", "expected LOW-HIGH Mach numbers"),
+        ("--mach", "fast", "expected LOW-HIGH Mach numbers"),
+        ("--mach", "-0.8", "expected LOW-HIGH Mach numbers"),
+        ("--mach", "0.72-", "expected LOW-HIGH Mach numbers"),
+        ("--mach", "0.2-0.8", "Mach 0.2 is outside 0.4..0.99"),
+        ("--mach-step", "0", "0.0 is not in the range 0.001<=x<=0.1"),
+        ("--mach-step", "-0.01", "is not in the range 0.001<=x<=0.1"),
+        ("--mach-step", "step", "'step' is not a number"),
+    ],
+)
+def test_a_malformed_range_is_a_one_line_error_with_status_2(
+    option: str, value: str, expected: str
+) -> None:
+    code, out, err = run("optimize", E190, option, value)
+    assert code == 2 and out == ""
+    line = error_line(err)
+    assert f"'{option}'" in line and expected in line, line
+
+
+@pytest.mark.parametrize(
+    ("args", "expected"),
+    [
+        (
+            ["--altitudes", "FL450-FL500"],
+            "--altitudes FL450-FL500: every altitude is above the E190's maximum altitude, "
+            "FL410 (41,000 ft, max_altitude_ft of its PDB): no candidate profile can be flown",
+        ),
+        (
+            ["--mach", "0.9-0.95"],
+            "--mach 0.9-0.95: every Mach number is above the E190's MMO, M0.82 (mmo of its "
+            "PDB): no candidate profile can be flown",
+        ),
+        (
+            ["--altitudes", "45000", "--mach", "0.85"],
+            "--altitudes FL450: every altitude is above the E190's maximum altitude, FL410 "
+            "(41,000 ft, max_altitude_ft of its PDB); --mach 0.85: every Mach number is above "
+            "the E190's MMO, M0.82",
+        ),
+        (
+            ["--altitudes", "FL310", "--flight-levels", "semicircular"],
+            "--altitudes FL310: no semicircular flight level for the westbound initial track "
+            "(295 deg) in the range",
+        ),
+        (  # each Mach flyable, each altitude too, but not one pair of them: VMO
+            ["--altitudes", "FL100-FL200", "--mach", "0.82"],
+            "--altitudes FL100-FL200 --mach 0.82: no candidate profile can be flown at CI 0 "
+            "kg/h (11 Mach above VMO at this altitude (VMO 320 kt)); widen --altitudes or --mach",
+        ),
+    ],
+)
+def test_a_range_the_aircraft_cannot_fly_is_an_error_naming_the_option_and_the_limit(
+    args: list[str], expected: str
+) -> None:
+    # (the plan as given, FL350 M0.78, was the "optimum", with exit status 0)
+    code, out, err = run("optimize", E190, *args, "--steps", "none")
+    assert code == 2 and out == ""
+    line = error_line(err)
+    assert line.startswith(f"Error: {E190}: "), line
+    assert expected in line, line
+
+
+def test_a_range_partly_above_the_aircraft_is_searched_up_to_its_limit() -> None:
+    code, out, err = run("optimize", E190, "--altitudes", "FL400-FL450", *QUICK, "-f", "json")
+    assert code == 0, err
+    (report,) = json.loads(out)
+    best = report["optima"][0]["best"]
+    assert best["altitude_ft"] in (40000.0, 41000.0)  # in the range asked, not the plan's FL350
+    reasons = {r["reason"]: r["count"] for r in report["optima"][0]["left_out"]}
+    assert reasons["above the aircraft's maximum altitude"] == 4  # FL420-FL450 at M0.78
+
+
+def test_the_python_search_of_a_grid_beyond_the_aircraft_has_no_optimum() -> None:
+    from vnav_cli.costing import load_flight
+    from vnav_cli.planning.optimize import SearchGrid, optimize
+
+    plan, pdb, route = load_flight(E190.read_text(encoding="utf-8"), str(E190), ())
+    grid = SearchGrid(low_ft=45000.0, high_ft=47000.0, machs=(0.78,), step_ft=None)
+    run_ = optimize(plan, pdb, route, grid, [0.0])
+    (op,) = run_.optima
+    assert op.best is None and op.best_result is None
+    assert op.left_out == {"above the aircraft's maximum altitude": 3}
+    message = run_.unflyable(pdb)
+    assert message is not None and "3 above the aircraft's maximum altitude (41,000 ft)" in message
+
+
+def test_batch_optimize_gives_an_error_row_for_a_range_the_aircraft_cannot_fly(
+    tmp_path: Path,
+) -> None:
+    routes = tmp_path / "routes.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,47000\n", encoding="utf-8"
+    )
+    for args, reason in (
+        (("--altitudes", "FL450-FL500"), "66 above the aircraft's maximum altitude"),
+        (("--mach", "0.9-0.95"), "Mach above the aircraft's MMO"),
+    ):
+        code, out, err = run("batch", routes, "--optimize", *args, "--steps", "none", "--jobs", "1")
+        assert code == 1, err  # a route in error (was: an ok row, the route as given)
+        assert "Traceback" not in err
+        (row,) = list(csv.DictReader(io.StringIO(out)))
+        assert row["status"] == "error" and row["best_altitude_ft"] == ""
+        assert "no candidate profile can be flown" in row["error"] and reason in row["error"]
