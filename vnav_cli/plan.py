@@ -564,6 +564,13 @@ def _fuel_planning(
         out["alternate"] = alternate
     if "reserves" in given:
         entries = check.mapping(given["reserves"], "reserves", RESERVE_KEYS, ())
+        if "alternate_cruise_altitude_ft" in entries and "alternate" not in given:
+            check.fail(  # it was ignored: no alternate leg is planned without one
+                entries["alternate_cruise_altitude_ft"].line,
+                "reserves.alternate_cruise_altitude_ft",
+                "the plan gives no alternate, whose cruise altitude this is; give alternate "
+                "(an airport) or leave the key out",
+            )
         fields = FIELDS["reserves"]
         allowed = {
             key: altitude if spec.limit == "altitude" else _bounds(spec)

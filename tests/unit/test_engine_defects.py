@@ -65,6 +65,20 @@ def test_a_landing_weight_above_the_mlw_is_warned_about() -> None:
     assert not any("MLW" in w for w in below.warnings)
 
 
+def test_a_trip_fuel_above_the_tank_capacity_is_warned_about() -> None:
+    """Montreal - Paris (about 3,000 nm) at 50 t burns some 13.8 t; an E190's tanks hold
+    12,680 kg: a plan by weight_kg (no fuel plan to refuse it) said nothing."""
+    ac = E190_PDB.aircraft
+    route = build_route((find_airport("CYUL"), find_airport("LFPG")))
+    r = cost_flight(E190_PDB, dataclasses.replace(E190, weight_kg=50000.0), route)
+    assert r.totals.fuel_kg > ac.fuel_capacity_kg + 500.0
+    assert r.warnings[-1] == (
+        f"the trip fuel {r.totals.fuel_kg:.0f} kg is above the aircraft's tank capacity "
+        f"{ac.fuel_capacity_kg:.0f} kg: the flight cannot be flown without a fuel stop"
+    )
+    assert not any("tank capacity" in w for w in e190().warnings)  # CYUL-CYVR: within it
+
+
 def test_below_the_oew_says_how_short_the_flight_is() -> None:
     from vnav_cli.errors import VnavError
 

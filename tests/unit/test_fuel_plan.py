@@ -349,3 +349,14 @@ def test_the_engine_refuses_a_plan_whose_weight_is_still_its_zfw() -> None:
     other = dataclasses.replace(plan, zfw_kg=None, weight_kg=70000.0)
     refused, costed = cost_many(pdb, [plan, other], [route, route])
     assert isinstance(refused, FlightPlanError) and costed.totals.fuel_kg > 0.0
+
+
+def test_an_alternate_cruise_altitude_without_an_alternate_is_refused() -> None:
+    """It was ignored: no alternate leg is planned without an alternate, so the key said
+    nothing, silently. Refused, naming the key and what it needs."""
+    text = plan_text(alternate=None, reserves={"alternate_cruise_altitude_ft": 25000})
+    with pytest.raises(FlightPlanError) as caught:
+        cost_plan_text(text, "plan.yaml")
+    assert str(caught.value).startswith("plan.yaml:6: reserves.alternate_cruise_altitude_ft: ")
+    assert "gives no alternate" in str(caught.value)
+    fuel_plan(reserves={"alternate_cruise_altitude_ft": 25000})  # with one it is flown

@@ -160,7 +160,8 @@ def results(
 
     The totals are made here; the phases (with their positions, one geodesic call for all the
     flights) when the first flight's phases are read, as a batch that writes totals never does.
-    A landing weight above the aircraft's MLW (when its PDB gives one) is warned about.
+    A landing weight above the aircraft's MLW, and a trip fuel above its tank capacity (when
+    its PDB gives them), are warned about.
     """
     c = rows.cols
     m = inputs.m
@@ -181,6 +182,7 @@ def results(
     tod_nm = np.minimum(np.minimum.reduceat(descent_start_nm, first), c["end_nm"][last])
     table = _PhaseTable(rows, inputs.length_nm, routes, first)
     mlw_kg = getattr(aircraft, "mlw_kg", None)
+    capacity_kg = getattr(aircraft, "fuel_capacity_kg", None)
     name = str(aircraft.name)
     ci_all = inputs.cost_index_kg_h.tolist()
     fuel_l, time_l = fuel.tolist(), time_s.tolist()
@@ -207,6 +209,11 @@ def results(
             notes += (
                 f"the landing weight {totals.landing_weight_kg:.0f} kg (at 2,000 ft) is above "
                 f"the aircraft's MLW {mlw_kg:.0f} kg",
+            )
+        if capacity_kg is not None and totals.fuel_kg > capacity_kg:
+            notes += (
+                f"the trip fuel {totals.fuel_kg:.0f} kg is above the aircraft's tank capacity "
+                f"{capacity_kg:.0f} kg: the flight cannot be flown without a fuel stop",
             )
         out.append(
             FlightResult(
