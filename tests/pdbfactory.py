@@ -40,7 +40,7 @@ TINY_AIRCRAFT: dict[str, object] = {
         "mtow_kg": 78000,
         "oew_kg": 42600,
         "mlw_kg": 66000,
-        "max_altitude_ft": 39800,
+        "max_altitude_ft": 5000,  # the top of the tiny tables (vnav pdb check)
         "vmo_kt": 350,
         "mmo": 0.82,
     },

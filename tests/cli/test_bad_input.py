@@ -787,7 +787,13 @@ def pdb_cases(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     assert shipped.holding is not None
     tables["holding"] = shipped.holding  # (small already: 2 axes)
     write_pdb(small, {"name": "E190", "limits": {}}, tables)
-    shutil.copy(SHIPPED_E190 / "aircraft.yaml", small / "aircraft.yaml")
+    # (the shipped aircraft.yaml, with max_altitude_ft and the default cruise altitude at the
+    # cut cruise table's top, which vnav pdb check asks)
+    top_ft = max(tables["cruise_mach"].grids[tables["cruise_mach"].axes.index("altitude_ft")])
+    text = (SHIPPED_E190 / "aircraft.yaml").read_text(encoding="utf-8")
+    for key in ("max_altitude_ft: 41000.0", "cruise_altitude_ft: 36000.0"):
+        text = text.replace(f"  {key}\n", f"  {key.split()[0]} {top_ft:.1f}\n")
+    (small / "aircraft.yaml").write_text(text, encoding="utf-8")
     assert check_pdb(small) == []
     out = {}
     for case, (edit, *_rest) in PDB_CASES.items():

@@ -96,7 +96,7 @@ def test_aircraft_info_is_read(tiny: Path) -> None:
     info = read_pdb(tiny).aircraft
     assert (info.name, info.license, info.source) == ("TINY", "MIT", "tests/pdbfactory.py")
     assert (info.mtow_kg, info.oew_kg, info.mlw_kg) == (78000.0, 42600.0, 66000.0)
-    assert (info.max_altitude_ft, info.vmo_kt, info.mmo) == (39800.0, 350.0, 0.82)
+    assert (info.max_altitude_ft, info.vmo_kt, info.mmo) == (5000.0, 350.0, 0.82)
     assert info.defaults == {"climb_ias_kt": 280.0, "cruise_mach": 0.78}
     assert info.build == {"tool": "tests/pdbfactory.py", "bands_ft": 1000}
 

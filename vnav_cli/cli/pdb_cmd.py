@@ -221,7 +221,8 @@ def _refuse_with_list(ctx: click.Context) -> None:
     type=click.Choice(["fuel-planning"]),
     default=None,
     help="Write only the fuel-planning figures (aircraft.yaml's lto:, taxi_kg, "
-    "fuel_capacity_kg, and holding.csv) into an existing PDB folder; its tables stay as they are.",
+    "fuel_capacity_kg, and holding.csv) into an existing, valid PDB folder of the same aircraft; "
+    "its tables stay as they are, and holding.csv keeps its form (gzipped or not).",
 )
 def build_cmd(
     model_name: str,
@@ -294,9 +295,18 @@ def build_cmd(
         from vnav_cli.model import fuel_figures
         from vnav_cli.model.physics import load_openap_model
 
+        # Every folder is checked before any is written: a refusal leaves every file as it was.
+        packed = {code: _refuse_partial_write(folder, code) for code, folder in out_dirs.items()}
         for code, folder in out_dirs.items():
-            fuel_figures.write_fuel_planning(folder, load_openap_model(code), compress)
-            click.echo(f"wrote the fuel-planning figures of {code} into {folder}")
+            keep = packed[code]
+            gzipped = compress if keep is None else keep
+            fuel_figures.write_fuel_planning(folder, load_openap_model(code), gzipped)
+            holding = "holding.csv.gz" if gzipped else "holding.csv"
+            kept = "" if keep is None else ", as it was"
+            click.echo(
+                f"wrote the fuel-planning figures of {code} into {folder} "
+                f"(aircraft.yaml, {holding}{kept})"
+            )
         return
     if not force:
         build_many.refuse_existing(out_dirs.values())
@@ -353,6 +363,55 @@ def build_cmd(
     click.echo(summary)
     if model_name != "openap":
         _check_built(out_dir, str(aircraft))
+
+
+def _refuse_partial_write(folder: Path, code: str) -> bool | None:
+    """BuildRefusedError (exit 2, one line) for a folder that --only must not write into: one
+    that is missing, not a valid PDB folder, or holds another aircraft than `code` (by its
+    aircraft.yaml's name, or a folder named as another type); else whether its holding table
+    is gzipped (None: it has none), the form the rewritten table keeps."""
+    from vnav_cli.errors import PdbError
+    from vnav_cli.model.build_many import BuildRefusedError
+    from vnav_cli.pdb.buildable import OPENAP_TYPES
+    from vnav_cli.pdb.compressed import is_compressed, table_file
+    from vnav_cli.pdb.format import read_pdb
+
+    where = f"-o/--output: {folder}"
+    if not folder.is_dir():
+        what = "is not a folder" if folder.exists() else "does not exist"
+        raise BuildRefusedError(
+            show(
+                f"{where} {what}; --only fuel-planning writes into an existing PDB folder "
+                "(build the PDB first, without --only)"
+            )
+        )
+    try:
+        found = read_pdb(folder)
+    except PdbError as exc:
+        raise BuildRefusedError(
+            show(
+                f"{where} is not a valid PDB folder, which --only fuel-planning would write into "
+                f"partially: {exc}"
+            )
+        ) from None
+    name = found.aircraft.name
+    only_own = "--only fuel-planning writes an aircraft's figures into its own PDB folder only"
+    if name.strip().upper() != code.upper():
+        raise BuildRefusedError(
+            show(
+                f"{where} holds the {name} (the name in its aircraft.yaml), not the {code} of "
+                f"--aircraft; {only_own}"
+            )
+        )
+    if folder.name.upper() in OPENAP_TYPES and folder.name.upper() != code.upper():
+        raise BuildRefusedError(
+            show(
+                f"{where} is named {folder.name}, not {code} as --aircraft and its aircraft.yaml "
+                f"say; a PDB folder's name is its aircraft's name in plans: {only_own}"
+            )
+        )
+    holding = table_file(folder, "holding")
+    return is_compressed(holding) if holding.exists() else None
 
 
 def _check_built(out_dir: Path, aircraft: str) -> None:

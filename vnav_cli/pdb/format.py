@@ -28,7 +28,7 @@ from vnav_cli.pdb.compressed import (
     table_file,
     write_table_file,
 )
-from vnav_cli.pdb.table import OPTIONAL_TABLE_SPECS, TABLE_SPECS, Table
+from vnav_cli.pdb.table import OPTIONAL_TABLE_SPECS, TABLE_SPECS, Table, fmt_number
 from vnav_cli.pdb.tables_csv import MAX_TABLE_BYTES, _read_table  # noqa: F401 - re-exported
 
 
@@ -70,7 +70,56 @@ def check_pdb(path: Path) -> list[str]:
         return problems
     from vnav_cli.plan import default_problems
 
-    return default_problems(pdb.aircraft, str(Path(path) / AIRCRAFT_FILE))
+    return [
+        *default_problems(pdb.aircraft, str(Path(path) / AIRCRAFT_FILE)),
+        *range_problems(pdb),
+    ]
+
+
+#: How far (kg) a fuel-planning weight may lie outside OEW..MTOW: the builder rounds its
+#: weights from OEW to MTOW to whole kilograms.
+_WEIGHT_ROUNDING_KG = 0.5
+
+
+def range_problems(pdb: Pdb) -> list[str]:
+    """What of a PDB that reads is out of the aircraft's own range (`vnav pdb check`): the
+    fuel-planning weights (lto.weight_kg, holding's weight_kg) outside OEW..MTOW, and a
+    limits.max_altitude_ft above the highest altitude of the cruise table, where a plan the
+    limit allows would be refused as outside the table."""
+    ac = pdb.aircraft
+    yaml_file = pdb.path / AIRCRAFT_FILE
+    oew, mtow = ac.oew_kg, ac.mtow_kg
+    span = f"limits.oew_kg..mtow_kg, {fmt_number(oew)}..{fmt_number(mtow)} kg"
+    out = []
+    weights: list[tuple[str, tuple[float, ...]]] = []
+    if ac.lto:
+        weights.append((f"{yaml_file}: lto.weight_kg", tuple(ac.lto["weight_kg"])))
+    if pdb.holding is not None:
+        grid = pdb.holding.grids[pdb.holding.axes.index("weight_kg")]
+        weights.append(
+            (f"{table_file(pdb.path, 'holding')}: column weight_kg", tuple(float(w) for w in grid))
+        )
+    for where, values in weights:
+        outside = [
+            w for w in values if not oew - _WEIGHT_ROUNDING_KG <= w <= mtow + _WEIGHT_ROUNDING_KG
+        ]
+        if outside:
+            shown = ", ".join(fmt_number(w) for w in outside[:3])
+            more = f" and {len(outside) - 3} more" if len(outside) > 3 else ""
+            out.append(
+                f"{where}: {shown}{more} kg outside the aircraft's weights ({span}); fuel "
+                "planning's weights run from OEW to MTOW"
+            )
+    cruise = pdb.cruise_mach
+    top_ft = float(max(cruise.grids[cruise.axes.index("altitude_ft")]))
+    if ac.max_altitude_ft > top_ft:
+        out.append(
+            f"{yaml_file}: limits.max_altitude_ft: {fmt_number(ac.max_altitude_ft)} is above the "
+            f"highest altitude of {table_file(pdb.path, 'cruise_mach').name}, "
+            f"{fmt_number(top_ft)} ft; a plan the limit allows higher would be refused as "
+            "outside the table"
+        )
+    return out
 
 
 def read_aircraft_yaml(path: Path) -> AircraftInfo:
