@@ -19,7 +19,7 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from vnav_cli.engine.result import PHASE_NAMES
-from vnav_cli.errors import EXIT_RESULT, VnavError
+from vnav_cli.errors import EXIT_RESULT, VnavError, encoding_hint
 from vnav_cli.outputs import reason, show, write_text
 from vnav_cli.safe_yaml import Rules, compose, plain, record_lines
 
@@ -280,7 +280,7 @@ def read_baseline(path: Path) -> dict[str, Entry]:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
-        raise BaselineError(f"{path}:{line}: not UTF-8 text") from None
+        raise BaselineError(f"{path}:{line}: not UTF-8 text{encoding_hint(data)}") from None
     if suffix == ".json":  # (json gives no lines: its messages name the key path only)
         return _entries(_parse_json(text, path), path, None)
     doc, lines = _parse_yaml(text, path)

@@ -8,6 +8,23 @@ def one_line(message: str) -> str:
     return "".join(c if c.isprintable() else repr(c)[1:-1] for c in message)
 
 
+#: Byte-order marks of the encodings a text file that is not UTF-8 is most often saved in
+#: (Windows' "Unicode" is UTF-16): (mark, name), the longer first.
+_BOMS = (
+    (b"\xff\xfe\x00\x00", "UTF-32"), (b"\x00\x00\xfe\xff", "UTF-32"),
+    (b"\xff\xfe", "UTF-16"), (b"\xfe\xff", "UTF-16"),
+)  # fmt: skip
+
+
+def encoding_hint(data: bytes) -> str:
+    """For bytes that are not UTF-8: "; it is UTF-16 text (...): save it as UTF-8" when a
+    byte-order mark says which encoding they are, else ""."""
+    for mark, name in _BOMS:
+        if data.startswith(mark):
+            return f"; it is {name} text (its byte-order mark says so): save it as UTF-8"
+    return ""
+
+
 #: Exit statuses, one scheme for every command (README, `vnav --help`).
 EXIT_OK = 0
 #: The work ran but something is wrong with its result: rows that failed in a batch, figures

@@ -21,7 +21,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any, NoReturn
 
-from vnav_cli.errors import FlightPlanError, PdbError, RouteError
+from vnav_cli.errors import FlightPlanError, PdbError, RouteError, encoding_hint
 from vnav_cli.errors import one_line as _one_line
 from vnav_cli.overrides import Override, apply_overrides
 from vnav_cli.pdb.aircraft import DEFAULT_KEYS
@@ -924,7 +924,8 @@ def decode_plan(data: bytes, source: str) -> str:
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
         raise FlightPlanError(
-            f"{source}:{line}: not UTF-8 text (byte {exc.start}); is it a flight plan?"
+            f"{source}:{line}: not UTF-8 text (byte {exc.start})"
+            + (encoding_hint(data) or "; is it a flight plan?")
         ) from None
 
 

@@ -109,7 +109,7 @@ PLAN_CASES: dict[str, tuple[int | None, str]] = {
     "unknown-key-nested.yaml": (6, "unknown key 'altitude'; did you mean 'altitude_ft'?"),
     "unknown-key-unprintable.yaml": (5, "bad\\nkey: unknown key 'bad\\nkey'"),
     "unknown-key.yaml": (5, "cruise_alt: unknown key 'cruise_alt'; did you mean"),
-    "utf-16.yaml": (1, "not UTF-8 text (byte 0)"),
+    "utf-16.yaml": (1, "not UTF-8 text (byte 0); it is UTF-16 text (its byte-order mark says so)"),
     "wrong-type-aircraft-list.yaml": (1, "aircraft: expected a PDB name such as E190"),
     "wrong-type-aircraft-number.yaml": (1, "aircraft: expected a PDB name such as E190"),
     "wrong-type-date-name.yaml": (6, "cruise_mach: expected a number from 0.4 to 0.82, got text"),

@@ -11,7 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from vnav_cli.errors import PdbError
+from vnav_cli.errors import PdbError, encoding_hint
 from vnav_cli.pdb.table import fmt_number as _n
 from vnav_cli.safe_yaml import Node, Rules, compose, plain
 
@@ -338,7 +338,10 @@ def _read_text(file: Path, limit_bytes: int, missing: str, problems: list[str]) 
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as e:
         line = data.count(b"\n", 0, e.start) + 1
-        problems.append(f"{file}:{line}: not UTF-8 text (byte {e.start} cannot be decoded)")
+        problems.append(
+            f"{file}:{line}: not UTF-8 text (byte {e.start} cannot be decoded)"
+            + encoding_hint(data)
+        )
         return None
 
 

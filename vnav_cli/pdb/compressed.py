@@ -11,6 +11,7 @@ import gzip
 import zlib
 from pathlib import Path
 
+from vnav_cli.errors import encoding_hint
 from vnav_cli.pdb.aircraft import own_file
 
 PLAIN_SUFFIX = ".csv"
@@ -61,6 +62,7 @@ def read_gzip_text(file: Path, limit_bytes: int, missing: str, problems: list[st
         line = data.count(b"\n", 0, e.start) + 1
         problems.append(
             f"{file}:{line}: not UTF-8 text once decompressed (byte {e.start} cannot be decoded)"
+            + encoding_hint(data)
         )
         return None
 
