@@ -259,6 +259,18 @@ class PartialFile:
             with contextlib.suppress(OSError):
                 self.inputs.unlink()
 
+    def resumable(self) -> bool:
+        """True when --resume can continue from what this run leaves: a partial file of its
+        own (not a device or FIFO written directly) that begins with the whole header."""
+        if self.direct:
+            return False
+        head = header_text(self.names, self.fmt).encode("utf-8")
+        try:
+            with open(self.partial, "rb") as stream:
+                return stream.read(len(head)) == head
+        except OSError:
+            return False
+
     def close(self) -> None:
         """Close without renaming: the partial file stays for --resume."""
         if not self._stream.closed:

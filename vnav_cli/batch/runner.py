@@ -266,12 +266,14 @@ def _collector_paused() -> Iterator[None]:
 
 
 def _pool_worker(job: BatchJob) -> None:
-    """Start a local worker: Ctrl-C is the main process's to handle, then load what it needs.
-    What it loaded stays as long as the worker, so the collector is told not to walk it again
-    (gc.freeze)."""
+    """Start a local worker: Ctrl-C is the main process's to handle, and SIGTERM ends it at once
+    (as the pool's terminate() sends it; the main process's own handler, which a forked worker
+    inherits, is not the worker's), then load what it needs. What it loaded stays as long as
+    the worker, so the collector is told not to walk it again (gc.freeze)."""
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     warm(job)
     gc.freeze()
 
@@ -298,14 +300,15 @@ def _executor(job: BatchJob, plan: Plan, fmt: str) -> Iterator[tuple[Submit, int
     from concurrent.futures import ProcessPoolExecutor
 
     pool = ProcessPoolExecutor(max_workers=plan.jobs, initializer=_pool_worker, initargs=(job,))
-    # Start the workers now (a pool forks them at its first task): they load what they need
-    # while this process reads the routes of the first chunk.
-    pool.submit(int)
 
     def submit_local(chunk: list[RouteRow]) -> _Future:
         return _PoolFuture(pool.submit(formatted_chunk, chunk, job, fmt))
 
     try:
+        # Start the workers now (a pool forks them at its first task): they load what they need
+        # while this process reads the routes of the first chunk. (Inside the try: a Ctrl-C or
+        # SIGTERM while they start must terminate them too.)
+        pool.submit(int)
         yield submit_local, plan.jobs
     except BaseException:
         _stop_pool(pool)  # interrupted or failed: finish no chunk

@@ -7,7 +7,10 @@ import os
 import signal
 import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
+from types import FrameType
 from typing import TYPE_CHECKING, Any
 
 import click
@@ -94,22 +97,7 @@ if TYPE_CHECKING:
     "--chunk-rows", type=WholeRange(min=1), hidden=True,
     help="Routes per chunk handed to a worker (default: from the route count and the workers).",
 )  # fmt: skip
-def batch(
-    routes: Path,
-    template_path: Path | None,
-    output: Path | None,
-    fmt: str,
-    jobs: int | None,
-    scheduler: str | None,
-    weather_path: Path | None,
-    phases: bool,
-    resume: bool,
-    quiet: bool,
-    chunk_rows: int | None,
-    optimize: bool,
-    cost_indexes: list[float] | None,
-    **search: Any,
-) -> None:
+def batch(**options: Any) -> None:
     """Cost every route of a route file: one results row per flight, in the file's order.
 
     ROUTES (`-`: standard input) is a CSV file with one flight a row, an `origin` and a
@@ -127,6 +115,27 @@ def batch(
       vnav batch departures.csv --weather era5.nc -o results.csv   # a departure_time column
       vnav batch routes.csv --optimize --ci 1800 --steps none -o optima.csv
     """
+    # SIGTERM (`kill`, a service manager, a job scheduler) stops a batch as Ctrl-C does.
+    with _terminate_as_interrupt():
+        _batch(**options)
+
+
+def _batch(
+    routes: Path,
+    template_path: Path | None,
+    output: Path | None,
+    fmt: str,
+    jobs: int | None,
+    scheduler: str | None,
+    weather_path: Path | None,
+    phases: bool,
+    resume: bool,
+    quiet: bool,
+    chunk_rows: int | None,
+    optimize: bool,
+    cost_indexes: list[float] | None,
+    **search: Any,
+) -> None:
     from vnav_cli.batch.costing import BatchJob, input_cells
     from vnav_cli.batch.fingerprint import fingerprint
     from vnav_cli.batch.output import Tally, header, header_text
@@ -222,17 +231,24 @@ def batch(
     started = time.monotonic()
     try:
         run(route_file.rows(), job, fmt, write, plan, skip, tally, bar, total)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (Terminated)
         # Stopping takes well under a second (the workers are terminated): a second Ctrl-C, or
         # the one a terminal sends to the whole process group, must not interrupt the cleanup.
         signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
         _stop(sink, bar)
-        where = f"; continue with --resume (kept in {sink.partial})" if sink else ""
-        click.echo(show(f"interrupted{where}"), err=True)
-        sys.exit(130)
+        where = ""
+        if sink is not None and sink.resumable():
+            where = f"; continue with --resume (kept in {sink.partial})"
+        click.echo(show(f"{_stopped_by(exc)}{where}"), err=True)
+        sys.exit(_status(exc))
     except BatchError as exc:
         _stop(sink, bar)
-        kept = f"; the results so far are in {sink.partial} (--resume)" if sink else ""
+        # Only a partial file of this run's that --resume can continue is worth naming: not
+        # an -o written directly (/dev/full, a FIFO), nor one whose header was never written.
+        kept = ""
+        if sink is not None and sink.resumable():
+            kept = f"; the results so far are in {sink.partial} (--resume)"
         raise type(exc)(f"{exc}{kept}") from None
     except BaseException:
         _stop(sink, bar)
@@ -246,6 +262,54 @@ def batch(
         _summary(tally, skip, elapsed, output, "routes" if optimize else "flights")
     if tally.errors:
         sys.exit(1)
+
+
+class Terminated(KeyboardInterrupt):
+    """A SIGTERM, which stops a batch as Ctrl-C does; its exit status is 128 + the signal."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _stopped_by(exc: BaseException) -> str:
+    return "terminated (SIGTERM)" if isinstance(exc, Terminated) else "interrupted"
+
+
+def _status(exc: BaseException) -> int:
+    return 128 + exc.signum if isinstance(exc, Terminated) else 130
+
+
+@contextmanager
+def _terminate_as_interrupt() -> Iterator[None]:
+    """SIGTERM raises Terminated (a KeyboardInterrupt) in this process while the batch runs, so
+    that it stops as Ctrl-C stops it: pool workers terminated, the partial file kept, a route
+    file copied from a pipe removed; exit status 143. A SIGTERM before the costing started
+    (reading the routes) ends the command with the same line and status."""
+    main_pid = os.getpid()
+
+    def on_sigterm(signum: int, _frame: FrameType | None) -> None:
+        if os.getpid() != main_pid:  # a pool worker forked before its initializer reset this
+            signal.signal(signum, signal.SIG_DFL)
+            os.kill(os.getpid(), signum)
+            return
+        signal.signal(signum, signal.SIG_IGN)  # a second one must not interrupt the cleanup
+        raise Terminated(signum)
+
+    try:
+        previous = signal.signal(signal.SIGTERM, on_sigterm)
+    except ValueError:  # not the main thread (vnav called from a program's thread): as it was
+        yield
+        return
+    try:
+        yield
+    except Terminated as exc:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        click.echo(show(_stopped_by(exc)), err=True)
+        sys.exit(_status(exc))
+    finally:
+        if signal.getsignal(signal.SIGTERM) is on_sigterm:
+            signal.signal(signal.SIGTERM, previous)
 
 
 def _stop(sink: PartialFile | None, bar: Progress | None) -> None:

@@ -1,0 +1,224 @@
+"""`vnav batch` when its surroundings fail: a full output device, a corrupt weather file, a
+SIGTERM, an unreachable Dask scheduler. Each ends in one line of vnav's own on standard error,
+no traceback, and leaves behind only what --resume can use.
+
+The subprocess tests run vnav through its real entry point (`python -m vnav_cli`), as a shell
+would; their timeouts only bound a hang, nothing here measures speed.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from tests.conftest import skip_unless_ci
+
+ROOT = Path(__file__).resolve().parents[2]
+HANG_S = 60
+ROUTES = "origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\nLFPG,LEMD,A320,70000\n"
+
+
+def vnav(*args: object, **popen: Any) -> subprocess.CompletedProcess[bytes]:
+    env = {**os.environ, "PYTHONPATH": str(ROOT), **popen.pop("env", {})}
+    command = [sys.executable, "-m", "vnav_cli", *map(str, args)]
+    streams = {"stdout": subprocess.PIPE, "stderr": subprocess.PIPE, **popen}
+    return subprocess.run(command, env=env, check=False, timeout=HANG_S * 2, **streams)  # type: ignore[call-overload,no-any-return]
+
+
+def one_line(proc: subprocess.CompletedProcess[bytes], status: int) -> str:
+    err = proc.stderr.decode()
+    assert proc.returncode == status, (proc.returncode, err)
+    assert "Traceback" not in err and "Exception ignored" not in err, err
+    assert len(err.splitlines()) == 1, err
+    return err
+
+
+@pytest.fixture
+def routes(tmp_path: Path) -> Path:
+    path = tmp_path / "routes.csv"
+    path.write_text(ROUTES, encoding="utf-8")
+    return path
+
+
+# --- 1. an output that cannot be written ---------------------------------------------------------
+
+
+def test_a_full_output_device_says_why_and_does_not_offer_resume(routes: Path) -> None:
+    """`-o /dev/full` said '...; the results so far are in /dev/full (--resume)': a device is
+    written directly, and leaves nothing that --resume could continue."""
+    if not Path("/dev/full").exists():
+        skip_unless_ci("needs /dev/full")
+    for jobs in ("1", "2"):
+        err = one_line(vnav("batch", routes, "-j", jobs, "-o", "/dev/full"), 1)
+        assert "/dev/full: cannot write" in err and "No space left on device" in err, err
+        assert "resume" not in err, err
+
+
+def test_a_full_disk_mid_batch_still_offers_resume(
+    routes: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The other side of the fix above: a regular -o's partial file, its header written, is
+    what --resume continues, and the message still says so."""
+    from click.testing import CliRunner
+
+    from vnav_cli.batch.partial import PartialFile
+    from vnav_cli.batch.routes import BatchWriteError
+    from vnav_cli.cli.main import cli
+
+    original = PartialFile.write
+    calls = []
+
+    def full_after_the_header(self: PartialFile, text: str) -> None:
+        calls.append(text)
+        if len(calls) > 1:
+            raise BatchWriteError(f"{self.partial}: cannot write: No space left on device")
+        original(self, text)
+
+    monkeypatch.setattr(PartialFile, "write", full_after_the_header)
+    target = tmp_path / "res.csv"
+    result = CliRunner().invoke(cli, ["batch", str(routes), "-j", "1", "-o", str(target)])
+    assert result.exit_code == 1, result.output
+    assert "cannot write: No space left on device" in result.stderr
+    assert f"the results so far are in {target}.partial (--resume)" in result.stderr
+    assert Path(f"{target}.partial").exists() and not target.exists()
+
+
+# --- 3. SIGTERM ----------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def many(tmp_path_factory: pytest.TempPathFactory) -> tuple[bytes, Path]:
+    folder = tmp_path_factory.mktemp("sigterm")
+    template = folder / "tpl.yaml"
+    template.write_text("aircraft: E190\n")
+    return b"origin,destination,weight_kg\n" + b"CYUL,CYYZ,45000\n" * 3000, template
+
+
+def _group_gone(pgid: int, within_s: float) -> bool:
+    """True once no process is left in the process group (the batch and its workers)."""
+    deadline = time.monotonic() + within_s
+    while True:
+        try:
+            os.killpg(pgid, 0)
+        except ProcessLookupError:
+            return True
+        except PermissionError:  # pragma: no cover - a zombie of another owner
+            return False
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.05)
+
+
+@pytest.mark.parametrize("moment", ["0.3", "0.6", "1.0", "costing"])
+def test_sigterm_stops_a_batch_as_ctrl_c_does(
+    tmp_path: Path, many: tuple[bytes, Path], moment: str
+) -> None:
+    """SIGTERM to the main process of `vnav batch - -j 2` (routes on standard input) left the
+    temporary copy of the routes in $TMPDIR and the pool's workers running."""
+    text, template = many
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    target = tmp_path / "out.csv"
+    partial = Path(f"{target}.partial")
+    command = [sys.executable, "-m", "vnav_cli", "batch", "-", "-t", str(template),
+               "-j", "2", "--chunk-rows", "50", "-q", "-o", str(target)]  # fmt: skip
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "TMPDIR": str(tmp)}
+    source = tmp_path / "routes.csv"  # standard input: `-` is copied, whatever stdin is
+    source.write_bytes(text)
+    with source.open("rb") as stdin:
+        proc = subprocess.Popen(
+            command,
+            env=env,
+            stdin=stdin,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            start_new_session=True,  # its own process group: its workers are found by it
+        )
+    try:
+        if moment == "costing":  # once the first rows are written
+            deadline = time.monotonic() + HANG_S
+            while time.monotonic() < deadline and proc.poll() is None:
+                if partial.exists() and partial.read_bytes().count(b"\n") > 1:
+                    break
+                time.sleep(0.02)
+        else:
+            time.sleep(float(moment))
+        proc.send_signal(signal.SIGTERM)  # the main process only, as `kill PID` does
+        _, err = proc.communicate(timeout=HANG_S)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"the batch did not stop after SIGTERM at {moment}")
+    finally:
+        workers_gone = _group_gone(proc.pid, 10)
+        if not workers_gone:
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.kill()
+        proc.wait()
+    message = err.decode()
+    assert workers_gone, f"pool workers left running after SIGTERM at {moment}: {message}"
+    assert not list(tmp.iterdir()), list(tmp.iterdir())  # no vnav-routes-* copy left
+    if proc.returncode == 0:  # finished before the signal came: nothing more to check
+        return
+    if proc.returncode == -signal.SIGTERM:  # still starting Python: vnav had not yet begun
+        assert not target.exists() and not partial.exists()
+        return
+    assert proc.returncode == 143, message
+    assert "Traceback" not in message and "Exception ignored" not in message, message
+    assert len(message.splitlines()) == 1 and message.startswith("terminated"), message
+    assert not target.exists()
+    if moment == "costing":
+        assert "--resume" in message and partial.exists(), message
+    if "--resume" in message:
+        assert partial.exists()
+        resumed = vnav("batch", "-", "-t", template, "-j", "1", "-q", "-o", target, "--resume",
+                       input=text, env={"TMPDIR": str(tmp)})  # fmt: skip
+        assert resumed.returncode == 0, resumed.stderr.decode()
+        assert target.read_bytes().count(b"\n") == 3001
+
+
+def test_sigterm_to_the_whole_process_group_stops_the_batch(
+    tmp_path: Path, many: tuple[bytes, Path]
+) -> None:
+    """`kill -TERM -PGID` (a job scheduler, a container's stop) reaches the workers too: the
+    batch still ends as terminated, not as a worker that failed."""
+    text, template = many
+    routes = tmp_path / "routes.csv"
+    routes.write_bytes(text)
+    target = tmp_path / "out.csv"
+    partial = Path(f"{target}.partial")
+    command = [sys.executable, "-m", "vnav_cli", "batch", str(routes), "-t", str(template),
+               "-j", "2", "--chunk-rows", "50", "-q", "-o", str(target)]  # fmt: skip
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.Popen(
+        command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True
+    )
+    try:
+        deadline = time.monotonic() + HANG_S
+        while time.monotonic() < deadline and proc.poll() is None:
+            if partial.exists() and partial.read_bytes().count(b"\n") > 1:
+                break
+            time.sleep(0.02)
+        os.killpg(proc.pid, signal.SIGTERM)
+        _, err = proc.communicate(timeout=HANG_S)
+    except subprocess.TimeoutExpired:
+        pytest.fail("the batch did not stop after SIGTERM to its process group")
+    finally:
+        workers_gone = _group_gone(proc.pid, 10)
+        if not workers_gone:
+            os.killpg(proc.pid, signal.SIGKILL)
+        proc.kill()
+        proc.wait()
+    message = err.decode()
+    assert workers_gone, message
+    if proc.returncode == 0:
+        return
+    assert proc.returncode == 143, message
+    assert "Traceback" not in message and "Exception ignored" not in message, message
+    assert len(message.splitlines()) == 1 and message.startswith("terminated"), message
+    assert "--resume" in message and partial.exists(), message
