@@ -90,6 +90,48 @@ def test_a_full_disk_mid_batch_still_offers_resume(
     assert Path(f"{target}.partial").exists() and not target.exists()
 
 
+# --- 2. a corrupt weather file ------------------------------------------------------------------
+
+#: A file named as GRIB2 that holds no GRIB message: its magic, then garbage.
+CORRUPT_GRIB = b"GRIB" + bytes(range(256)) * 4
+
+
+@pytest.mark.needs_extra("weather")
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_a_corrupt_grib_field_in_a_batch_says_only_vnavs_line(tmp_path: Path, jobs: str) -> None:
+    """`vnav batch routes.csv --weather bad.grib2` printed cfgrib's 'skipping corrupted Message'
+    and its traceback (Python's last-resort log handler) before vnav's error rows' summary, from
+    the process that read the field (a pool worker with -j 2)."""
+    bad = tmp_path / "bad.grib2"
+    bad.write_bytes(CORRUPT_GRIB)
+    routes = tmp_path / "departures.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,departure_time\n"
+        "CYUL,CYYZ,E190,45000,2026-12-15T10:00:00Z\n"
+    )
+    proc = vnav("batch", routes, "--weather", bad, "-j", jobs, "-q", "-o", tmp_path / "out.csv")
+    err = proc.stderr.decode()
+    assert proc.returncode == 1, err
+    assert "Traceback" not in err and "skipping" not in err, err
+    summary, reason = err.splitlines()  # vnav's summary and its error row's reason, no more
+    assert summary.startswith("1 route: 0 ok, 1 error"), err
+    assert reason.startswith(f"  row 1: {routes}:2: weather: {bad}: cannot read it as cfgrib"), err
+
+
+@pytest.mark.needs_extra("weather")
+def test_a_corrupt_grib_field_in_a_plan_says_only_vnavs_line(tmp_path: Path) -> None:
+    """`weather: bad.grib2` in a plan for `vnav cost`: the same traceback before its one line."""
+    bad = tmp_path / "bad.grib2"
+    bad.write_bytes(CORRUPT_GRIB)
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        "aircraft: E190\norigin: CYUL\ndestination: CYYZ\nweight_kg: 45000\n"
+        "weather: bad.grib2\ndeparture_time: 2026-12-15T10:00:00Z\n"
+    )
+    err = one_line(vnav("cost", plan), 2)
+    assert err.startswith(f"Error: {plan}:5: weather: {bad}: cannot read it as cfgrib"), err
+
+
 # --- 3. SIGTERM ----------------------------------------------------------------------------------
 
 

@@ -16,7 +16,11 @@ only here, only when a plan or batch names a field. A field is read once per pro
 
 from __future__ import annotations
 
+import logging
+import threading
 import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from stat import S_ISREG
 from typing import Any
@@ -90,8 +94,9 @@ def _read(path: Path) -> WeatherField:
             f"({', '.join(NETCDF_SUFFIXES)}) or GRIB2 ({', '.join(GRIB_SUFFIXES)})"
         )
     # The readers' own warnings (xarray's SerializationWarning of times it cannot decode,
-    # cfgrib's) are not printed: what they warn of is checked here, and said in one line.
-    with warnings.catch_warnings():
+    # cfgrib's) and log records (cfgrib's traceback of each corrupt message) are not printed:
+    # what they warn of is checked here, and said in one line.
+    with warnings.catch_warnings(), _readers_silent():
         warnings.simplefilter("ignore")
         try:
             dataset = xr.open_dataset(path, engine=engine, decode_timedelta=True, **kwargs)
@@ -104,6 +109,38 @@ def _read(path: Path) -> WeatherField:
             return _field(dataset, str(path))
         finally:
             dataset.close()
+
+
+#: The loggers of the GRIB readers: cfgrib logs a corrupt message's traceback at ERROR, which
+#: Python's last-resort handler prints on stderr when the program configured no logging.
+READER_LOGGERS = ("cfgrib", "gribapi", "eccodes")
+_silent_lock = threading.Lock()
+_silent_depth = 0
+_silent_levels: dict[str, int] = {}
+
+
+@contextmanager
+def _readers_silent() -> Iterator[None]:
+    """The readers' loggers (and their children, which take their level) silent while a file is
+    read, and as they were after; the outermost of nested or concurrent reads (threads of a Dask
+    worker) restores them."""
+    global _silent_depth
+    with _silent_lock:
+        if _silent_depth == 0:
+            for name in READER_LOGGERS:
+                logger = logging.getLogger(name)
+                _silent_levels[name] = logger.level
+                logger.setLevel(logging.CRITICAL + 1)
+        _silent_depth += 1
+    try:
+        yield
+    finally:
+        with _silent_lock:
+            _silent_depth -= 1
+            if _silent_depth == 0:
+                for name, level in _silent_levels.items():
+                    logging.getLogger(name).setLevel(level)
+                _silent_levels.clear()
 
 
 def _netcdf_engine(path: Path) -> str:
