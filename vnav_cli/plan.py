@@ -368,11 +368,19 @@ _PIPE_FOLDERS = frozenset({"/dev", "/dev/fd", "/proc/self/fd", "/proc/thread-sel
 _PROCESS_FDS = re.compile(r"/proc/\d+/fd")
 
 
+def is_piped(source: str) -> bool:
+    """Whether `source` is standard input or a pipe (`vnav cost <(gen)` reads /dev/fd/63),
+    whose name says nothing of the plan nor where it came from."""
+    if source == "<stdin>":
+        return True
+    base = os.path.dirname(source)
+    return base in _PIPE_FOLDERS or _PROCESS_FDS.fullmatch(base) is not None
+
+
 def source_folder(source: str) -> str:
     """The folder that paths in the file named `source` are relative to: its own, or "" (the
-    current folder) for standard input and a pipe (`vnav cost <(gen)` reads /dev/fd/63)."""
-    base = os.path.dirname(source) if source != "<stdin>" else ""
-    return "" if base in _PIPE_FOLDERS or _PROCESS_FDS.fullmatch(base) else base
+    current folder) for standard input and a pipe."""
+    return "" if is_piped(source) else os.path.dirname(source)
 
 
 def _in_plan_folder(path: str, source: str) -> str:
@@ -403,7 +411,7 @@ def parse_plan(
 @functools.lru_cache(maxsize=64)
 def _stem(source: str) -> str:
     """A plan's default name: its file name without the extension (a batch asks per row)."""
-    return Path(source).stem if source != "<stdin>" else "stdin"
+    return Path(source).stem
 
 
 def _plan_of_root(
@@ -472,7 +480,7 @@ def _plan_of_root(
             f"not given, and aircraft {aircraft} has no default; give {allowed.allowed()}",
         )
 
-    name = _stem(source)
+    name = None
     if "name" in given:
         name = check.text(given["name"], "name", "text naming the flight")
     origin = check.place(given["origin"], "origin")
@@ -481,6 +489,10 @@ def _plan_of_root(
     )
     via = tuple(check.place(item, f"via[{i}]") for i, item in enumerate(via_nodes))
     destination = check.place(given["destination"], "destination")
+    if name is None:
+        # A pipe's file name says nothing (/dev/fd/63 would be "63"): named as a flight given
+        # on the command line is (`vnav cost CYUL CYVR ...` is "CYUL-CYVR").
+        name = f"{origin.label()}-{destination.label()}" if is_piped(source) else _stem(source)
     _check_consecutive(
         check, [given["origin"], *via_nodes, given["destination"]], (origin, *via, destination)
     )

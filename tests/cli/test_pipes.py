@@ -103,3 +103,59 @@ def test_a_closed_pipe_ends_quietly_with_status_0(args: tuple[str, ...], tmp_pat
     proc = _with_closed_reader(*(str(routes) if a == "ROUTES" else a for a in args))
     assert proc.returncode == 0, proc.stderr.decode()
     assert proc.stderr == b""
+
+
+def _piped(text: str) -> str:
+    """/dev/fd/N of a pipe holding text, as the shell's `<(cat plan.yaml)` gives one."""
+    read_end, write_end = os.pipe()
+    os.write(write_end, text.encode())
+    os.close(write_end)
+    return f"/dev/fd/{read_end}"
+
+
+NAMELESS = "".join(
+    line
+    for line in PLAN.read_text(encoding="utf-8").splitlines(True)
+    if not line.startswith("name:")
+)
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json", "geojson", "table"])
+def test_a_piped_plan_without_a_name_is_named_by_its_route(fmt: str) -> None:
+    # `vnav cost <(cat plan.yaml)` named the flight "63", after /dev/fd/63.
+    pipe = _piped(NAMELESS)
+    try:
+        code, out, err = run("cost", pipe, "--format", fmt, *(["--totals"] if fmt == "csv" else []))
+    finally:
+        os.close(int(pipe.rsplit("/", 1)[1]))
+    assert code == 0, err
+    if fmt == "csv":
+        assert out.splitlines()[1].startswith("CYUL-CYVR,E190,")
+    elif fmt == "table":
+        assert out.startswith("CYUL-CYVR (E190): fuel ")
+    else:
+        assert '"name": "CYUL-CYVR"' in out
+
+
+def test_a_plan_from_standard_input_without_a_name_is_named_by_its_route() -> None:
+    code, out, err = run("cost", "-", "--format", "csv", "--totals", stdin=NAMELESS)
+    assert code == 0, err
+    assert out.splitlines()[1].startswith("CYUL-CYVR,E190,")  # it was "stdin"
+
+
+def test_check_refuses_piped_plans(tmp_path: Path) -> None:
+    # Keyed by file name, two piped plans went into the baseline as "63" and "62", names the
+    # next run gives to other plans, or none.
+    pipes = [_piped(NAMELESS), _piped(NAMELESS)]
+    baseline = tmp_path / "baseline.yml"
+    try:
+        code, _, err = run("check", *pipes, "--baseline", str(baseline), "--update")
+    finally:
+        for pipe in pipes:
+            os.close(int(pipe.rsplit("/", 1)[1]))
+    assert code == 2
+    assert err.splitlines()[-1] == (
+        f"Error: {pipes[0]} (a pipe): check reads plan files, as a baseline keys plans by file "
+        "name; save the plan to a file"
+    )
+    assert not baseline.exists()

@@ -153,8 +153,20 @@ def test_defaults_come_from_the_aircraft_then_from_vnav() -> None:
     assert plan.tolerance_nm == 0.1
 
 
-def test_a_plan_read_from_stdin_is_named_stdin() -> None:
-    assert parse(BASE, source="<stdin>").name == "stdin"
+@pytest.mark.parametrize(
+    "source", ["<stdin>", "/dev/fd/63", "/dev/stdin", "/proc/self/fd/0", "/proc/4242/fd/11"]
+)
+def test_a_plan_read_from_a_pipe_is_named_by_its_route(source: str) -> None:
+    # /dev/fd/63 (`vnav cost <(gen)`) was named "63", standard input "stdin".
+    assert parse(BASE, source=source).name == "CYUL-CYVR"
+    ended = BASE.replace("destination: CYVR", "destination: {lat: 49.19, lon: -123.18}")
+    assert parse(ended, source=source).name == "CYUL-49.1900,-123.1800"
+    assert parse(f"name: mine\n{BASE}", source=source).name == "mine"
+
+
+@pytest.mark.parametrize("source", ["flightplans/63.yaml", "/dev/shm/plans/63.yaml", "63"])
+def test_a_plan_file_is_named_by_its_file_name(source: str) -> None:
+    assert parse(BASE, source=source).name == "63"
 
 
 def test_an_unquoted_exponent_is_a_number() -> None:

@@ -71,10 +71,11 @@ def check(
 
     Each plan's fuel, time, cost, distance, top of climb and top of descent, for the whole
     flight and phase by phase, are compared with its entry in the baseline, keyed by the plan's
-    file name. A table shows what moved and by how much. Exit status 0 when every figure is
-    within tolerance; 1 when one is not, when a phase appears or disappears, or when a plan was
-    added or removed since the baseline was written; 2 when a plan or the baseline cannot be
-    read or is not valid. --update rewrites the baseline from the plans given instead (exit 0):
+    file name (so a plan is a file: not standard input, nor a pipe such as <(gen)). A table
+    shows what moved and by how much. Exit status 0 when every figure is within tolerance; 1
+    when one is not, when a phase appears or disappears, or when a plan was added or removed
+    since the baseline was written; 2 when a plan or the baseline cannot be read or is not
+    valid. --update rewrites the baseline from the plans given instead (exit 0):
     review its diff, and commit it.
 
     \b
@@ -94,7 +95,9 @@ def check(
     )
     from vnav_cli.cli.plan_input import plan_text
     from vnav_cli.costing import cost_plan_text
+    from vnav_cli.errors import one_line
     from vnav_cli.outputs import refuse_inputs, same_file
+    from vnav_cli.plan import is_piped
 
     if update and fmt != "table":
         raise click.UsageError("--format json|junit reports a check; --update writes the baseline")
@@ -108,8 +111,12 @@ def check(
     for spec in plans:
         if spec != "-" and same_file(spec, baseline_path):
             continue  # flightplans/*.y*ml may match the baseline itself
-        if spec == "-":
-            raise click.UsageError("check reads plan files: a baseline keys plans by file name")
+        if spec == "-" or is_piped(spec):  # /dev/fd/63 would be keyed "63", another run "62"
+            what = "standard input" if spec == "-" else f"{one_line(spec)} (a pipe)"
+            raise click.UsageError(
+                f"{what}: check reads plan files, as a baseline keys plans by file name; "
+                "save the plan to a file"
+            )
         key = Path(spec).name
         if key in keys:
             raise click.UsageError(
