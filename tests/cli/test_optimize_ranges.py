@@ -183,3 +183,87 @@ def test_batch_optimize_gives_an_error_row_for_a_range_the_aircraft_cannot_fly(
         (row,) = list(csv.DictReader(io.StringIO(out)))
         assert row["status"] == "error" and row["best_altitude_ft"] == ""
         assert "no candidate profile can be flown" in row["error"] and reason in row["error"]
+
+
+def searched_machs(command: str, mach: str, tmp_path: Path) -> list[float]:
+    """The Mach numbers `vnav optimize` (or `vnav batch --optimize`) searches for --mach."""
+    if command == "optimize":
+        code, out, err = run("optimize", E190, "--mach", mach, "--altitudes", "FL350", "-f", "json")
+        assert code == 0, err
+        (report,) = json.loads(out)
+        return [float(m) for m in report["search"]["machs"]]
+    routes = tmp_path / "routes.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,47000\n", encoding="utf-8"
+    )
+    code, out, err = run(
+        "batch", routes, "--optimize", "--mach", mach, "--altitudes", "FL350", "--jobs", "1"
+    )
+    assert code == 0, err
+    (row,) = list(csv.DictReader(io.StringIO(out)))
+    return [float(row["best_mach"])]
+
+
+@pytest.mark.parametrize(
+    ("mach", "plain"),
+    [
+        ("M0.78", "0.78"),
+        ("M.78", "0.78"),
+        ("m0.78", "0.78"),
+        (" M 0.78 ", "0.78"),
+        ("M0.76-M0.80", "0.76-0.80"),
+        ("M0.76-0.80", "0.76-0.80"),
+        ("0.76-M0.80", "0.76-0.80"),
+        (".76-.80", "0.76-0.80"),
+        ("M.76 - M.80", "0.76-0.80"),
+    ],
+)
+def test_mach_is_read_with_or_without_the_m_pilots_write(mach: str, plain: str) -> None:
+    # M0.78 and M0.72-M0.82 (the way vnav itself prints a Mach) were refused as malformed.
+    code, out, err = run("optimize", E190, "--mach", mach, *QUICK[2:], "-f", "json")
+    assert code == 0, err
+    (report,) = json.loads(out)
+    code, want, err = run("optimize", E190, "--mach", plain, *QUICK[2:], "-f", "json")
+    assert code == 0, err
+    assert report["search"]["machs"] == json.loads(want)[0]["search"]["machs"]
+
+
+@pytest.mark.parametrize("command", ["optimize", "batch"])
+def test_every_command_with_mach_reads_the_m(command: str, tmp_path: Path) -> None:
+    assert searched_machs(command, "M0.78", tmp_path) == [0.78]
+
+
+MACH_FORMS = (
+    "expected LOW-HIGH Mach numbers, each with or without M (M0.72, 0.72 or .72), e.g. "
+    "0.72-0.82 or M0.72-M0.82 (one Mach number: M0.78)"
+)
+
+
+@pytest.mark.parametrize(
+    ("value", "expected"),
+    [
+        ("M78", f"'M78': M78 has no decimal point (Mach 0.78 is M0.78, 0.78 or .78); {MACH_FORMS}"),
+        ("78", f"'78': 78 has no decimal point (Mach 0.78 is M0.78, 0.78 or .78); {MACH_FORMS}"),
+        ("0.72-M82", "'0.72-M82': M82 has no decimal point"),
+        ("-M0.78", f"'-M0.78': a Mach number is not negative; {MACH_FORMS}"),
+        ("MM0.78", f"'MM0.78': {MACH_FORMS}"),
+        ("Mach 0.78", f"'Mach 0.78': {MACH_FORMS}"),
+        ("0,78", f"'0,78': {MACH_FORMS}"),
+        ("M0.78-", f"'M0.78-': {MACH_FORMS}"),
+        ("M0.72-M0.82-M0.9", f"'M0.72-M0.82-M0.9': {MACH_FORMS}"),
+        ("M0.82-M0.72", "'M0.82-M0.72': the highest Mach is below the lowest (M0.72 < M0.82); "),
+        ("M0.2-M0.8", "'M0.2-M0.8': Mach 0.2 is outside 0.4..0.99"),
+    ],
+)
+@pytest.mark.parametrize("command", ["optimize", "batch"])
+def test_a_malformed_mach_names_the_option_and_the_forms(
+    command: str, value: str, expected: str, tmp_path: Path
+) -> None:
+    first = E190 if command == "optimize" else tmp_path / "routes.csv"
+    if command == "batch":
+        first.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,47000\n")
+    extra = ("--optimize",) if command == "batch" else ()
+    code, out, err = run(command, first, *extra, "--mach", value)
+    assert code == 2 and out == ""
+    line = error_line(err)
+    assert "'--mach'" in line and expected in line, line

@@ -21,7 +21,15 @@ _ALTITUDE_FORMS = (
     "LOW-HIGH, each end a flight level (FL350, or 350) or feet (35000), e.g. FL290-FL410, "
     "29000-41000 or FL290-41000 (one altitude: FL350)"
 )
-_MACHS = re.compile(r"^\s*(\d*\.\d+)\s*(?:-\s*(\d*\.\d+)\s*)?$", re.ASCII)
+# One end of --mach: a Mach number, with or without the M pilots write it with (M0.78, M.78).
+_MACH = r"(?:M\s*)?(\d*\.\d+)"
+_MACHS = re.compile(rf"^\s*{_MACH}\s*(?:-\s*{_MACH}\s*)?$", re.IGNORECASE | re.ASCII)
+_MACH_FORMS = (
+    "LOW-HIGH Mach numbers, each with or without M (M0.72, 0.72 or .72), e.g. 0.72-0.82 or "
+    "M0.72-M0.82 (one Mach number: M0.78)"
+)
+# An end without a decimal point (M78, 78): not read as M0.78, nor as Mach 78.
+_WHOLE_MACH = re.compile(r"(?:M\s*)?\d+", re.IGNORECASE | re.ASCII)
 
 
 def _cost_indexes(
@@ -82,7 +90,12 @@ def _altitudes(_ctx: click.Context, _param: click.Parameter, value: str) -> tupl
 def _mach_bounds(_ctx: click.Context, _param: click.Parameter, value: str) -> tuple[float, float]:
     m = _MACHS.match(value)
     if m is None:
-        raise click.BadParameter(f"{value!r}: expected LOW-HIGH Mach numbers, e.g. 0.72-0.82")
+        hint = ""
+        if re.match(r"^\s*-|.*-\s*-", value) is not None and value.strip() != "-":
+            hint = "a Mach number is not negative; "
+        elif whole := [e.strip() for e in value.split("-") if _WHOLE_MACH.fullmatch(e.strip())]:
+            hint = f"{whole[0]} has no decimal point (Mach 0.78 is M0.78, 0.78 or .78); "
+        raise click.BadParameter(f"{value!r}: {hint}expected {_MACH_FORMS}")
     low = float(m[1])
     high = float(m[2]) if m[2] else low
     from vnav_cli.planning.limits import mach_problem
@@ -91,7 +104,9 @@ def _mach_bounds(_ctx: click.Context, _param: click.Parameter, value: str) -> tu
         if (problem := mach_problem(mach)) is not None:
             raise click.BadParameter(f"{value!r}: {problem}")
     if high < low:
-        raise click.BadParameter(f"{value!r}: the highest Mach is below the lowest")
+        raise click.BadParameter(
+            f"{value!r}: the highest Mach is below the lowest (M{high:g} < M{low:g}); give LOW-HIGH"
+        )
     return low, high
 
 
@@ -147,8 +162,9 @@ _SEARCH_OPTIONS = (
         default="0.72-0.82",
         show_default=True,
         callback=_mach_bounds,
-        help="Cruise Mach numbers searched, LOW-HIGH (or one Mach number), e.g. 0.72-0.82; "
-        "never above MMO, nor VMO at the altitude: at least one must be at or below MMO.",
+        help="Cruise Mach numbers searched, LOW-HIGH (or one Mach number), each with or without "
+        "M: 0.72-0.82, M0.72-M0.82 or .72-.82; never above MMO, nor VMO at the altitude: at "
+        "least one must be at or below MMO.",
     ),
     click.option(
         "--mach-step",
