@@ -173,9 +173,20 @@ def test_batch_optimize_gives_an_error_row_for_a_range_the_aircraft_cannot_fly(
     routes.write_text(
         "origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,47000\n", encoding="utf-8"
     )
+    # Named as vnav optimize names them: the option searched, and the aircraft's limit (the
+    # rows said '66 above the aircraft's maximum altitude', counting candidates, no option).
     for args, reason in (
-        (("--altitudes", "FL450-FL500"), "66 above the aircraft's maximum altitude"),
-        (("--mach", "0.9-0.95"), "Mach above the aircraft's MMO"),
+        (
+            ("--altitudes", "FL450-FL500"),
+            "--altitudes FL450-FL500: every altitude is above the E190's maximum altitude, "
+            "FL410 (41,000 ft",
+        ),
+        (("--mach", "0.9-0.95"), "--mach 0.9-0.95: every Mach number is above the E190's MMO"),
+        (
+            ("--altitudes", "FL100-FL200", "--mach", "0.82"),
+            "--altitudes FL100-FL200 --mach 0.82: no candidate profile can be flown at CI 0 "
+            "kg/h (11 Mach above VMO at this altitude (VMO 320 kt)); widen --altitudes or --mach",
+        ),
     ):
         code, out, err = run("batch", routes, "--optimize", *args, "--steps", "none", "--jobs", "1")
         assert code == 1, err  # a route in error (was: an ok row, the route as given)

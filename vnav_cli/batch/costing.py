@@ -305,13 +305,24 @@ def _optimized(
 ) -> list[Any]:
     """The optimisations of (plan, PDB, route) items at their cost index (or the one given),
     all searched in lockstep, so that a chunk's candidates are costed in few batches."""
-    from vnav_cli.planning.optimize import optimize_many
+    from vnav_cli.planning.optimize import beyond_message, optimize_many, unflyable_message
 
-    searches = [
-        (plan, pdb, route, [plan.cost_index_kg_h if cost_index_kg_h is None else cost_index_kg_h])
-        for plan, pdb, route in items
-    ]
-    return list(optimize_many(searches, grid))
+    # A route whose aircraft cannot fly the grid at all is an error before any flight is
+    # costed, and one none of whose candidates could be flown after: both named as
+    # `vnav optimize` names them, with the --altitudes and --mach options that were searched.
+    out: list[Any] = []
+    searches, where = [], []
+    for plan, pdb, route in items:
+        beyond = beyond_message(grid, pdb, float(route.track_deg([0.0])[0]))
+        out.append(None if beyond is None else VnavError(beyond))
+        if beyond is None:
+            ci = plan.cost_index_kg_h if cost_index_kg_h is None else cost_index_kg_h
+            searches.append((plan, pdb, route, [ci]))
+            where.append(len(out) - 1)
+    for index, run in zip(where, optimize_many(searches, grid), strict=True):
+        unflyable = unflyable_message(run, items[index][1])
+        out[index] = run if unflyable is None else VnavError(unflyable)
+    return out
 
 
 def _guarded_optimum(item: tuple[Any, Any, Any], grid: Any, cost_index_kg_h: float | None) -> Any:

@@ -71,7 +71,7 @@ def optimize(
     from vnav_cli.costing import load_flight, named
     from vnav_cli.errors import VnavError
     from vnav_cli.outputs import refuse_inputs, show, write_text
-    from vnav_cli.planning.optimize import beyond_aircraft
+    from vnav_cli.planning.optimize import beyond_message, unflyable_message
     from vnav_cli.planning.optimize import optimize as run_search
     from vnav_cli.report.optimize import render_csv, render_json, render_table
 
@@ -94,9 +94,8 @@ def optimize(
         cis = [plan.cost_index_kg_h] if cost_indexes is None else cost_indexes
         # A grid the aircraft cannot fly at all is an error before any flight is costed.
         track_deg = float(route.track_deg([0.0])[0])
-        if problems := beyond_aircraft(grid, pdb, track_deg):
-            said = "; ".join(f"{_option(what, grid)}: {why}" for what, why in problems)
-            raise VnavError(f"{source}: {said}: no candidate profile can be flown")
+        if (beyond := beyond_message(grid, pdb, track_deg)) is not None:
+            raise VnavError(f"{source}: {beyond}")
         started = time.perf_counter()
         try:
             run = run_search(plan, pdb, route, grid, cis, _progress(plan.name))
@@ -110,9 +109,8 @@ def optimize(
             ),
             err=True,
         )
-        if (unflyable := run.unflyable(pdb)) is not None:
-            options = f"{_option('altitudes', grid)} {_option('machs', grid)}"
-            raise VnavError(f"{source}: {options}: {unflyable}; widen --altitudes or --mach")
+        if (unflyable := unflyable_message(run, pdb)) is not None:
+            raise VnavError(f"{source}: {unflyable}")
         runs.append(run)
     if best_output is not None:
         _write_best(runs[0], None if to_stdout else best_output, write_text, emit)
@@ -125,15 +123,6 @@ def optimize(
     else:
         text = render_table(runs)
     emit(text)
-
-
-def _option(what: str, grid: Any) -> str:
-    """The --altitudes or --mach option (`what`: "altitudes" or "machs") a grid was made of."""
-    if what == "altitudes":
-        low, high = (f"FL{ft / 100.0:03.0f}" for ft in (grid.low_ft, grid.high_ft))
-        return f"--altitudes {low}" + ("" if high == low else f"-{high}")
-    low, high = (f"{m:g}" for m in (grid.machs[0], grid.machs[-1]))
-    return f"--mach {low}" + ("" if high == low else f"-{high}")
 
 
 def _write_best(run: Any, output: Path | None, write_text: Any, emit: Any) -> None:

@@ -458,6 +458,37 @@ class Optimization:
         return None
 
 
+def option_text(what: str, grid: SearchGrid) -> str:
+    """The --altitudes or --mach option (`what`: "altitudes" or "machs") a grid was made of, as
+    a message names it: `--altitudes FL290-FL410`, `--mach 0.78`."""
+    if what == "altitudes":
+        low, high = (f"FL{ft / 100.0:03.0f}" for ft in (grid.low_ft, grid.high_ft))
+        return f"--altitudes {low}" + ("" if high == low else f"-{high}")
+    low, high = (f"{m:g}" for m in (grid.machs[0], grid.machs[-1]))
+    return f"--mach {low}" + ("" if high == low else f"-{high}")
+
+
+def beyond_message(grid: SearchGrid, pdb: Any, track_deg: float) -> str | None:
+    """The error when the aircraft cannot fly any candidate of the grid (beyond_aircraft),
+    naming the options: `--altitudes FL450-FL500: every altitude is above ...: no candidate
+    profile can be flown` (None: some candidate is left to cost)."""
+    problems = beyond_aircraft(grid, pdb, track_deg)
+    if not problems:
+        return None
+    said = "; ".join(f"{option_text(what, grid)}: {why}" for what, why in problems)
+    return f"{said}: no candidate profile can be flown"
+
+
+def unflyable_message(run: Optimization, pdb: Any = None) -> str | None:
+    """The error when no candidate the search costed can be flown (Optimization.unflyable),
+    naming the options it searched and what to do (None: each cost index has its optimum)."""
+    unflyable = run.unflyable(pdb)
+    if unflyable is None:
+        return None
+    options = f"{option_text('altitudes', run.grid)} {option_text('machs', run.grid)}"
+    return f"{options}: {unflyable}; widen --altitudes or --mach"
+
+
 def _limit(reason: str, pdb: Any) -> str | None:
     """The aircraft's limit behind a reason a candidate is left out (None: none, or no PDB)."""
     if pdb is None:

@@ -363,10 +363,11 @@ BATCH_FIELDS = (
 
 def batch_dict(run: Optimization) -> dict[str, Any]:
     """The BATCH_FIELDS of a one-cost-index optimisation; VnavError when nothing can be flown."""
+    from vnav_cli.planning.optimize import unflyable_message
+
     (op,) = run.optima
     if op.best is None or op.best_result is None:
-        reasons = "; ".join(f"{n} {why}" for why, n in op.left_out.items())
-        raise VnavError(f"no candidate profile can be flown ({reasons})")
+        raise VnavError(unflyable_message(run) or "no candidate profile can be flown")
     p, t = op.best.profile, op.best_result.totals
     given = None if isinstance(op.given, VnavError) else _r(op.given.totals.cost_kg, 2)
     return {
