@@ -358,6 +358,84 @@ def test_build_force_rebuilds_a_pdb_folder_that_holds_a_readme(tmp_path: Path) -
     assert code == 2 and "holds holdng.csv" in err and "Traceback" not in err, (out, err)
 
 
+def _snapshot(folder: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
+
+
+@pytest.mark.parametrize("folder_name", ["mine", "A320"])
+def test_build_force_refuses_another_aircraft_s_pdb(
+    tmp_path: Path, small_grid: None, folder_name: str
+) -> None:
+    """`vnav pdb build --aircraft A320 --force -o FOLDER`, FOLDER a copy of the E190's PDB,
+    wrote the A320 over it, exit 0: --force rebuilds a PDB, of the aircraft it holds only."""
+    folder = tmp_path / folder_name
+    shutil.copytree(ROOT / "pdb" / "E190", folder)
+    before = _snapshot(folder)
+    code, out, err = run(
+        "pdb", "build", "--aircraft", "A320", "-o", str(folder), "--force", "-j", "1"
+    )
+    assert (code, out) == (2, ""), err
+    assert err.splitlines() == [
+        f"Error: -o/--output: {folder} holds the E190 PDB (the name in its aircraft.yaml), not "
+        "the A320's; --force rebuilds a PDB folder of the same aircraft only: give an empty or "
+        "new folder, or remove this one first"
+    ]
+    assert _snapshot(folder) == before
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["format: vnav-pdb/1\ndescription: no name\n", "name: [E190]\n", "name: ''\n", "{{{\n"],
+    ids=["no-name", "list", "empty", "not-yaml"],
+)
+def test_build_force_refuses_a_pdb_whose_aircraft_is_unknown(
+    tmp_path: Path, small_grid: None, text: str
+) -> None:
+    folder = tmp_path / "A320"
+    shutil.copytree(ROOT / "pdb" / "E190", folder)
+    (folder / "aircraft.yaml").write_text(text, encoding="utf-8")
+    before = _snapshot(folder)
+    code, out, err = run(
+        "pdb", "build", "--aircraft", "A320", "-o", str(folder), "--force", "-j", "1"
+    )
+    assert (code, out) == (2, ""), err
+    assert err.splitlines() == [
+        f"Error: -o/--output: {folder}: its aircraft.yaml gives no aircraft name vnav can read, "
+        "so it may hold another aircraft's PDB than the A320; --force rebuilds a PDB folder of "
+        "the same aircraft only: give an empty or new folder, or remove this one first"
+    ]
+    assert _snapshot(folder) == before
+
+
+@pytest.mark.needs_extra("model")
+def test_build_all_force_refuses_before_building_any(tmp_path: Path) -> None:
+    """With --all, each OUTPUT/TYPE is checked before any type is built."""
+    shutil.copytree(ROOT / "pdb" / "E190", tmp_path / "A320")
+    before = _snapshot(tmp_path / "A320")
+    code, _out, err = run("pdb", "build", "--all", "-o", str(tmp_path), "--force")
+    assert code == 2 and "Traceback" not in err
+    assert err.splitlines()[-1].startswith(
+        f"Error: -o/--output: {tmp_path / 'A320'} holds the E190 PDB"
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["A320"]
+    assert _snapshot(tmp_path / "A320") == before
+
+
+def test_build_force_rebuilds_the_same_aircraft_whatever_the_case_of_its_name(
+    tmp_path: Path,
+) -> None:
+    from vnav_cli.model.build_many import refuse_other_aircraft
+
+    folder = plain_copy(ROOT / "pdb" / "E190", tmp_path / "study")
+    yaml_path = folder / "aircraft.yaml"
+    yaml_path.write_text(
+        yaml_path.read_text(encoding="utf-8").replace("name: E190", "name: e190 "),
+        encoding="utf-8",
+    )
+    refuse_other_aircraft({"E190": folder})  # no refusal
+    refuse_other_aircraft({"E190": tmp_path / "new"})  # a new folder: nothing to refuse
+
+
 def test_info_shows_a_pdb_s_own_text_with_control_characters_escaped(tmp_path: Path) -> None:
     """An aircraft.yaml's description, source and license are the PDB author's text: a terminal
     escape or a line break in them is shown escaped, on one line, as `pdb list` shows it."""

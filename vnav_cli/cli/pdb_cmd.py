@@ -200,7 +200,10 @@ def _refuse_with_list(ctx: click.Context) -> None:
     help="Folder to write the PDB into (created); with --all, the folder of the PDB folders.",
 )
 @click.option(
-    "--force", is_flag=True, help="Write over a PDB folder that exists (else it is refused)."
+    "--force",
+    is_flag=True,
+    help="Write over a PDB folder that exists (else it is refused), if it is a PDB of the same "
+    "aircraft (its aircraft.yaml's name): another aircraft's PDB is never written over.",
 )
 @click.option(
     "--list",
@@ -311,6 +314,7 @@ def build_cmd(
     if not force:
         build_many.refuse_existing(out_dirs.values())
     build_many.refuse_non_pdb(out_dirs.values())
+    build_many.refuse_other_aircraft(out_dirs)
     if build_all:
         for code, why in NOT_BUILDABLE.items():
             click.echo(f"skipped {code}: {why}", err=True)

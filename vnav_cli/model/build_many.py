@@ -12,7 +12,7 @@ from __future__ import annotations
 import functools
 import os
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
@@ -267,6 +267,35 @@ def refuse_non_pdb(out_dirs: Iterable[Path]) -> None:
             raise BuildRefusedError(
                 f"{show(path)}: holds {show(others[0])}, which is not a file of a PDB; vnav pdb "
                 "build --force writes over a PDB folder only: give an empty or new folder"
+            )
+
+
+def refuse_other_aircraft(out_dirs: Mapping[str, Path]) -> None:
+    """BuildRefusedError, even with --force, for a folder to build a type into whose
+    aircraft.yaml names another aircraft, or none that can be read: --force rebuilds a PDB,
+    it does not replace one aircraft's PDB with another's (`--aircraft A320 --force -o
+    pdbs/E190` wrote the A320 over the E190, silently). Every folder is checked before any
+    is written."""
+    from vnav_cli.pdb.aircraft import aircraft_name
+    from vnav_cli.pdb.format import AIRCRAFT_FILE
+
+    remedy = "give an empty or new folder, or remove this one first"
+    for code, path in out_dirs.items():
+        file = path / AIRCRAFT_FILE
+        if not file.is_file():
+            continue
+        held = aircraft_name(file)
+        if held is None:
+            raise BuildRefusedError(
+                f"-o/--output: {show(path)}: its {AIRCRAFT_FILE} gives no aircraft name vnav "
+                f"can read, so it may hold another aircraft's PDB than the {code}; --force "
+                f"rebuilds a PDB folder of the same aircraft only: {remedy}"
+            )
+        if held.upper() != code.upper():
+            raise BuildRefusedError(
+                f"-o/--output: {show(path)} holds the {show(held)} PDB (the name in its "
+                f"{AIRCRAFT_FILE}), not the {code}'s; --force rebuilds a PDB folder of the same "
+                f"aircraft only: {remedy}"
             )
 
 

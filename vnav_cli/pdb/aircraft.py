@@ -70,6 +70,23 @@ class AircraftInfo:
 # --- aircraft.yaml ---------------------------------------------------------------------------
 
 
+def aircraft_name(file: Path) -> str | None:
+    """The `name:` of an aircraft.yaml however broken the rest of it is (the aircraft a PDB
+    folder holds, before a build writes over it), or None when it gives no name as text."""
+    text = _read_text(file, MAX_AIRCRAFT_BYTES, "missing", [])
+    if text is None:
+        return None
+    try:
+        root = compose(text, str(file), _YAML_RULES)
+    except PdbError:
+        return None
+    doc = None if root is None else plain(root)
+    name = doc.get("name") if isinstance(doc, dict) else None
+    if isinstance(name, dict | list) or name is None or not str(name).strip():
+        return None
+    return str(name).strip()
+
+
 def _read_aircraft(file: Path, problems: list[str]) -> AircraftInfo | None:
     """Parse and check aircraft.yaml, appending a message per problem."""
     text = _read_text(
