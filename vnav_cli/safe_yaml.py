@@ -270,7 +270,11 @@ def _scalar(node: yaml.ScalarNode, loader: _Loader, path: str) -> Any:
             number = decimal(text)
             if number is not None:
                 # PyYAML reads 4.5e4 as text and 45000 as an int: both are the numbers written.
-                return int(text) if tag == "int" else number
+                # Only a tag makes an int of a text that is not an integer (`!!int 4.5e4`): that
+                # is refused as the quoted form is, the key named.
+                if tag != "int":
+                    return number
+                return _tagged_number(text, tag, node, loader, path)
         if tag == "str":
             return text
         if tag == "timestamp":  # a date is text here (e.g. a name), never a date object

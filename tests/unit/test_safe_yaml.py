@@ -37,3 +37,25 @@ def test_a_tagged_number_not_in_plain_decimal_is_refused(rules: Rules, text: str
 def test_a_tagged_number_in_plain_decimal_is_read(rules: Rules, text: str, value: float) -> None:
     got = load(f"fuel_kg: {text}\n", "f.yaml", rules)["fuel_kg"]
     assert got == value and type(got) is type(value)
+
+
+@pytest.mark.parametrize("rules", KINDS)
+@pytest.mark.parametrize("text", ["!!int 4.5e4", "!!int 31000.0", '!!int "4.5e4"', "!!int 3.1e4"])
+def test_an_int_tag_on_a_number_that_is_not_an_integer_names_the_key(
+    rules: Rules, text: str
+) -> None:
+    """Unquoted, `!!int 4.5e4` gave 'malformed YAML: '4.5e4' is not a valid !!int', without the
+    key; quoted, the key was named. Both are refused alike."""
+    with pytest.raises(
+        VnavError, match=r"f\.yaml:1(:10)?: fuel_kg: '.*' is not an integer in plain"
+    ):
+        load(f"fuel_kg: {text}\n", "f.yaml", rules)
+
+
+@pytest.mark.parametrize("rules", KINDS)
+@pytest.mark.parametrize(("text", "value"), [("!!int 323", 323), ("!!float 4.5e4", 45000.0)])
+def test_an_unquoted_tagged_number_in_plain_decimal_is_read(
+    rules: Rules, text: str, value: float
+) -> None:
+    got = load(f"fuel_kg: {text}\n", "f.yaml", rules)["fuel_kg"]
+    assert got == value and type(got) is type(value)
