@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import csv
 import io
+import os
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -137,3 +138,60 @@ def test_a_routes_own_wind_or_isa_beside_the_field_is_an_error_row(
     assert [r["status"] for r in rows] == ["ok", "error", "error"]
     for row in rows[1:]:
         assert "--weather: every route flies its field" in row["error"], row["error"]
+
+
+PIPED_ROUTES = "origin,destination,weather,departure_time\nCYUL,CYYZ,here.nc,2026-12-15T10:00:00Z\n"
+
+
+def _piped(text: str) -> str:
+    """/dev/fd/N of a pipe holding text, as the shell's `<(cat routes.csv)` gives one."""
+    read_end, write_end = os.pipe()
+    os.write(write_end, text.encode())
+    os.close(write_end)
+    return f"/dev/fd/{read_end}"
+
+
+@pytest.mark.parametrize("how", ["pipe", "stdin"])
+def test_an_output_that_a_piped_route_files_weather_names_is_refused(
+    how: str, tmp_path: Path, field: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """`vnav batch <(cat r.csv) -t t.yaml -o here.nc`, r.csv's weather column naming here.nc:
+    costing reads here.nc from the current folder (a pipe has no folder of its own), the check
+    of -o against the inputs looked beside /dev/fd/63, and wrote CSV over the field, exit 0."""
+    monkeypatch.chdir(tmp_path)
+    here = tmp_path / "here.nc"
+    here.write_bytes(field.read_bytes())
+    (tmp_path / "t.yaml").write_text("aircraft: E190\nweight_kg: 42000\n")
+    routes = _piped(PIPED_ROUTES) if how == "pipe" else "-"
+    try:
+        result = CliRunner().invoke(
+            cli,
+            ["batch", routes, "-t", "t.yaml", "-o", "here.nc", "--quiet", "-j", "1"],
+            input=PIPED_ROUTES if how == "stdin" else None,
+        )
+    finally:
+        if how == "pipe":
+            os.close(int(routes.rsplit("/", 1)[1]))
+    assert result.exit_code == 2, result.stderr
+    assert "Traceback" not in result.stderr
+    assert "the output (-o) is also an input (here.nc)" in result.stderr.splitlines()[-1]
+    assert here.read_bytes() == field.read_bytes()
+
+
+def test_the_inputs_record_of_a_piped_route_file_holds_its_weather_field(
+    tmp_path: Path, field: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The --resume record of a piped route file's weather field is the field's digest, found
+    where costing finds it (the current folder), not 'not found' (beside /dev/fd/63)."""
+    from vnav_cli.batch.fingerprint import file_digest, fingerprint
+    from vnav_cli.batch.routes import RouteFile, Template
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "here.nc").write_bytes(field.read_bytes())
+    copy = tmp_path / "copy.csv"  # what `readable` makes of the pipe
+    copy.write_text(PIPED_ROUTES)
+    template = Template(values={"aircraft": "E190", "weight_kg": 42000})
+    for source in ("/dev/fd/63", "<stdin>", "/proc/self/fd/0"):
+        route_file = RouteFile(copy, template, source)
+        record = fingerprint(route_file, template, None, "csv", False)
+        assert record["weather"] == {"here.nc": file_digest(field)}, source
