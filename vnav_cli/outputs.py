@@ -19,6 +19,22 @@ from pathlib import Path
 
 from vnav_cli.errors import EXIT_RESULT, VnavError, one_line
 
+#: The characters that end a folder's name (os.altsep is None on POSIX).
+_SEPARATORS = tuple(sep for sep in (os.sep, os.altsep) if sep)
+
+
+def names_a_folder(name: str) -> bool:
+    """Whether a file name given as text can only name a folder: it ends in a slash (`out/`),
+    or its last part is `.` or `..` (`out/.`, `.`). pathlib drops a trailing slash and `/.`
+    (Path("out/.") is Path("out")), so such a name, read as a file, would be another file's:
+    the one rule for every file name vnav reads or writes (cli/paths.FilePath, plan files)."""
+    if name.endswith(_SEPARATORS):
+        return True
+    last = name
+    for sep in _SEPARATORS:
+        last = last.rsplit(sep, 1)[-1]
+    return last in (".", "..")
+
 
 class OutputError(VnavError):
     """An output that cannot be written (full disk, closed standard output): the work ran."""

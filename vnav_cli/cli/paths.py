@@ -3,7 +3,8 @@
 An empty name (`-o ""`, `VNAV_COST_OUTPUT=` spelt out as an empty argument) is refused: Python
 reads Path("") as the current folder, so `-o ""` failed as '.: cannot write' after the work,
 `vnav batch -o ""` with a traceback, and `vnav pdb check ""` checked the current folder. A file
-name ending in a slash (`-o results/`) is refused too: Path("results/") is Path("results")."""
+name that can only name a folder (`-o results/`, `-o results/.`) is refused too: Path("results/")
+and Path("results/.") are Path("results") (vnav_cli.outputs.names_a_folder)."""
 
 from __future__ import annotations
 
@@ -11,9 +12,6 @@ import os
 from typing import Any
 
 import click
-
-#: The characters that end a folder's name (os.altsep is None on POSIX).
-_SEPARATORS = tuple(sep for sep in (os.sep, os.altsep) if sep)
 
 
 class FilePath(click.Path):
@@ -24,9 +22,13 @@ class FilePath(click.Path):
             stream = "input" if self.exists else "output"
             dash = f" (or - for standard {stream})" if self.allow_dash else ""
             self.fail(f"an empty file name; give a {self._kind()}{dash}", param, ctx)
-        if isinstance(value, str) and not self.dir_okay and value.endswith(_SEPARATORS):
-            # pathlib drops the slash: `-o out/` would write a file named `out`
-            self.fail(f"{value!r} ends in a slash, which names a folder; give a file", param, ctx)
+        if isinstance(value, str) and not self.dir_okay and value != "-":
+            from vnav_cli.outputs import names_a_folder
+
+            if names_a_folder(value):
+                # pathlib drops the slash: `-o out/` (or `out/.`) would write a file named `out`
+                how = "ends in a slash" if value.endswith(("/", os.sep)) else "ends in . or .."
+                self.fail(f"{value!r} {how}, which names a folder; give a file", param, ctx)
         return super().convert(value, param, ctx)
 
     def _kind(self) -> str:

@@ -1,0 +1,83 @@
+"""A file name that can only name a folder is refused wherever vnav reads or writes a file.
+
+pathlib drops a trailing slash and a trailing `/.`: Path("out/.") is Path("out"). So `-o out/.`
+wrote a file named out, and `vnav cost plan.yaml/.` read plan.yaml (9857253 refused the slash
+only). One rule, vnav_cli.outputs.names_a_folder, for command-line names and plan keys alike.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tests.cli.test_hostile_options import BASELINE, PLAN, assert_usage_error, run
+
+
+@pytest.mark.parametrize(
+    ("name", "folder"),
+    [
+        ("out/", True),
+        ("out/.", True),
+        ("out/..", True),
+        (".", True),
+        ("..", True),
+        ("a/b/.", True),
+        ("out", False),
+        ("out.csv", False),
+        ("./out.csv", False),
+        ("../out.csv", False),
+        (".hidden", False),
+        ("out..csv", False),
+        ("...", False),
+    ],
+)
+def test_names_a_folder(name: str, folder: bool) -> None:
+    from vnav_cli.outputs import names_a_folder
+
+    assert names_a_folder(name) is folder
+
+
+@pytest.mark.parametrize("tail", ["/.", "/.."])
+@pytest.mark.parametrize(
+    ("args", "option"),
+    [
+        (("cost", PLAN, "-o", "{out}{tail}"), "-o"),
+        (("batch", "{routes}", "-o", "{out}{tail}"), "-o"),
+        (("schema", "plan", "-o", "{out}{tail}"), "-o"),
+        (("check", PLAN, "--baseline", BASELINE, "-f", "json", "-o", "{out}{tail}"), "-o"),
+        (("batch", "{routes}{tail}"), "ROUTES"),
+        (("check", PLAN, "--baseline", "{routes}{tail}"), "--baseline"),
+    ],
+)
+def test_a_name_ending_in_a_dot_part_is_refused(
+    tmp_path: Path, args: tuple[object, ...], option: str, tail: str
+) -> None:
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\n")
+    (tmp_path / "out").mkdir()
+    names = {"out": tmp_path / "out", "routes": routes, "tail": tail}
+    code, out, err = run(*(str(a).format(**names) for a in args))
+    assert_usage_error(code, out, err, option, "ends in . or .., which names a folder")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out", "routes.csv"]
+    assert not list((tmp_path / "out").iterdir())
+
+
+def test_a_plan_name_ending_in_slash_dot_is_not_read_as_the_file(tmp_path: Path) -> None:
+    plan = tmp_path / "p.yaml"
+    plan.write_text("origin: CYUL\ndestination: CYYZ\naircraft: E190\nweight_kg: 45000\n")
+    code, out, err = run("cost", f"{plan}/.")
+    assert code != 0 and out == "" and "Traceback" not in err, (code, out, err)
+    assert f"{plan}/.: ends in . or .., which names a folder; give a plan file" in err
+
+
+def test_a_weather_key_naming_a_folder_is_refused(tmp_path: Path) -> None:
+    """`weather: field.nc/.` read field.nc."""
+    plan = tmp_path / "p.yaml"
+    plan.write_text(
+        "origin: CYUL\ndestination: CYYZ\naircraft: E190\nweight_kg: 45000\n"
+        "departure_time: 2026-12-15T10:00:00Z\nweather: field.nc/.\n"
+    )
+    code, out, err = run("cost", plan)
+    assert code != 0 and out == "" and "Traceback" not in err, (code, out, err)
+    assert "p.yaml:6: weather: 'field.nc/.' names a folder; give a NetCDF or GRIB2 file" in err
