@@ -195,3 +195,34 @@ def test_the_inputs_record_of_a_piped_route_file_holds_its_weather_field(
         route_file = RouteFile(copy, template, source)
         record = fingerprint(route_file, template, None, "csv", False)
         assert record["weather"] == {"here.nc": file_digest(field)}, source
+
+
+@pytest.mark.parametrize("kind", ["csv", "yaml"])
+def test_a_routes_own_wind_or_isa_beside_the_field_keeps_the_templates_departure_time(
+    kind: str, tmp_path: Path, field: Path
+) -> None:
+    """--weather with a template giving departure_time: a route's own isa_dev_c or wind dropped
+    the template's departure_time (as it drops a template's field), so its row said 'weather:
+    needs departure_time too' though the template gives one; the row names the clash."""
+    template = tmp_path / "t.yaml"
+    template.write_text("aircraft: E190\nweight_kg: 42000\ndeparture_time: 2026-12-15T10:00:00Z\n")
+    if kind == "csv":
+        routes = tmp_path / "routes.csv"
+        routes.write_text(
+            "origin,destination,isa_dev_c,wind_component_kt\n"
+            "CYUL,CYYZ,,\nCYUL,CYYZ,10,\nCYUL,CYYZ,,-30\n"
+        )
+    else:
+        routes = tmp_path / "routes.yaml"
+        routes.write_text(
+            "- {origin: CYUL, destination: CYYZ}\n"
+            "- {origin: CYUL, destination: CYYZ, isa_dev_c: 10}\n"
+            "- {origin: CYUL, destination: CYYZ, wind: {component_kt: -30}}\n"
+        )
+    code, rows, err = _batch(str(routes), "-t", str(template), "--weather", str(field))
+    assert code == 1, err
+    assert [r["status"] for r in rows] == ["ok", "error", "error"]
+    for row, key in zip(rows[1:], ("isa_dev_c", "wind"), strict=True):
+        assert "needs departure_time" not in row["error"], row["error"]
+        assert f": {key}: the plan gives a weather field" in row["error"], row["error"]
+        assert row["error"].endswith("(--weather: every route flies its field)"), row["error"]

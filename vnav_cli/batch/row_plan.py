@@ -12,7 +12,7 @@ from __future__ import annotations
 import contextlib
 import itertools
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from datetime import datetime
 from types import MappingProxyType
@@ -102,15 +102,24 @@ def csv_value(key: str, text: str) -> Any:
     return text
 
 
+def template_values(template: Template, given: Mapping[str, Any]) -> Iterator[tuple[str, Any]]:
+    """The template's (key, value) items that a route giving the keys of `given` keeps: all but
+    those a key it gives replaces (REPLACED_BY), unless fixed. The departure time is fixed
+    whenever the field is (--weather): the field is flown from it, so a route's own wind or ISA
+    deviation beside the field must not drop it (that clash is the route's error, not a
+    missing departure_time)."""
+    fixed = template.fixed
+    if "weather" in fixed:
+        fixed = fixed | {"departure_time"}
+    for key, value in template.values.items():
+        if key in fixed or not any(other in given for other in REPLACED_BY.get(key, ())):
+            yield key, value
+
+
 def mapping(row: RouteRow, template: Template, kind: str, name: str) -> dict[str, Any]:
     """The plan mapping of a route: the template's values that the route does not replace,
     the route's own (CSV cells read as csv_value reads them), and the name."""
-    out = {
-        key: value
-        for key, value in template.values.items()
-        if key in template.fixed
-        or not any(other in row.given for other in REPLACED_BY.get(key, ()))
-    }
+    out = dict(template_values(template, row.given))
     if kind == "csv":
         for key, text in row.given.items():
             if key in CSV_ONLY:  # e.g. wind_component_kt: wind: {component_kt: ...}
@@ -285,12 +294,7 @@ class RowPlans:
         keys = tuple(given)
         kept = self._kept.get(keys)
         if kept is None:
-            kept = tuple(
-                (key, value)
-                for key, value in self.template.values.items()
-                if key in self.template.fixed
-                or not any(other in given for other in REPLACED_BY.get(key, ()))
-            )
+            kept = tuple(template_values(self.template, given))
             self._kept[keys] = kept
         return kept
 
