@@ -226,3 +226,36 @@ def test_a_routes_own_wind_or_isa_beside_the_field_keeps_the_templates_departure
         assert "needs departure_time" not in row["error"], row["error"]
         assert f": {key}: the plan gives a weather field" in row["error"], row["error"]
         assert row["error"].endswith("(--weather: every route flies its field)"), row["error"]
+
+
+def test_only_a_clash_with_the_field_says_every_route_flies_it(tmp_path: Path, field: Path) -> None:
+    """'(--weather: every route flies its field)' was added to any message about a route's
+    weather, departure_time, wind or ISA deviation, e.g. 'isa_dev_c[0].altitude_ft: unknown key';
+    now only to a route meeting the field (its own wind or ISA deviation, no departure time).
+    And a message about --weather's field is not 'the template's value' where the template
+    gave a weather: of its own, which --weather replaces."""
+    template = tmp_path / "t.yaml"
+    template.write_text("aircraft: E190\nweight_kg: 42000\nweather: other.nc\n")
+    routes = tmp_path / "routes.yaml"
+    routes.write_text(
+        "- {origin: CYUL, destination: CYYZ, departure_time: 2026-12-15T10:00:00Z,"
+        " isa_dev_c: [{at_nm: 0, isa_dev_c: 5, altitude_ft: 3000}]}\n"
+        "- {origin: CYUL, destination: CYYZ, departure_time: tomorrow}\n"
+        "- {origin: CYUL, destination: KATL, departure_time: 2026-12-15T10:00:00Z}\n"
+        "- {origin: CYUL, destination: CYYZ, departure_time: 2026-12-15T10:00:00Z,"
+        " wind: {component_kt: -30}}\n"
+        "- {origin: CYUL, destination: CYYZ}\n"
+    )
+    code, rows, err = _batch(str(routes), "-t", str(template), "--weather", str(field))
+    assert code == 1, err
+    assert [r["status"] for r in rows] == ["error"] * 5
+    unknown, bad_time, outside, clash, no_time = (r["error"] for r in rows)
+    assert "isa_dev_c[0].altitude_ft: unknown key 'altitude_ft'" in unknown
+    assert "departure_time: 'tomorrow' is not" in bad_time
+    assert "the field's area (latitude)" in outside
+    for message in (unknown, bad_time, outside):
+        assert "--weather" not in message and "template" not in message, message
+    assert "wind: the plan gives a weather field" in clash
+    assert "weather: needs departure_time too" in no_time
+    for message in (clash, no_time):
+        assert message.endswith(" (--weather: every route flies its field)"), message

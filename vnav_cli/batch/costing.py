@@ -142,19 +142,32 @@ def _located(message: str, row: RouteRow, job: BatchJob) -> str:
     elif not (message.startswith(head) and _LINE.match(message, len(head))):
         message = prefix + message
     if message.startswith(prefix):
-        key = _TOP_KEY.match(message[len(prefix) :])
+        said = message[len(prefix) :]
+        key = _TOP_KEY.match(said)
         top = key.group(0) if key else ""
         template = job.template
-        if top in template.lines and top not in row.given:
+        # (a fixed key's value is --weather's, not the template's: it is in place of the
+        # template's own, whose line the template still records)
+        if top in template.lines and top not in row.given and top not in template.fixed:
             message += f" (the template's value, {template.source}:{template.lines[top]})"
-        elif "weather" in template.fixed and top in _FIELD_KEYS and "weather" not in row.given:
+        elif (
+            "weather" in template.fixed
+            and "weather" not in row.given
+            and said.startswith(_FIELD_CLASHES)
+        ):
             message += " (--weather: every route flies its field)"
     return message
 
 
-#: The keys of a message that --weather's field is part of (a route's wind or ISA deviation
-#: beside it, its departure time).
-_FIELD_KEYS = ("weather", "departure_time", "isa_dev_c", "wind")
+#: The messages of a route meeting --weather's field (plan._weather's words): its own wind or
+#: ISA deviation beside the field, or no departure time to fly the field from. Only these say
+#: where the field came from; a message about a value itself (isa_dev_c[0].altitude_ft: unknown
+#: key ...) or the field's contents (weather: FILE: ... the field's area) does not.
+_FIELD_CLASHES = (
+    "wind: the plan gives a weather field,",
+    "isa_dev_c: the plan gives a weather field,",
+    "weather: needs departure_time too:",
+)
 
 
 def _one_line(message: str) -> str:
