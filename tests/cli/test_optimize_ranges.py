@@ -77,6 +77,8 @@ def test_the_help_of_altitudes_gives_the_forms_and_the_mixed_one() -> None:
         ("--altitudes", "FL290--FL410", "an altitude is not negative"),
         # was "4100000 ft is not a multiple of 1,000 ft ...": it is one
         ("--altitudes", "FL290-FL41000", "FL41000 is not a flight level"),
+        ("--altitudes", "FL0410", "FL0410 is not a flight level"),  # was read as FL410
+        ("--altitudes", "FL290-FL00410", "FL00410 is not a flight level"),
         ("--altitudes", "99999999", "99999999 ft is outside 3,000..60,000 ft"),
         ("--altitudes", "FL0-FL10", "0 ft is outside 3,000..60,000 ft"),
         ("--altitudes", "FL290-FL295", "29500 ft is not a multiple of 1,000 ft"),
@@ -278,3 +280,13 @@ def test_a_malformed_mach_names_the_option_and_the_forms(
     assert code == 2 and out == ""
     line = error_line(err)
     assert "'--mach'" in line and expected in line, line
+
+
+def test_a_grid_no_cell_of_which_is_flown_gives_the_plan_as_given_and_says_so() -> None:
+    """--altitudes FL410 on the E190 at 47 t: every cell is too heavy to climb at 300 ft/min at
+    its TOC (left out after costing, not beyond the aircraft's limits): the plan's own profile
+    is the optimum, said to be the plan as given, with the cells left out counted."""
+    code, out, err = run("optimize", E190, "--altitudes", "FL410", "--steps", "none")
+    assert code == 0, err
+    assert "best FL350 M0.78, no step climbs (the plan as given)" in out
+    assert "11 left out: 11 less than 300 ft/min of climb at the top of climb" in out

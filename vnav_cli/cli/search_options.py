@@ -57,7 +57,7 @@ def _feet(value: str, fl: str | None, digits: str) -> float:
     """The altitude (ft) of one end of --altitudes."""
     number = float(digits)
     if fl:
-        if len(digits.lstrip("0")) > 3:
+        if len(digits) > 3:  # (FL0410 too: a flight level is written with 3 digits)
             raise click.BadParameter(
                 f"{value!r}: FL{digits} is not a flight level (FL and at most 3 digits, in "
                 f"hundreds of feet: FL410 is 41,000 ft); expected {_ALTITUDE_FORMS}"
