@@ -261,6 +261,29 @@ def test_json_lines_write_a_routes_numbers_as_numbers(
     assert second["weight_kg"] == 45000.5 and second["cruise_mach"] == "fast"
 
 
+def test_json_lines_write_a_yaml_route_files_text_as_text(tmp_path: Path) -> None:
+    """--format json wrote a YAML route file's quoted "45000" as the number 45000, while the
+    same row's error said 'weight_kg: expected a number, got text 45000': only a CSV route
+    file's cells, always text, are read as numbers; a YAML value keeps the type YAML gave it."""
+    routes = tmp_path / "routes.yaml"
+    routes.write_text(
+        "- {origin: CYUL, destination: CYYZ, aircraft: E190, weight_kg: '45000'}\n"
+        "- {origin: CYUL, destination: CYYZ, aircraft: E190, weight_kg: 45000,"
+        " cruise_mach: '0.78', isa_dev_c: '-5'}\n"
+        "- {origin: CYUL, destination: CYYZ, aircraft: E190, weight_kg: 45000, cruise_mach: 0.78}\n"
+    )
+    code, out, err = run("batch", str(routes), "-f", "json", "-j", "1", "-q")
+    assert code == 1, err
+    quoted, quoted_mach, plain = (json.loads(line) for line in out.splitlines())
+    assert quoted["weight_kg"] == "45000"
+    assert "weight_kg: expected a number" in quoted["error"]
+    assert quoted["error"].endswith("got text '45000'")
+    assert (quoted_mach["cruise_mach"], quoted_mach["isa_dev_c"]) == ("0.78", "-5")
+    assert "got text '0.78'" in quoted_mach["error"]
+    assert plain["status"] == "ok", plain["error"]
+    assert (plain["weight_kg"], plain["cruise_mach"]) == (45000, 0.78)
+
+
 def test_phases_rows(mixed: Path) -> None:
     code, out, _ = run("batch", str(mixed), "--phases", "--jobs", "1")
     assert code == 1

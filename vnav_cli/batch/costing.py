@@ -13,8 +13,9 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from vnav_cli.batch.output import CsvNumberCell
 from vnav_cli.batch.routes import RouteRow, Template
-from vnav_cli.batch.row_plan import RowPlans, mapping
+from vnav_cli.batch.row_plan import NUMBER_KEYS, RowPlans, mapping
 from vnav_cli.errors import FlightPlanError, VnavError
 from vnav_cli.plan import plan_from_mapping
 from vnav_cli.report.writers import (
@@ -191,10 +192,17 @@ def input_cells(row: RouteRow, job: BatchJob) -> dict[str, Any]:
 def _inputs(row: RouteRow, job: BatchJob, name: str) -> dict[str, Any]:
     shown = row.shown
     keys, used = _input_keys(job.columns)
+    # (a CSV file's number cells are marked as such: a JSON record gives them as numbers; a
+    # YAML route file's values keep the types YAML gave them)
+    numbers = NUMBER_KEYS if job.kind == "csv" else ()
     out: dict[str, Any] = {"row": row.row, "name": name}
     for key in keys:
         value = shown.get(key)
-        out[key] = None if value == "" else value
+        if value == "":
+            value = None
+        elif key in numbers and type(value) is str:
+            value = CsvNumberCell(value)
+        out[key] = value
     out.update(used)  # filled with the values flown once the plan is known
     return out
 

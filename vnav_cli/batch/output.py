@@ -58,12 +58,22 @@ def _csv_cell(value: Any) -> Any:
     return value
 
 
-def _json_value(key: str, value: Any, number_keys: frozenset[str]) -> Any:
-    """A JSON record's value: a route's CSV cell of a number key that is a plain decimal number
-    (as the plan read it: "45000") is that number, not a string; other text is one line."""
+class CsvNumberCell(str):
+    """A CSV route file's cell of a number key (row_plan.NUMBER_KEYS), as its text: a CSV cell
+    is always text, which the plan reads as a number when it is a plain decimal one, so a JSON
+    record gives it as that number. A YAML route file's value keeps its type: its quoted
+    "45000" is text, which the plan refuses as one ('expected a number, got text 45000')."""
+
+    __slots__ = ()
+
+
+def _json_value(value: Any) -> Any:
+    """A JSON record's value: a CSV route file's cell of a number key that is a plain decimal
+    number (as the plan read it: "45000") is that number, not a string; other text (a YAML
+    route file's "45000" too) is one line of text."""
     if not isinstance(value, str):
         return value
-    if key in number_keys:
+    if type(value) is CsvNumberCell:
         from vnav_cli.safe_yaml import decimal
 
         number = decimal(value)
@@ -75,13 +85,8 @@ def _json_value(key: str, value: Any, number_keys: frozenset[str]) -> Any:
 def format_rows(rows: Iterable[dict[str, Any]], fmt: str) -> str:
     """The text of output rows: one CSV line, or one JSON object, per row."""
     if fmt == "json":
-        from vnav_cli.batch.row_plan import NUMBER_KEYS
-
         return "".join(
-            json.dumps(
-                {k: _json_value(k, v, NUMBER_KEYS) for k, v in row.items()}, ensure_ascii=False
-            )
-            + "\n"
+            json.dumps({k: _json_value(v) for k, v in row.items()}, ensure_ascii=False) + "\n"
             for row in rows
         )
     # The text csv.writer (minimal quoting, "\n" ends a line) writes, made here: it looks at
