@@ -284,6 +284,44 @@ def test_json_lines_write_a_yaml_route_files_text_as_text(tmp_path: Path) -> Non
     assert (plain["weight_kg"], plain["cruise_mach"]) == (45000, 0.78)
 
 
+def test_a_templates_alternate_altitude_is_for_the_routes_with_an_alternate(
+    tmp_path: Path,
+) -> None:
+    """A template's reserves.alternate_cruise_altitude_ft made every fuel plan without an
+    alternate an error row ('the plan gives no alternate ... (the template's value)'): it is
+    the alternate leg's altitude, for the routes that give one; the others fly the template's
+    other reserves. A route's own reserves giving it without an alternate is refused."""
+    reserves = "reserves: {contingency_pct: 3, alternate_cruise_altitude_ft: 25000}\n"
+    template = write(tmp_path / "t.yaml", "aircraft: A320\nzfw_kg: 55000\n" + reserves)
+    plain = write(
+        tmp_path / "plain.yaml", "aircraft: A320\nzfw_kg: 55000\nreserves: {contingency_pct: 3}\n"
+    )
+    routes = write(
+        tmp_path / "routes.csv", "origin,destination,alternate\nLFPG,LEMD,LEBL\nLFPG,LEMD,\n"
+    )
+    code, out, err = run("batch", str(routes), "-t", str(template), "-j", "1", "-q")
+    assert code == 0, err
+    with_alternate, without = rows_of(out)
+    code, out, err = run("batch", str(routes), "-t", str(plain), "-j", "1", "-q")
+    assert code == 0, err
+    plain_alternate, plain_without = rows_of(out)
+    assert without == plain_without  # the template's other reserves, flown
+    assert with_alternate["alternate_kg"] != plain_alternate["alternate_kg"]  # at 25,000 ft
+    own = write(
+        tmp_path / "routes.yaml",
+        "- {origin: LFPG, destination: LEMD}\n"
+        "- {origin: LFPG, destination: LEMD, reserves: {alternate_cruise_altitude_ft: 20000}}\n",
+    )
+    code, out, err = run("batch", str(own), "-t", str(template), "-j", "1", "-q")
+    assert code == 1, err
+    ok, refused = rows_of(out)
+    assert ok["status"] == "ok" and ok["block_fuel_kg"] == without["block_fuel_kg"]
+    assert refused["error"].startswith(
+        f"{own}:2: reserves.alternate_cruise_altitude_ft: the plan gives no alternate"
+    )
+    assert "(the template's value" not in refused["error"]
+
+
 def test_phases_rows(mixed: Path) -> None:
     code, out, _ = run("batch", str(mixed), "--phases", "--jobs", "1")
     assert code == 1

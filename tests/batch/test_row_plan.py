@@ -35,6 +35,10 @@ TEMPLATES = {
         "aircraft: A320\nzfw_kg: 55000\nalternate: LEBL\ntaxi_kg: 150\n"
         "reserves: {contingency_pct: 3, extra_kg: 500}\n"
     ),
+    "fuel-plan-alternate-altitude": (
+        "aircraft: A320\nzfw_kg: 55000\n"
+        "reserves: {contingency_pct: 3, alternate_cruise_altitude_ft: 25000}\n"
+    ),
     "weather": (
         "aircraft: E190\nweight_kg: 44000\nweather: field.nc\n"
         "departure_time: 2026-12-15T10:00:00Z\n"

@@ -71,6 +71,8 @@ REPLACED_BY = {
     "weather": ("wind", "wind_component_kt", "isa_dev_c"),
     "departure_time": ("wind", "wind_component_kt", "isa_dev_c"),
 }
+#: The reserve that needs an alternate (the alternate leg's cruise altitude).
+ALTERNATE_ALTITUDE = "alternate_cruise_altitude_ft"
 _KNOWN = frozenset(KEYS)
 _REQUIRED = tuple((key, PLAN_KEYS[key].instead) for key in REQUIRED_KEYS)
 _ISA = _bounds(PLAN_KEYS["isa_dev_c"])
@@ -138,8 +140,19 @@ def _without_template_fuel_keys(
 ) -> dict[str, Any]:
     """m less the template's fuel-plan keys (alternate, reserves, taxi_kg) when the route is not
     a fuel plan: they are for the routes that give zfw_kg (docs/batch.md). The route's own are
-    kept, for the plan check to refuse beside weight_kg."""
+    kept, for the plan check to refuse beside weight_kg. Likewise the template's
+    reserves.alternate_cruise_altitude_ft is for the fuel plans that have an alternate: a route
+    without one flies the template's other reserves (its own reserves giving the key without an
+    alternate is refused, as in a plan file)."""
     if "zfw_kg" in m:
+        if "alternate" not in m and "reserves" not in given:
+            reserves = m.get("reserves")
+            if (
+                reserves is template.values.get("reserves")
+                and isinstance(reserves, dict)
+                and ALTERNATE_ALTITUDE in reserves
+            ):
+                m["reserves"] = {k: v for k, v in reserves.items() if k != ALTERNATE_ALTITUDE}
         return m
     for key in FUEL_PLAN_KEYS:
         if key in m and key not in given and m[key] is template.values.get(key):
@@ -285,6 +298,9 @@ class RowPlans:
             m[key] = value
         m.setdefault("name", name)
         m = _without_template_fuel_keys(m, given, self.template)
+        reserves = m.get("reserves")
+        if reserves is not None and reserves is not self.template.values.get("reserves"):
+            paths.extend(self._paths_of("reserves", reserves))  # the template's, less a key
         try:
             return self._plan(m, row.line, paths)
         except (_RefusedError, FlightPlanError):  # FlightPlanError: from the full check of a part
