@@ -8,11 +8,15 @@ would; their timeouts only bound a hang, nothing here measures speed.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
+import socket
 import subprocess
 import sys
+import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -264,3 +268,113 @@ def test_sigterm_to_the_whole_process_group_stops_the_batch(
     assert "Traceback" not in message and "Exception ignored" not in message, message
     assert len(message.splitlines()) == 1 and message.startswith("terminated"), message
     assert "--resume" in message and partial.exists(), message
+
+
+# --- 4. a Dask scheduler that is not there -------------------------------------------------------
+
+
+def _free_port() -> int:
+    """A port of the loopback interface on which nothing listens."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
+
+
+@pytest.fixture
+def silent_server() -> Iterator[str]:
+    """The address of a server that accepts connections and says nothing (no Dask scheduler)."""
+    server = socket.create_server(("127.0.0.1", 0))
+    accepted: list[socket.socket] = []
+
+    def serve() -> None:
+        with contextlib.suppress(OSError):
+            while True:
+                accepted.append(server.accept()[0])
+
+    threading.Thread(target=serve, daemon=True).start()
+    yield f"tcp://127.0.0.1:{server.getsockname()[1]}"
+    server.close()
+    for connection in accepted:
+        connection.close()
+
+
+UNREACHABLE = "cannot reach the Dask scheduler ("
+NOT_AN_ADDRESS = "is not a Dask scheduler address; give tcp://HOST:PORT (or tls://, ws://, wss://)"
+
+
+@pytest.mark.needs_extra("dask")
+@pytest.mark.parametrize(
+    ("address", "says"),
+    [
+        ("nothing listening", UNREACHABLE + "Connection refused)"),
+        ("nonsense", NOT_AN_ADDRESS),
+        ("", NOT_AN_ADDRESS),
+        ("tcp://127.0.0.1:99999", NOT_AN_ADDRESS),
+        ("inproc://x", NOT_AN_ADDRESS),
+    ],
+    ids=["refused", "nonsense", "empty", "port", "inproc"],
+)
+def test_a_bad_scheduler_is_one_line_and_leaves_nothing(
+    routes: Path, tmp_path: Path, address: str, says: str
+) -> None:
+    """`--scheduler tcp://127.0.0.1:1` (nothing listening) took Dask's connect timeout (10 s)
+    to fail, and `--scheduler nonsense` 20 s more and a traceback (Client.__del__); both after
+    creating out.csv.partial and its .inputs, which stayed behind (and offered --resume)."""
+    if address == "nothing listening":
+        address = f"tcp://127.0.0.1:{_free_port()}"
+    target = tmp_path / "out.csv"
+    err = one_line(vnav("batch", routes, "--scheduler", address, "-o", target), 2)
+    named = f"--scheduler: {address!r} " if says == NOT_AN_ADDRESS else f"--scheduler {address}: "
+    assert err.startswith(f"Error: {named}{says}"), err
+    assert "resume" not in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]  # no out.csv*
+
+
+@pytest.mark.needs_extra("dask")
+def test_a_server_that_is_no_dask_scheduler_is_one_line(
+    routes: Path, tmp_path: Path, silent_server: str
+) -> None:
+    """A server that accepts the connection and never answers held the batch for ever (Dask
+    bounds its connection attempts by its timeout, not the handshake that follows)."""
+    target = tmp_path / "out.csv"
+    started = time.monotonic()
+    err = one_line(vnav("batch", routes, "--scheduler", silent_server, "-o", target), 2)
+    assert time.monotonic() - started < HANG_S / 2, err
+    said = f"Error: --scheduler {silent_server}: {UNREACHABLE}it answers, but no Dask handshake"
+    assert err.startswith(said), err
+    assert not list(tmp_path.glob("out.csv*"))
+
+
+@pytest.mark.needs_extra("dask")
+def test_a_bad_scheduler_leaves_the_partial_file_to_resume_as_it_was(
+    routes: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """--resume with a scheduler that is not there dropped the last route of the interrupted
+    run's partial file (as resuming does) before finding that out: nothing is opened now
+    before the cluster answers."""
+    from click.testing import CliRunner
+
+    from vnav_cli.batch.partial import PartialFile
+    from vnav_cli.batch.routes import BatchWriteError
+    from vnav_cli.cli.main import cli
+
+    original = PartialFile.write
+    calls = []
+
+    def full_after_the_first_route(self: PartialFile, text: str) -> None:
+        calls.append(text)
+        if len(calls) > 2:  # the header, then the first route's row
+            raise BatchWriteError(f"{self.partial}: cannot write: No space left on device")
+        original(self, text)
+
+    monkeypatch.setattr(PartialFile, "write", full_after_the_first_route)
+    target = tmp_path / "out.csv"
+    result = CliRunner().invoke(cli, ["batch", str(routes), "-j", "1", "-o", str(target)])
+    assert result.exit_code == 1 and "(--resume)" in result.stderr, result.output
+    partial, inputs = Path(f"{target}.partial"), Path(f"{target}.partial.inputs")
+    kept = partial.read_bytes(), inputs.read_bytes()
+    assert kept[0].count(b"\n") == 2  # the header and one route
+    address = f"tcp://127.0.0.1:{_free_port()}"
+    one_line(vnav("batch", routes, "-j", "1", "--scheduler", address, "-o", target, "--resume"), 2)
+    assert (partial.read_bytes(), inputs.read_bytes()) == kept
+    assert not target.exists()

@@ -16,11 +16,14 @@ from __future__ import annotations
 import contextlib
 import gc
 import itertools
+import socket
+import threading
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any, Protocol
+from urllib.parse import urlsplit
 
 from vnav_cli.batch.costing import BatchJob, cost_chunk, warm
 from vnav_cli.batch.output import Tally, format_rows
@@ -43,8 +46,13 @@ IN_FLIGHT_PER_WORKER = 2
 #: A route waits for its aircraft's chunk to fill while fewer than this many chunks' worth of
 #: later routes have been read; then its queue goes as it is (a rare aircraft holds up no one).
 WAIT_CHUNKS = 6
-#: How long to try to reach a Dask scheduler before giving up (s).
-DASK_CONNECT_TIMEOUT_S = 10.0
+#: How long to try to reach a Dask scheduler before giving up (s): a scheduler that answers does
+#: so in well under a second, even across a network; Dask's own default is 30 s.
+DASK_CONNECT_TIMEOUT_S = 5.0
+#: The Dask protocols a scheduler is reached by from another machine (an address without one
+#: is tcp://), and what --scheduler's message says is allowed.
+DASK_SCHEMES = ("tcp", "tls", "ws", "wss")
+DASK_ADDRESS = "tcp://HOST:PORT (or tls://, ws://, wss://), e.g. tcp://scheduler.example:8786"
 
 
 class _Future(Protocol):
@@ -164,7 +172,29 @@ class _Deferred:
         return True
 
 
-def _dask_client(address: str) -> Any:
+def scheduler_host_port(address: str) -> tuple[str, int]:
+    """The host and port of a Dask scheduler's address (BatchError naming --scheduler for
+    what is not one: Dask would retry it until its timeout, then fail with a traceback)."""
+    scheme, sep, rest = address.partition("://")
+    if not sep:
+        scheme, rest = "tcp", address
+    try:
+        parts = urlsplit(f"//{rest}")
+        host, port = parts.hostname, parts.port
+    except ValueError:
+        host = port = None
+    if scheme.lower() not in DASK_SCHEMES or not host or port is None or parts.path:
+        raise BatchError(
+            f"--scheduler: {address!r} is not a Dask scheduler address; give {DASK_ADDRESS}"
+        )
+    return host, port
+
+
+def dask_client(address: str) -> Any:
+    """A Dask client connected to the scheduler at `address`, or BatchError naming --scheduler:
+    within DASK_CONNECT_TIMEOUT_S, and at once when nothing listens there (Dask would retry
+    until its timeout, as for a scheduler that is starting)."""
+    host, port = scheduler_host_port(address)
     try:
         from distributed import Client
     except ImportError:
@@ -172,9 +202,59 @@ def _dask_client(address: str) -> Any:
             "--scheduler needs Dask: pip install 'vnav-cli[dask]' (dask[distributed])"
         ) from None
     try:
-        return Client(address, timeout=DASK_CONNECT_TIMEOUT_S, set_as_default=False)
-    except (OSError, TimeoutError, ValueError) as exc:
-        raise BatchError(f"cannot reach the Dask scheduler at {address}: {exc}") from None
+        socket.create_connection((host, port), timeout=DASK_CONNECT_TIMEOUT_S).close()
+    except TimeoutError:
+        failed = f"no answer within {DASK_CONNECT_TIMEOUT_S:g} s"
+    except socket.gaierror as exc:
+        failed = f"unknown host {host}: {exc.strerror or exc}"
+    except OSError as exc:
+        failed = exc.strerror or str(exc)
+    else:
+        client, failed = _client_within(Client, address, DASK_CONNECT_TIMEOUT_S)
+        if client is not None:
+            return client
+    raise BatchError(
+        f"--scheduler {address}: cannot reach the Dask scheduler ({failed}); is a Dask "
+        "scheduler running there?"
+    )
+
+
+def _client_within(make: Any, address: str, timeout_s: float) -> tuple[Any, str]:
+    """(a client connected within about timeout_s, "") or (None, why not).
+
+    Dask bounds its connection attempts by the timeout, but not the handshake that follows: a
+    server that accepts the connection and says nothing (not a Dask scheduler) would hold the
+    client's constructor for ever. It is left waiting in a daemon thread, which ends with vnav.
+    """
+    out: dict[str, Any] = {}
+
+    def connect() -> None:
+        try:
+            out["client"] = make(address, timeout=timeout_s, set_as_default=False)
+        except Exception as exc:  # a server that is no Dask scheduler, TLS not configured
+            why = str(exc).splitlines()[0][:200] if str(exc) else type(exc).__name__
+            out["failed"] = f"it answers, but Dask's handshake failed: {why}"
+        # The half-made client, which the exception's traceback held, goes now, while its
+        # event loop runs: at Python's exit its close() would wait twice the timeout for it.
+        gc.collect()
+
+    thread = threading.Thread(target=connect, name="vnav-dask-connect", daemon=True)
+    thread.start()
+    thread.join(timeout_s + 1.0)
+    if "client" in out:
+        return out["client"], ""
+    return None, out.get("failed", f"it answers, but no Dask handshake within {timeout_s:g} s")
+
+
+@contextmanager
+def dask_connection(address: str) -> Iterator[Any]:
+    """A Dask client for a batch, closed on leaving (the cluster stays up: only the client
+    goes)."""
+    client = dask_client(address)
+    try:
+        yield client
+    finally:
+        client.close()
 
 
 def run(
@@ -187,15 +267,17 @@ def run(
     tally: Tally | None = None,
     progress: Callable[[int], None] | None = None,
     total: int | None = None,
+    client: Any = None,
 ) -> Tally:
     """Cost every route after the first `skip` and write their rows in input order.
 
     `progress` is called with the number of routes written so far after each chunk; `total`, about
-    how many routes there are, sizes the chunks when the plan does not.
+    how many routes there are, sizes the chunks when the plan does not; `client`, a Dask client
+    connected to plan.scheduler already (dask_connection), else one is connected here.
     """
     tally = tally if tally is not None else Tally()
     done = skip
-    with _executor(job, plan, fmt) as (submit, workers):
+    with _executor(job, plan, fmt, client) as (submit, workers):
         if plan.chunk_rows:
             size = plan.chunk_rows
         else:
@@ -279,11 +361,15 @@ def _pool_worker(job: BatchJob) -> None:
 
 
 @contextmanager
-def _executor(job: BatchJob, plan: Plan, fmt: str) -> Iterator[tuple[Submit, int]]:
-    """(submit, workers) for the plan's way of costing, cleaned up on leaving."""
+def _executor(
+    job: BatchJob, plan: Plan, fmt: str, client: Any = None
+) -> Iterator[tuple[Submit, int]]:
+    """(submit, workers) for the plan's way of costing, cleaned up on leaving (`client`: the Dask
+    client of plan.scheduler, when connected already; its caller closes it)."""
     if plan.scheduler is not None:
-        client = _dask_client(plan.scheduler)
-        try:
+        with contextlib.ExitStack() as stack:
+            if client is None:
+                client = stack.enter_context(dask_connection(plan.scheduler))
             workers = max(1, sum(client.nthreads().values()))
 
             def submit_dask(chunk: list[RouteRow]) -> _Future:
@@ -291,8 +377,6 @@ def _executor(job: BatchJob, plan: Plan, fmt: str) -> Iterator[tuple[Submit, int
                 return future
 
             yield submit_dask, workers
-        finally:
-            client.close()  # the cluster stays up: only this client goes
         return
     if plan.jobs <= 1:
         yield _Inline(job, fmt).submit, 1

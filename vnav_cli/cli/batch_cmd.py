@@ -141,7 +141,7 @@ def _batch(
     from vnav_cli.batch.output import Tally, header, header_text
     from vnav_cli.batch.partial import INPUTS_SUFFIX, PARTIAL_SUFFIX, PartialFile, iter_expected
     from vnav_cli.batch.routes import BatchError, RouteFile, Template, read_template, readable
-    from vnav_cli.batch.runner import Plan, run
+    from vnav_cli.batch.runner import Plan, dask_connection, run
     from vnav_cli.cli.stdout import emit
     from vnav_cli.outputs import refuse_inputs, through_links
 
@@ -205,6 +205,9 @@ def _batch(
     plan = Plan(jobs=jobs or os.cpu_count() or 1, scheduler=scheduler, chunk_rows=chunk_rows)
     total = route_file.count()
 
+    # The cluster is reached before anything is written: a wrong --scheduler leaves no partial
+    # file (nor a header on standard output), and touches no partial file left to --resume.
+    client = None if scheduler is None else ctx.with_resource(dask_connection(scheduler))
     sink: PartialFile | None = None
     skip, tally = 0, Tally()
     if output is not None:
@@ -230,7 +233,7 @@ def _batch(
         bar = Progress(total, "routes", skip, rate_unit="flights/s")
     started = time.monotonic()
     try:
-        run(route_file.rows(), job, fmt, write, plan, skip, tally, bar, total)
+        run(route_file.rows(), job, fmt, write, plan, skip, tally, bar, total, client)
     except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (Terminated)
         # Stopping takes well under a second (the workers are terminated): a second Ctrl-C, or
         # the one a terminal sends to the whole process group, must not interrupt the cleanup.
