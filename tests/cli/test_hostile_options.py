@@ -4,6 +4,7 @@ option named, no traceback, and no work done."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -376,13 +377,40 @@ def test_a_file_name_ending_in_a_slash_is_refused_not_read_without_it(
     assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]
 
 
-def test_validate_refuses_one_file_for_both_outputs(tmp_path: Path) -> None:
-    """--report F -o F wrote the table, then the report over it: one output silently lost."""
+@pytest.mark.parametrize(
+    ("alias", "there"),
+    [(a, t) for a in ("relative", "dotdot", "symlink") for t in (False, True)]
+    + [("hardlink", True)],  # (a hard link is to a file that is there)
+    ids=lambda v: {False: "new", True: "existing"}.get(v, v),
+)
+def test_validate_refuses_one_file_for_both_outputs(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, alias: str, there: bool
+) -> None:
+    """--report F -o F wrote the table, then the report over it: one output silently lost; so
+    did any other name of F (./F from F's folder, sub/../F, a symbolic or a hard link to F)."""
+    monkeypatch.chdir(tmp_path)
     target = tmp_path / "v.md"
-    alias = tmp_path / "." / "v.md"
-    code, out, err = run("validate", PLAN, "--report", target, "-o", alias)
+    if there:
+        target.write_text("an earlier run's report\n")
+    (tmp_path / "sub").mkdir()
+    other: str | Path = target
+    if alias == "relative":
+        other = "./v.md"  # (a string: pathlib would drop the ./)
+    elif alias == "dotdot":
+        other = "sub/../v.md"
+    elif alias == "symlink":
+        other = tmp_path / "sub" / "link.md"
+        other.symlink_to(target)
+    elif alias == "hardlink":
+        other = tmp_path / "sub" / "hard.md"
+        os.link(target, other)
+    assert str(other) != str(target)
+    code, out, err = run("validate", PLAN, "--report", target, "-o", other)
     assert_usage_error(code, out, err, "--report and -o", "the same file")
-    assert not target.exists()
+    if there:
+        assert target.read_text() == "an earlier run's report\n"
+    else:
+        assert not target.exists()
 
 
 def test_cost_leaves_its_output_alone_when_no_plan_could_be_costed(tmp_path: Path) -> None:
