@@ -104,7 +104,8 @@ def batch(**options: Any) -> None:
     `destination` column and any flight-plan key as a further column (an empty cell takes the
     template's value), or a YAML file holding a list of flight plans. See docs/batch.md. A
     route that cannot be costed gets an error row and the batch goes on; exit status 0 when
-    every route was costed, else 1.
+    every route was costed, 1 when some have an error row, 2 when the batch cannot start (an
+    input it cannot use: a route file without an origin column, a bad template).
 
     \b
     Examples:
