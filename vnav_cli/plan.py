@@ -361,7 +361,7 @@ def _aircraft_path(aircraft: str, source: str) -> str:
     """The name, or the explicit path with ~ expanded and relative to the plan's directory."""
     if not _is_explicit_path(aircraft):
         return aircraft
-    return _in_plan_folder(aircraft, source)
+    return in_plan_folder(aircraft, source)
 
 
 #: The folders of the names a pipe or standard input is read by (`<(gen)` is /dev/fd/63).
@@ -384,7 +384,7 @@ def source_folder(source: str) -> str:
     return "" if is_piped(source) else os.path.dirname(source)
 
 
-def _in_plan_folder(path: str, source: str) -> str:
+def in_plan_folder(path: str, source: str) -> str:
     """A path a plan gives, with ~ expanded and relative to the plan's directory. Joined as
     text, not through Path, so that './E190' keeps the './' that marks it a path."""
     expanded = os.path.expanduser(path)
@@ -811,7 +811,7 @@ def _weather(check: _Checker, given: dict[str, _Node], source: str) -> WeatherSo
     )
     if isinstance(departure, str):
         check.fail(when.line, "departure_time", departure)
-    return WeatherSource(Path(_in_plan_folder(file, source)), departure)
+    return WeatherSource(Path(in_plan_folder(file, source)), departure)
 
 
 def _wind(check: _Checker, given: dict[str, _Node]) -> Wind:

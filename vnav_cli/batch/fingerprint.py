@@ -66,17 +66,17 @@ def _template_digest(path: Path, template: Template) -> str:
 
 def weather_paths(route_file: RouteFile, template: Template) -> dict[str, Path]:
     """Every weather file the template (or --weather) and the routes name, by the name given,
-    found as costing finds it (plan._in_plan_folder: relative to the route file's folder, or to
+    found as costing finds it (plan.in_plan_folder: relative to the route file's folder, or to
     the current one for standard input and a pipe, plan.source_folder; the template's and
     --weather's are absolute already)."""
-    from vnav_cli.plan import _in_plan_folder
+    from vnav_cli.plan import in_plan_folder
 
     names = set(route_file.distinct("weather"))
     value = template.values.get("weather")
     if isinstance(value, str):
         names.add(value)
     source = route_file.source
-    return {name: Path(_in_plan_folder(name.strip(), source)) for name in sorted(names)}
+    return {name: Path(in_plan_folder(name.strip(), source)) for name in sorted(names)}
 
 
 def _weather_digests(route_file: RouteFile, template: Template) -> dict[str, str]:
