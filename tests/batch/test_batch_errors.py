@@ -231,6 +231,53 @@ def test_a_nul_byte_after_the_first_block_of_a_stream_names_its_line(tmp_path: P
     assert result.stderr == f"Error: <stdin>:60002: {NUL_REFUSED}\n"
 
 
+ROUTE_TEXT = "origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\n"
+YAML_TEXT = "- {origin: CYUL, destination: CYYZ, aircraft: E190, weight_kg: 45000}\n"
+
+
+@pytest.mark.parametrize("how", ["file", "stdin", "fifo"])
+@pytest.mark.parametrize(
+    ("kind", "encoding", "name"),
+    [
+        ("csv", "utf-16", "UTF-16"),  # Windows' "Unicode": little-endian, its mark first
+        ("csv", "utf-16-be", "UTF-16"),
+        ("csv", "utf-32", "UTF-32"),
+        ("yaml", "utf-16", "UTF-16"),
+        ("yaml", "utf-32", "UTF-32"),
+    ],
+)
+def test_a_utf16_or_utf32_route_file_is_named_as_such(
+    tmp_path: Path, how: str, kind: str, encoding: str, name: str
+) -> None:
+    """A route file saved as UTF-16 or UTF-32 (its byte-order mark first) was 'not a route file:
+    it holds a NUL byte (binary data)' (a YAML file, 'not UTF-8 text (byte 0)' without more):
+    it is said to be that text, to save as UTF-8, as a plan is (errors.encoding_hint)."""
+    text = ROUTE_TEXT if kind == "csv" else YAML_TEXT
+    data = text.encode(encoding)
+    if encoding == "utf-16-be":
+        data = b"\xfe\xff" + data
+    path = tmp_path / f"routes.{kind}"
+    args = ["-q", "-j", "1"]
+    if how == "fifo":
+        import os
+        import threading
+
+        os.mkfifo(path)
+        threading.Thread(target=path.write_bytes, args=(data,), daemon=True).start()
+        result = CliRunner().invoke(cli, ["batch", str(path), *args])
+    elif how == "stdin":
+        result = CliRunner().invoke(cli, ["batch", "-", *args], input=data)
+    else:
+        path.write_bytes(data)
+        result = CliRunner().invoke(cli, ["batch", str(path), *args])
+    source = "<stdin>" if how == "stdin" else str(path)
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr == (
+        f"Error: {source}:1: not UTF-8 text (byte 0); it is {name} text (its byte-order mark "
+        "says so): save it as UTF-8\n"
+    )
+
+
 @pytest.mark.parametrize(
     ("header", "message"),
     [

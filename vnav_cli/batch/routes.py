@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from vnav_cli.errors import EXIT_RESULT, FlightPlanError, VnavError, one_line
+from vnav_cli.errors import EXIT_RESULT, FlightPlanError, VnavError, encoding_hint, one_line
 from vnav_cli.outputs import reason, show
 
 #: Keys that name a route rather than override the template; always shown in the results.
@@ -107,7 +107,17 @@ def _read_text(path: Path, limit: int, what: str) -> str:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
-        raise BatchError(f"{path}:{line}: not UTF-8 text (byte {exc.start})") from None
+        raise BatchError(
+            f"{path}:{line}: not UTF-8 text (byte {exc.start}){encoding_hint(data)}"
+        ) from None
+
+
+def _other_encoding(source: str, head: bytes) -> BatchError | None:
+    """The error for a route file whose first bytes are the byte-order mark of another
+    encoding than UTF-8 (UTF-16, Windows' "Unicode", or UTF-32), else None: its text would
+    read as binary data (NUL bytes) or as bytes that are not UTF-8."""
+    hint = encoding_hint(head)
+    return BatchError(f"{source}:1: not UTF-8 text (byte 0){hint}") if hint else None
 
 
 def read_template(path: Path) -> Template:
@@ -183,10 +193,15 @@ def _copy_text(stream: Any, out: Any, source: str, first: bytes) -> None:
     """Copy a stream of route text (after its `first` bytes, already read) to out, refusing one
     that holds a NUL byte: binary data, or a device such as /dev/zero, which would otherwise be
     copied until the disk is full."""
-    block, line = first, 1
+    block, line, head = first, 1, b""
     while True:
+        if len(head) < 4:  # (the first bytes: a byte-order mark says which encoding they are)
+            head += block[: 4 - len(head)]
         at = block.find(b"\0")
         if at >= 0:
+            other = _other_encoding(source, head)
+            if other is not None:
+                raise other
             line += block.count(b"\n", 0, at)
             raise BatchError(
                 f"{source}:{line}: not a route file: it holds a NUL byte (binary data); give a "
@@ -232,6 +247,10 @@ class RouteFile:
         self.kind = "yaml" if path.suffix.lower() in (".yaml", ".yml") else "csv"
         self._yaml_rows: list[RouteRow] | None = None
         self._header: tuple[str, ...] = ()
+        with self._open_bytes() as stream:
+            other = _other_encoding(self.source, stream.read(4))
+        if other is not None:
+            raise other
         if self.kind == "csv":
             self.columns = self._csv_header()
         else:
@@ -249,9 +268,15 @@ class RouteFile:
                     )
 
     def _open(self) -> Any:
+        # surrogateescape: a stray byte spoils its own row (an error row), not the batch.
+        return self._opened(encoding="utf-8-sig", errors="surrogateescape", newline="")
+
+    def _open_bytes(self) -> Any:
+        return self._opened(mode="rb")
+
+    def _opened(self, **how: Any) -> Any:
         try:
-            # surrogateescape: a stray byte spoils its own row (an error row), not the batch.
-            return self.path.open(encoding="utf-8-sig", errors="surrogateescape", newline="")
+            return self.path.open(**how)
         except FileNotFoundError:
             raise BatchError(f"{self.source}: no such route file") from None
         except OSError as exc:
