@@ -80,7 +80,8 @@ def _refuse_repeats(command: click.Command) -> None:
 
 
 class CommandInterrupted(Exception):  # noqa: N818 - not an error
-    """Ctrl-C during a command: `interrupted` and exit status 130."""
+    """Ctrl-C (`interrupted`, exit status 130) or SIGTERM (`terminated (SIGTERM)`, 143) during
+    a command; its argument is the KeyboardInterrupt (cli/signals.py)."""
 
 
 class VnavGroup(click.Group):
@@ -107,8 +108,8 @@ class VnavGroup(click.Group):
             error = click.ClickException(one_line(str(exc)))
             error.exit_code = exc.exit_code
             raise error from None
-        except KeyboardInterrupt:
-            raise CommandInterrupted from None  # click would print a blank line and "Aborted!"
+        except KeyboardInterrupt as exc:  # (or SIGTERM: signals.Terminated)
+            raise CommandInterrupted(exc) from None  # click would print "Aborted!"
         except click.ClickException as exc:
             exc.message = one_line(exc.message)  # a file name may hold a newline
             raise
@@ -168,6 +169,7 @@ def cli() -> None:
       2    bad usage or bad input: a missing file, an invalid plan, route file,
            baseline or PDB
       130  interrupted (Ctrl-C)
+      143  terminated (SIGTERM: kill, a service manager, a job scheduler)
     """
 
 
@@ -175,17 +177,21 @@ _WRITE_ERRNOS = (errno.ENOSPC, errno.EPIPE, errno.EFBIG, errno.EIO, errno.EBADF,
 
 
 def main() -> None:
-    """Entry point of the console script: Ctrl-C at any moment is `interrupted`, exit 130."""
+    """Entry point of the console script: Ctrl-C at any moment is `interrupted`, exit 130, and
+    SIGTERM `terminated (SIGTERM)`, exit 143, each after the same cleanup (cli/signals.py)."""
+    from vnav_cli.cli.signals import stop_status, stopped_by, terminate_as_interrupt
     from vnav_cli.cli.stdout import ClosedPipe, flush_stdout
 
     code: int | str | None = 0
     try:
         # standalone_mode=False: click would turn Ctrl-C into "Aborted!" and exit status 1.
-        returned = cli.main(prog_name="vnav", standalone_mode=False)
+        with terminate_as_interrupt():
+            returned = cli.main(prog_name="vnav", standalone_mode=False)
         code = returned if isinstance(returned, int) else 0
-    except (KeyboardInterrupt, CommandInterrupted, click.exceptions.Abort):
-        click.echo("interrupted", err=True)
-        code = 130
+    except (KeyboardInterrupt, CommandInterrupted, click.exceptions.Abort) as exc:
+        cause = exc.args[0] if isinstance(exc, CommandInterrupted) and exc.args else exc
+        click.echo(stopped_by(cause), err=True)
+        code = stop_status(cause)
     except ClosedPipe:  # the reader of a pipe has what it wanted (`vnav pdb list | head -1`)
         code = 0
     except click.ClickException as exc:

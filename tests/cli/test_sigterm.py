@@ -1,0 +1,95 @@
+"""SIGTERM stops any command as Ctrl-C does (vnav_cli/cli/signals.py): one line, `terminated
+(SIGTERM)`, exit status 143, after the same cleanup. Python's default ended the process at once,
+silently, with whatever it had started left behind (only `vnav batch` handled it).
+
+The subprocess test runs vnav through its real entry point; its timeout only bounds a hang.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from tests.conftest import skip_unless_ci
+from vnav_cli.cli.signals import (
+    Terminated,
+    cleanup_uninterrupted,
+    stop_status,
+    stopped_by,
+    terminate_as_interrupt,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_sigterm_within_raises_terminated_and_the_handler_is_restored_after() -> None:
+    before = signal.getsignal(signal.SIGTERM)
+    with pytest.raises(Terminated) as caught, terminate_as_interrupt():
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(1.0)  # (the handler runs at the next bytecode)
+    assert isinstance(caught.value, KeyboardInterrupt)
+    assert stopped_by(caught.value) == "terminated (SIGTERM)" and stop_status(caught.value) == 143
+    assert stopped_by(KeyboardInterrupt()) == "interrupted"
+    assert stop_status(KeyboardInterrupt()) == 130
+    assert signal.getsignal(signal.SIGTERM) is before
+
+
+def test_a_cleanup_is_not_interrupted_and_the_handlers_come_back() -> None:
+    """A batch's cleanup ignored SIGINT and SIGTERM and left them ignored: a program (or pytest)
+    that had called vnav in-process could no longer be stopped by either."""
+    before = (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM))
+    with cleanup_uninterrupted():
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_IGN
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("validate", ROOT / "flightplans" / "a320-lfpg-lemd-steps.yaml"),
+        ("pdb", "build", "--aircraft", "E190", "-o", "{tmp}/E190", "--jobs", "2"),  # a pool
+    ],
+)
+def test_sigterm_stops_a_command_in_one_line_with_status_143(
+    args: tuple[object, ...], tmp_path: Path
+) -> None:
+    if args[0] == "pdb" and importlib.util.find_spec("openap") is None:
+        skip_unless_ci("needs the model extra (openap): pip install -e '.[model]'")
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    command = [sys.executable, "-m", "vnav_cli", *(str(a).format(tmp=tmp_path) for a in args)]
+    proc = subprocess.Popen(
+        command,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        start_new_session=True,  # its own process group: any worker left is found by it
+    )
+    time.sleep(2.5)  # into the reference simulation, or the build (seconds each)
+    proc.send_signal(signal.SIGTERM)  # the main process only, as `kill PID` does
+    try:
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    text = err.decode()
+    if proc.returncode == 0:  # finished before the signal: nothing to check
+        return
+    assert proc.returncode == 143, (proc.returncode, text)
+    assert "Traceback" not in text and "Exception ignored" not in text, text
+    assert text.splitlines()[-1:] == ["terminated (SIGTERM)"], text
+    deadline = time.monotonic() + 10
+    while True:  # no worker outlives the command
+        try:
+            os.killpg(proc.pid, 0)
+        except ProcessLookupError:
+            break
+        assert time.monotonic() < deadline, "a worker outlived the command"
+        time.sleep(0.05)
