@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import pytest
 from click.testing import CliRunner
@@ -145,3 +146,49 @@ def test_a_kept_row_with_a_status_vnav_does_not_write_is_refused(
     code, err = resume(routes, template, target)
     assert code == 2 and "cannot resume: row 2's status and error are not" in err, err
     assert not target.exists()
+
+
+@pytest.mark.parametrize(
+    ("edit", "why"),
+    [
+        (lambda line: b"garbage", "the line does not start with a row number: b'garbage\\n'"),
+        (lambda line: b"", "the line does not start with a row number: b'\\n'"),
+        (lambda line: line.split(b",", 1)[0] + b',"CYUL', "the line is not a CSV row"),
+        (lambda line: line.split(b",", 1)[0] + b",x", "the line has 2 cells; this batch's rows"),
+        (lambda line: line + b"\r", "the line ends in \\r\\n, which vnav does not write"),
+        (lambda line: line.replace(b"3,", b"4,", 1), "row 4 follows row 2"),
+    ],
+    ids=["garbage", "blank", "quote", "cells", "crlf", "order"],
+)
+def test_a_malformed_line_is_named_by_its_line(
+    interrupted: tuple[Path, Path, Path], edit: Any, why: str
+) -> None:
+    """A malformed line of the partial file was named without its line ('results.csv.partial:
+    cannot resume: a line has not this batch's columns'; an unclosed quote read as cells), a
+    line ending in \\r\\n resumed: each names the partial file and the line."""
+    routes, template, target = interrupted
+    partial = Path(f"{target}.partial")
+    lines = partial.read_bytes().split(b"\n")
+    assert len(lines) > 5 and lines[3].startswith(b"3,")
+    lines[3] = edit(lines[3])
+    partial.write_bytes(b"\n".join(lines))
+    code, err = resume(routes, template, target)
+    assert code == 2 and err.startswith(f"Error: {partial}:4: cannot resume: {why}"), err
+    assert len(err.splitlines()) == 1 and not target.exists()
+
+
+def test_a_malformed_json_line_is_named_by_its_line(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    routes = _many_routes(tmp_path)
+    target = tmp_path / "results.jsonl"
+    with monkeypatch.context() as patch:
+        _interrupt_after(patch, 5)
+        code, _, _ = run("batch", routes, "-o", target, *OPTIONS)
+    assert code == 130
+    partial = Path(f"{target}.partial")
+    lines = partial.read_bytes().split(b"\n")
+    lines[2] = b'{"row": 3, "name": broken'
+    partial.write_bytes(b"\n".join(lines))
+    code, _, err = run("batch", routes, "-o", target, "--resume", *OPTIONS)
+    assert code == 2 and err.startswith(f"Error: {partial}:3: cannot resume: the line is not JSON")

@@ -156,79 +156,95 @@ class PartialFile:
     # --- resuming ------------------------------------------------------------------------------
 
     def _continue(self, fd: int, expected: Expected) -> None:
-        """Keep the whole routes of the partial file, before the last one; check each of them."""
+        """Keep the whole routes of the partial file, before the last one; check each of them.
+
+        A line that is not one vnav writes is refused naming the partial file and its line.
+        """
         head = header_text(self.names, self.fmt).encode("utf-8")
         pattern = _JSON_ROW if self.fmt == "json" else _CSV_ROW
         keep = offset = 0
+        number = 0  # the line's, in the partial file
         current: tuple[int, str, str | None] | None = None
         with open(os.dup(fd), "rb") as stream:
             stream.seek(0)
             if head:
                 first = stream.readline()
+                number = 1
                 if first != head:
-                    self._mismatch("its header is not this batch's")
+                    self._mismatch("its header is not this batch's", 1)
                 keep = offset = len(first)
             for line in stream:
+                number += 1
                 if not line.endswith(b"\n"):
                     break  # cut short by the interruption
                 match = pattern.match(line)
                 if match is None:
-                    self._mismatch(f"a line does not start with a row number: {line[:40]!r}")
+                    self._mismatch(
+                        f"the line does not start with a row number: {line[:40]!r}", number
+                    )
+                if b"\r" in line:  # (vnav escapes line breaks in cells; it ends lines with \n)
+                    self._mismatch("the line ends in \\r\\n, which vnav does not write", number)
                 row = int(match.group(1))
                 if current is None or row != current[0]:
                     if row != self.done + (current is not None) + 1:
-                        self._mismatch(f"row {row} follows row {self.done + 1}")
+                        self._mismatch(f"row {row} follows row {self.done + 1}", number)
                     if current is not None:
                         self.tally.count(*current)
                         self.done += 1
                     keep = offset
-                    current = (row, *self._status(row, line))
-                self._check_inputs(row, line, expected)
+                    current = (row, *self._status(row, line, number))
+                self._check_inputs(row, line, expected, number)
                 offset += len(line)
         # The last route found may be missing phases or be cut short: it is costed again.
         os.ftruncate(fd, keep)
 
-    def _cells(self, line: bytes) -> dict[str, Any]:
+    def _cells(self, line: bytes, number: int) -> dict[str, Any]:
         text = line.decode("utf-8", errors="replace")
         if self.fmt == "json":
             try:
                 data = json.loads(text)
             except ValueError:
-                self._mismatch("a line is not JSON")
+                self._mismatch("the line is not JSON", number)
             if not isinstance(data, dict) or list(data) != self.names:
-                self._mismatch("its columns are not this batch's")
+                self._mismatch("the line has not this batch's columns", number)
             return data
-        cells = next(csv.reader([text]))
+        try:
+            cells = next(csv.reader([text], strict=True))
+        except csv.Error:  # a quote not closed, a NUL byte
+            self._mismatch("the line is not a CSV row", number)
         if len(cells) != len(self.names):
-            self._mismatch("a line has not this batch's columns")
+            self._mismatch(
+                f"the line has {len(cells)} cells; this batch's rows have {len(self.names)}", number
+            )
         return dict(zip(self.names, cells, strict=True))
 
-    def _status(self, row: int, line: bytes) -> tuple[str, str | None]:
-        cells = self._cells(line)
+    def _status(self, row: int, line: bytes, number: int) -> tuple[str, str | None]:
+        cells = self._cells(line, number)
         status, error = cells["status"], cells["error"] or None
         # What vnav writes: ok without a reason, or error with one.
         if (status, error is None) not in (("ok", True), ("error", False)) or not isinstance(
             error, str | None
         ):
-            self._mismatch(f"row {row}'s status and error are not those of a costed route")
+            self._mismatch(f"row {row}'s status and error are not those of a costed route", number)
         return status, error
 
-    def _check_inputs(self, row: int, line: bytes, expected: Expected) -> None:
+    def _check_inputs(self, row: int, line: bytes, expected: Expected, number: int) -> None:
         inputs = expected(row)
         if inputs is None:
-            self._mismatch(f"it holds row {row}, beyond the routes of the route file")
-        kept = self._cells(line)
+            self._mismatch(f"it holds row {row}, beyond the routes of the route file", number)
+        kept = self._cells(line, number)
         # The inputs as written, then read back: the same types as the kept cells.
         padded = {**dict.fromkeys(self.names), **inputs}
-        written = self._cells(format_rows([padded], self.fmt).encode("utf-8"))
+        written = self._cells(format_rows([padded], self.fmt).encode("utf-8"), number)
         for key, value in inputs.items():
             # A cell the route leaves empty holds the value flown (the template's, a default).
             if value is not None and kept[key] != written[key]:
-                self._mismatch(f"row {row}'s {key} is not the route file's")
+                self._mismatch(f"row {row}'s {key} is not the route file's", number)
 
-    def _mismatch(self, why: str) -> NoReturn:
+    def _mismatch(self, why: str, line: int | None = None) -> NoReturn:
+        where = show(self.partial) if line is None else f"{show(self.partial)}:{line}"
         raise BatchError(
-            f"{show(self.partial)}: cannot resume: {why}; run the same command as the interrupted "
+            f"{where}: cannot resume: {why}; run the same command as the interrupted "
             "run, or delete the file to start again"
         )
 
