@@ -293,3 +293,62 @@ def test_a_header_the_file_cannot_mean_is_named_briefly(
     code, _, err = run("batch", str(path), "-q", "-j", "1")
     assert code == 2 and err.startswith(f"Error: {path}:1: {message}"), err
     assert len(err) < 600
+
+
+BROKEN_LINES = {
+    "quote": ('CYUL,"CYYZ,E190,45000', "a quoted cell that starts on this line is never closed"),
+    "after quote": ('CYUL,"CY"YZ,E190,45000', 'a cell goes on after its closing "'),
+    "huge cell": (
+        "CYUL," + "x" * 200_000 + ",E190,45000",
+        "a cell of more than 131,072 characters",
+    ),
+}
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+@pytest.mark.parametrize("broken", sorted(BROKEN_LINES))
+def test_a_csv_error_part_way_leaves_no_partial_file(
+    tmp_path: Path, broken: str, jobs: str
+) -> None:
+    """A line that breaks the CSV rules on line 2,002 of 3,001 stopped the batch with 'the
+    results so far are in out.csv.partial (--resume)' and left the partial file and its inputs
+    record: the file must change to get past the line, and --resume refuses a changed route
+    file. They are removed now, and the message says to fix the file and run again; the -o
+    target is left as it was."""
+    line, reason = BROKEN_LINES[broken]
+    rows = ["CYUL,CYYZ,E190,45000"] * 3000
+    rows[2000] = line
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\n" + "\n".join(rows) + "\n")
+    target = tmp_path / "out.csv"
+    target.write_text("an earlier run's results\n")
+    code, _, err = run("batch", str(routes), "-q", "-j", jobs, "-o", str(target))
+    assert code == 2, err
+    assert err.startswith(f"Error: {routes}:2002: cannot read the CSV file: {reason}"), err
+    assert err.endswith("; fix it and run the batch again (the results so far are not kept)\n")
+    assert len(err.splitlines()) == 1 and "resume" not in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.csv", "routes.csv"]
+    assert target.read_text() == "an earlier run's results\n"
+
+
+def test_a_csv_error_part_way_of_a_resumed_run_leaves_no_partial_file(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The run resumed from a partial file meets the line too: neither run could ever finish
+    with this route file, so the partial file goes as well (not offered to --resume again)."""
+    from tests.batch.test_batch_cli import _interrupt_after
+
+    rows = ["CYUL,CYYZ,E190,45000"] * 40
+    rows[30] = 'CYUL,"CYYZ,E190,45000'
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\n" + "\n".join(rows) + "\n")
+    target = tmp_path / "out.csv"
+    options = ["-q", "-j", "1", "--chunk-rows", "4", "-o", str(target)]
+    with monkeypatch.context() as patch:
+        _interrupt_after(patch, 3)
+        code, _, err = run("batch", str(routes), *options)
+    assert code == 130 and Path(f"{target}.partial").exists(), err
+    code, _, err = run("batch", str(routes), *options, "--resume")
+    assert code == 2 and err.startswith(f"Error: {routes}:32: cannot read the CSV file"), err
+    assert "not kept" in err and "resume" not in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]

@@ -287,6 +287,20 @@ class PartialFile:
         except OSError:
             return False
 
+    def discard(self) -> bool:
+        """Close, and remove the partial file and its inputs record (still locked while they go:
+        no other run can start on them); True when there was one (not a target written
+        directly). For a run that --resume cannot continue, as one stopped by its route file."""
+        if self.direct:
+            self.close()
+            return False
+        for path in (self.partial, self.inputs):
+            if path is not None:
+                with contextlib.suppress(OSError):
+                    path.unlink()
+        self.close()
+        return True
+
     def close(self) -> None:
         """Close without renaming: the partial file stays for --resume."""
         if not self._stream.closed:

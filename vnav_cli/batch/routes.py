@@ -39,6 +39,11 @@ class BatchError(VnavError):
     """A route file or template that cannot be used at all (the batch does not start)."""
 
 
+class RouteFileError(BatchError):
+    """A route file that cannot be read on, part-way (a CSV line that breaks the CSV rules): the
+    batch stops, and what it wrote cannot be resumed, since the file must change."""
+
+
 class BatchWriteError(BatchError):
     """The results could not be written (full disk, file-size limit): the work ran."""
 
@@ -396,7 +401,9 @@ class RouteFile:
                     yield _csv_row(self.source, header, cells, row, line)
             except csv.Error as exc:
                 where = f"{self.source}:{previous_line + 1}"
-                raise BatchError(f"{where}: cannot read the CSV file: {_csv_reason(exc)}") from None
+                raise RouteFileError(
+                    f"{where}: cannot read the CSV file: {_csv_reason(exc)}"
+                ) from None
 
 
 #: What the csv module's strict errors mean for the one who wrote the file: a loose reader would
@@ -412,6 +419,9 @@ _CSV_REASONS = {
 
 
 def _csv_reason(exc: csv.Error) -> str:
+    limit = csv.field_size_limit()
+    if str(exc) == f"field larger than field limit ({limit})":
+        return f"a cell of more than {limit:,} characters (a quote that is never closed?)"
     return _CSV_REASONS.get(str(exc), str(exc))
 
 

@@ -141,7 +141,14 @@ def _batch(
     from vnav_cli.batch.fingerprint import fingerprint
     from vnav_cli.batch.output import Tally, header, header_text
     from vnav_cli.batch.partial import INPUTS_SUFFIX, PARTIAL_SUFFIX, PartialFile, iter_expected
-    from vnav_cli.batch.routes import BatchError, RouteFile, Template, read_template, readable
+    from vnav_cli.batch.routes import (
+        BatchError,
+        RouteFile,
+        RouteFileError,
+        Template,
+        read_template,
+        readable,
+    )
     from vnav_cli.batch.runner import Plan, dask_connection, run
     from vnav_cli.cli.stdout import emit
     from vnav_cli.outputs import refuse_inputs, through_links
@@ -246,6 +253,15 @@ def _batch(
             where = f"; continue with --resume (kept in {sink.partial})"
         click.echo(show(f"{_stopped_by(exc)}{where}"), err=True)
         sys.exit(_status(exc))
+    except RouteFileError as exc:  # a CSV line part-way through that cannot be read
+        # The route file must change before a run can get past it, and --resume continues only
+        # the run of an unchanged one: the partial file could never be continued.
+        if bar is not None:
+            bar.close()
+        removed = ""
+        if sink is not None and sink.discard():
+            removed = "; fix it and run the batch again (the results so far are not kept)"
+        raise type(exc)(f"{exc}{removed}") from None
     except BatchError as exc:
         _stop(sink, bar)
         # Only a partial file of this run's that --resume can continue is worth naming: not
