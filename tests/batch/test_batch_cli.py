@@ -11,6 +11,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 from click.testing import CliRunner
@@ -501,3 +502,40 @@ def test_rows_show_the_aircraft_defaults_flown(tmp_path: Path) -> None:
     # pdb/E190/aircraft.yaml's defaults: 36,000 ft, M0.78 in climb; the plan's defaults: CI 0
     assert (row["cruise_altitude_ft"], row["climb_mach"], row["cost_index"]) == (36000, 0.78, 0)
     assert row["weight_kg"] == 45000 and row["low_ias_kt"] == 250  # numbers, given or flown
+
+
+@pytest.mark.parametrize(
+    ("routes", "options", "processes"),
+    [
+        (2, ["--jobs", "256"], 2),
+        (1, ["--jobs", "8"], 1),
+        (5, ["--jobs", "8", "--chunk-rows", "2"], 3),
+        (6, ["--jobs", "8", "--optimize", "--steps", "none"], 6),
+    ],
+    ids=["two routes", "one route", "chunk rows", "optimize"],
+)
+def test_no_more_processes_than_chunks(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, routes: int, options: list[str], processes: int
+) -> None:
+    """--jobs 256 over 2 routes started 256 worker processes (each loading its PDB, pyproj and
+    the airports: 41 s on 2 cores) for 2 chunks: the pool has no more processes than the
+    routes make chunks, and the results are those of --jobs 1."""
+    import concurrent.futures
+
+    sizes = []
+    real = concurrent.futures.ProcessPoolExecutor
+
+    def recorded(*args: Any, **kwargs: Any) -> Any:
+        sizes.append(kwargs["max_workers"])
+        # (a pool of a few, whatever was asked: a regression must not fork 256 processes here)
+        return real(*args, **{**kwargs, "max_workers": min(kwargs["max_workers"], 4)})
+
+    monkeypatch.setattr(concurrent.futures, "ProcessPoolExecutor", recorded)
+    body = "".join(["CYUL,CYYZ,E190,45000\n", "LFPG,LEMD,A320,70000\n"] * 3)
+    text = "origin,destination,aircraft,weight_kg\n" + "".join(body.splitlines(True)[:routes])
+    path = write(tmp_path / "routes.csv", text)
+    code, out, err = run("batch", str(path), "-q", *options)
+    assert sizes == [processes], (sizes, err)
+    jobs = options.index("--jobs")
+    alone = run("batch", str(path), "-q", *options[:jobs], "--jobs", "1", *options[jobs + 2 :])
+    assert (code, out) == alone[:2], err

@@ -83,6 +83,17 @@ def chunk_rows_for(routes: int, workers: int) -> int:
     return min(MAX_CHUNK_ROWS, max(min(MIN_CHUNK_ROWS, per_worker), share))
 
 
+def pool_processes(plan: Plan, routes: int | None, optimize: bool = False) -> int:
+    """The processes worth starting for about `routes` (None: not known): plan.jobs, but no
+    more than the chunks the routes make (--jobs 256 over 2 routes: 2)."""
+    if routes is None:
+        return plan.jobs
+    size = plan.chunk_rows or chunk_rows_for(routes, min(plan.jobs, max(1, routes)))
+    if optimize and not plan.chunk_rows:
+        size = min(size, MAX_OPTIMIZE_CHUNK_ROWS)
+    return max(1, min(plan.jobs, -(-routes // size)))
+
+
 def chunks(rows: Iterable[RouteRow], size: int, skip: int = 0) -> Iterator[list[RouteRow]]:
     """The rows in lists of `size`, after the first `skip` (routes a resumed run already has)."""
     it = itertools.islice(iter(rows), skip, None)
@@ -277,7 +288,9 @@ def run(
     """
     tally = tally if tally is not None else Tally()
     done = skip
-    with _executor(job, plan, fmt, client) as (submit, workers):
+    remaining = None if total is None else max(0, total - skip)
+    processes = pool_processes(plan, remaining, job.optimize is not None)
+    with _executor(job, plan, fmt, client, processes) as (submit, workers):
         if plan.chunk_rows:
             size = plan.chunk_rows
         else:
@@ -362,10 +375,11 @@ def _pool_worker(job: BatchJob) -> None:
 
 @contextmanager
 def _executor(
-    job: BatchJob, plan: Plan, fmt: str, client: Any = None
+    job: BatchJob, plan: Plan, fmt: str, client: Any = None, processes: int | None = None
 ) -> Iterator[tuple[Submit, int]]:
     """(submit, workers) for the plan's way of costing, cleaned up on leaving (`client`: the Dask
-    client of plan.scheduler, when connected already; its caller closes it)."""
+    client of plan.scheduler, when connected already; its caller closes it; `processes`: the
+    size of a local pool, at most plan.jobs, which it is by default)."""
     if plan.scheduler is not None:
         with contextlib.ExitStack() as stack:
             if client is None:
@@ -383,7 +397,8 @@ def _executor(
         return
     from concurrent.futures import ProcessPoolExecutor
 
-    pool = ProcessPoolExecutor(max_workers=plan.jobs, initializer=_pool_worker, initargs=(job,))
+    processes = plan.jobs if processes is None else min(processes, plan.jobs)
+    pool = ProcessPoolExecutor(max_workers=processes, initializer=_pool_worker, initargs=(job,))
 
     def submit_local(chunk: list[RouteRow]) -> _Future:
         return _PoolFuture(pool.submit(formatted_chunk, chunk, job, fmt))
@@ -393,7 +408,7 @@ def _executor(
         # while this process reads the routes of the first chunk. (Inside the try: a Ctrl-C or
         # SIGTERM while they start must terminate them too.)
         pool.submit(int)
-        yield submit_local, plan.jobs
+        yield submit_local, processes
     except BaseException:
         _stop_pool(pool)  # interrupted or failed: finish no chunk
         raise
