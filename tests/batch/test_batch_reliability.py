@@ -26,6 +26,7 @@ from tests.conftest import skip_unless_ci
 
 ROOT = Path(__file__).resolve().parents[2]
 HANG_S = 60
+N_ROUTES = 20_000
 ROUTES = "origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\nLFPG,LEMD,A320,70000\n"
 
 
@@ -144,7 +145,9 @@ def many(tmp_path_factory: pytest.TempPathFactory) -> tuple[bytes, Path]:
     folder = tmp_path_factory.mktemp("sigterm")
     template = folder / "tpl.yaml"
     template.write_text("aircraft: E190\n")
-    return b"origin,destination,weight_kg\n" + b"CYUL,CYYZ,45000\n" * 3000, template
+    # Enough routes that a SIGTERM sent once the first rows are written lands before the end
+    # (3,000 were done in half a second on a quiet machine, and the test then checked nothing).
+    return b"origin,destination,weight_kg\n" + b"CYUL,CYYZ,45000\n" * N_ROUTES, template
 
 
 def _group_gone(pgid: int, within_s: float) -> bool:
@@ -210,6 +213,7 @@ def test_sigterm_stops_a_batch_as_ctrl_c_does(
     assert workers_gone, f"pool workers left running after SIGTERM at {moment}: {message}"
     assert not list(tmp.iterdir()), list(tmp.iterdir())  # no vnav-routes-* copy left
     if proc.returncode == 0:  # finished before the signal came: nothing more to check
+        assert moment != "costing", "the batch ended before the SIGTERM sent while it costed"
         return
     if proc.returncode == -signal.SIGTERM:  # still starting Python: vnav had not yet begun
         assert not target.exists() and not partial.exists()
@@ -225,7 +229,7 @@ def test_sigterm_stops_a_batch_as_ctrl_c_does(
         resumed = vnav("batch", "-", "-t", template, "-j", "1", "-q", "-o", target, "--resume",
                        input=text, env={"TMPDIR": str(tmp)})  # fmt: skip
         assert resumed.returncode == 0, resumed.stderr.decode()
-        assert target.read_bytes().count(b"\n") == 3001
+        assert target.read_bytes().count(b"\n") == N_ROUTES + 1
 
 
 def test_sigterm_to_the_whole_process_group_stops_the_batch(
@@ -262,8 +266,7 @@ def test_sigterm_to_the_whole_process_group_stops_the_batch(
         proc.wait()
     message = err.decode()
     assert workers_gone, message
-    if proc.returncode == 0:
-        return
+    assert proc.returncode != 0, "the batch ended before the SIGTERM sent while it costed"
     assert proc.returncode == 143, message
     assert "Traceback" not in message and "Exception ignored" not in message, message
     assert len(message.splitlines()) == 1 and message.startswith("terminated"), message
@@ -378,3 +381,24 @@ def test_a_bad_scheduler_leaves_the_partial_file_to_resume_as_it_was(
     one_line(vnav("batch", routes, "-j", "1", "--scheduler", address, "-o", target, "--resume"), 2)
     assert (partial.read_bytes(), inputs.read_bytes()) == kept
     assert not target.exists()
+
+
+def test_an_interrupted_batch_in_process_leaves_the_signal_handlers_as_they_were(
+    routes: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A batch stopped by Ctrl-C ignored SIGINT and SIGTERM for its cleanup and left them
+    ignored: a program (or pytest) that called vnav in-process could no longer be stopped."""
+    from click.testing import CliRunner
+
+    from vnav_cli.batch import runner
+    from vnav_cli.cli.main import cli
+
+    def interrupted(*_args: object, **_kwargs: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(runner, "run", interrupted)
+    before = (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM))
+    result = CliRunner().invoke(cli, ["batch", str(routes), "-o", str(tmp_path / "out.csv")])
+    assert result.exit_code == 130, result.output
+    assert "interrupted" in result.stderr
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before

@@ -53,7 +53,9 @@ def test_ctrl_c_during_start_up_stops_the_batch(big: tuple[Path, Path], wait_s: 
     text = err.decode()
     if proc.returncode == 0:  # finished before the signal came: nothing to check
         return
-    assert proc.returncode == 130, text
+    # 130, or ended by the SIGINT itself (-2) when it came while Python was still starting: a
+    # shell reports both as 130, and the line below is vnav's all the same.
+    assert proc.returncode in (130, -signal.SIGINT), text
     assert "Traceback" not in text and "Exception ignored" not in text, text
     assert len(text.splitlines()) == 1 and text.startswith("interrupted"), text
     assert not target.exists()

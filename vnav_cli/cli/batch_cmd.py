@@ -4,13 +4,9 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import signal
 import sys
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
-from types import FrameType
 from typing import TYPE_CHECKING, Any
 
 import click
@@ -21,6 +17,12 @@ from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
 from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
 from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
+from vnav_cli.cli.signals import (
+    cleanup_uninterrupted,
+    stop_status,
+    stopped_by,
+    terminate_as_interrupt,
+)
 from vnav_cli.cli.stdout import output_format, stdout_if_dash
 from vnav_cli.outputs import show
 
@@ -116,8 +118,9 @@ def batch(**options: Any) -> None:
       vnav batch departures.csv --weather era5.nc -o results.csv   # a departure_time column
       vnav batch routes.csv --optimize --ci 1800 --steps none -o optima.csv
     """
-    # SIGTERM (`kill`, a service manager, a job scheduler) stops a batch as Ctrl-C does.
-    with _terminate_as_interrupt():
+    # SIGTERM (`kill`, a service manager, a job scheduler) stops a batch as Ctrl-C does, as it
+    # stops every command (cli/signals.py; here too when vnav is called in-process).
+    with terminate_as_interrupt():
         _batch(**options)
 
 
@@ -242,17 +245,17 @@ def _batch(
     started = time.monotonic()
     try:
         run(route_file.rows(), job, fmt, write, plan, skip, tally, bar, total, client)
-    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (Terminated)
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (signals.Terminated)
         # Stopping takes well under a second (the workers are terminated): a second Ctrl-C, or
-        # the one a terminal sends to the whole process group, must not interrupt the cleanup.
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        _stop(sink, bar)
-        where = ""
-        if sink is not None and sink.resumable():
-            where = f"; continue with --resume (kept in {sink.partial})"
-        click.echo(show(f"{_stopped_by(exc)}{where}"), err=True)
-        sys.exit(_status(exc))
+        # the one a terminal sends to the whole process group, must not interrupt the cleanup
+        # (and the handlers are as they were after it: vnav may run in a program's process).
+        with cleanup_uninterrupted():
+            _stop(sink, bar)
+            where = ""
+            if sink is not None and sink.resumable():
+                where = f"; continue with --resume (kept in {sink.partial})"
+            click.echo(show(f"{stopped_by(exc)}{where}"), err=True)
+        sys.exit(stop_status(exc))
     except RouteFileError as exc:  # a CSV line part-way through that cannot be read
         # The route file must change before a run can get past it, and --resume continues only
         # the run of an unchanged one: the partial file could never be continued.
@@ -282,54 +285,6 @@ def _batch(
         _summary(tally, skip, elapsed, output, "routes" if optimize else "flights")
     if tally.errors:
         sys.exit(1)
-
-
-class Terminated(KeyboardInterrupt):
-    """A SIGTERM, which stops a batch as Ctrl-C does; its exit status is 128 + the signal."""
-
-    def __init__(self, signum: int) -> None:
-        super().__init__(signum)
-        self.signum = signum
-
-
-def _stopped_by(exc: BaseException) -> str:
-    return "terminated (SIGTERM)" if isinstance(exc, Terminated) else "interrupted"
-
-
-def _status(exc: BaseException) -> int:
-    return 128 + exc.signum if isinstance(exc, Terminated) else 130
-
-
-@contextmanager
-def _terminate_as_interrupt() -> Iterator[None]:
-    """SIGTERM raises Terminated (a KeyboardInterrupt) in this process while the batch runs, so
-    that it stops as Ctrl-C stops it: pool workers terminated, the partial file kept, a route
-    file copied from a pipe removed; exit status 143. A SIGTERM before the costing started
-    (reading the routes) ends the command with the same line and status."""
-    main_pid = os.getpid()
-
-    def on_sigterm(signum: int, _frame: FrameType | None) -> None:
-        if os.getpid() != main_pid:  # a pool worker forked before its initializer reset this
-            signal.signal(signum, signal.SIG_DFL)
-            os.kill(os.getpid(), signum)
-            return
-        signal.signal(signum, signal.SIG_IGN)  # a second one must not interrupt the cleanup
-        raise Terminated(signum)
-
-    try:
-        previous = signal.signal(signal.SIGTERM, on_sigterm)
-    except ValueError:  # not the main thread (vnav called from a program's thread): as it was
-        yield
-        return
-    try:
-        yield
-    except Terminated as exc:
-        signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        click.echo(show(_stopped_by(exc)), err=True)
-        sys.exit(_status(exc))
-    finally:
-        if signal.getsignal(signal.SIGTERM) is on_sigterm:
-            signal.signal(signal.SIGTERM, previous)
 
 
 def _stop(sink: PartialFile | None, bar: Progress | None) -> None:
