@@ -81,3 +81,26 @@ def test_a_weather_key_naming_a_folder_is_refused(tmp_path: Path) -> None:
     code, out, err = run("cost", plan)
     assert code != 0 and out == "" and "Traceback" not in err, (code, out, err)
     assert "p.yaml:6: weather: 'field.nc/.' names a folder; give a NetCDF or GRIB2 file" in err
+
+
+@pytest.mark.parametrize("kind", ["device", "fifo"])
+def test_batch_weather_that_is_not_a_regular_file_is_a_usage_error(
+    tmp_path: Path, kind: str
+) -> None:
+    """`--weather /dev/zero` started the batch and gave every row 'not a regular file' (exit 1);
+    a folder was refused at once (exit 2). Now a device or FIFO is refused as the folder is,
+    before anything is written."""
+    import os
+
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\n")
+    if kind == "device":
+        field = "/dev/zero"
+    else:
+        field = str(tmp_path / "fifo")
+        os.mkfifo(field)
+    code, out, err = run("batch", routes, "--weather", field, "-o", tmp_path / "out.csv")
+    assert_usage_error(code, out, err, "--weather", "is not a regular file")
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        ["routes.csv", *(["fifo"] if kind == "fifo" else [])]
+    )

@@ -74,7 +74,7 @@ if TYPE_CHECKING:
 @click.option(
     "--weather",
     "weather_path",
-    type=FilePath(exists=True, dir_okay=False, path_type=Path),
+    type=FilePath(exists=True, dir_okay=False, path_type=Path, regular=True),
     help="A weather field (ERA5 NetCDF, GFS GRIB2; weather extra) every route flies, from its "
     "departure_time column. See docs/weather.md.",
 )

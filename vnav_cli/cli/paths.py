@@ -15,7 +15,15 @@ import click
 
 
 class FilePath(click.Path):
-    """click.Path that refuses an empty name instead of reading it as the current folder."""
+    """click.Path that refuses an empty name instead of reading it as the current folder.
+
+    `regular=True`: an existing file that is not a regular file (a device, FIFO or socket) is
+    refused too, for a file read more than once or at random (a weather field: /dev/zero would
+    be read for ever, a FIFO's open wait for a writer), before any work starts."""
+
+    def __init__(self, *args: Any, regular: bool = False, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.regular = regular
 
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
         if isinstance(value, str) and value == "":
@@ -29,7 +37,21 @@ class FilePath(click.Path):
                 # pathlib drops the slash: `-o out/` (or `out/.`) would write a file named `out`
                 how = "ends in a slash" if value.endswith(("/", os.sep)) else "ends in . or .."
                 self.fail(f"{value!r} {how}, which names a folder; give a file", param, ctx)
-        return super().convert(value, param, ctx)
+        converted = super().convert(value, param, ctx)
+        if self.regular and value != "-":
+            import stat
+
+            try:
+                mode = os.stat(value).st_mode
+            except OSError:  # (missing: click.Path said so if it must exist)
+                return converted
+            if not stat.S_ISREG(mode) and not stat.S_ISDIR(mode):
+                self.fail(
+                    f"{value!r} is not a regular file (a device, FIFO or socket); give a file",
+                    param,
+                    ctx,
+                )
+        return converted
 
     def _kind(self) -> str:
         if not self.dir_okay:
