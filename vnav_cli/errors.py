@@ -16,12 +16,30 @@ _BOMS = (
 )  # fmt: skip
 
 
+#: Without a byte-order mark: (encoding, bytes a character, the one of them that is not NUL)
+#: for text of Latin letters, whose every character then has NUL bytes beside it.
+_NUL_LANES = (("UTF-32", 4, 0), ("UTF-32", 4, 3), ("UTF-16", 2, 0), ("UTF-16", 2, 1))
+
+
 def encoding_hint(data: bytes) -> str:
-    """For bytes that are not UTF-8: "; it is UTF-16 text (...): save it as UTF-8" when a
-    byte-order mark says which encoding they are, else ""."""
+    """For bytes that are not UTF-8 text (or hold NUL bytes): "; it is UTF-16 text (...): save
+    it as UTF-8" when a byte-order mark says which encoding they are, or when their first
+    characters have the NUL bytes beside them that UTF-16 or UTF-32 without a mark gives
+    (a NUL byte is UTF-8, so such text decodes, and said 'character #x0000 is not allowed' or
+    'binary data'); else ""."""
     for mark, name in _BOMS:
         if data.startswith(mark):
             return f"; it is {name} text (its byte-order mark says so): save it as UTF-8"
+    for name, width, lane in _NUL_LANES:
+        head = data[: min(len(data), 256) // width * width]
+        if len(head) < 4 * width:
+            continue
+        chars = head[lane::width]
+        if all(chars) and not any(b for i, b in enumerate(head) if i % width != lane):
+            return (
+                f"; it looks like {name} text without a byte-order mark (NUL bytes beside every "
+                "character): save it as UTF-8"
+            )
     return ""
 
 

@@ -23,7 +23,7 @@ from typing import Any
 
 import yaml
 
-from vnav_cli.errors import VnavError, one_line
+from vnav_cli.errors import VnavError, encoding_hint, one_line
 
 
 @dataclass(frozen=True)
@@ -193,6 +193,8 @@ def compose(text: str, source: str, rules: Rules) -> Node | None:
         line = text.count("\n", 0, exc.position) + 1
         column = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
         message = f"{rules.syntax}: character #x{exc.character:04x} is not allowed"
+        if exc.character == 0:  # UTF-16 or UTF-32 text without a byte-order mark, most often
+            message += encoding_hint(text[:256].encode("utf-8", "replace")) or " (binary data)"
         raise fail(line, column, message) from None
     except yaml.YAMLError as exc:
         raise fail(1, 1, f"{rules.syntax}: {' '.join(str(exc).split())}") from None

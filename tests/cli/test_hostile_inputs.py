@@ -502,3 +502,46 @@ def test_a_file_saved_as_utf_16_or_32_is_named_as_such(
     assert code == 2 and "Traceback" not in err
     name = encoding.upper()
     assert "not UTF-8 text" in err and f"; it is {name} text" in err and "save it as UTF-8" in err
+
+
+@pytest.mark.parametrize("encoding", ["utf-16-le", "utf-16-be", "utf-32-le", "utf-32-be"])
+@pytest.mark.parametrize("kind", ["plan", "baseline", "aircraft.yaml"])
+def test_a_file_saved_as_utf_16_or_32_without_a_mark_is_named_as_such(
+    tmp_path: Path, encoding: str, kind: str
+) -> None:
+    """Without a byte-order mark the bytes decode (a NUL byte is UTF-8), and the message was
+    'character #x0000 is not allowed': it now says what the NUL bytes beside every character
+    most likely are."""
+    import shutil
+
+    root = Path(__file__).resolve().parents[2]
+    plan = root / "flightplans" / "e190-cyul-cyvr-4.yaml"
+    if kind == "plan":
+        target = tmp_path / "plan.yaml"
+        args: tuple[object, ...] = ("cost", target)
+        source = plan
+    elif kind == "baseline":
+        target = tmp_path / "baseline.yml"
+        args = ("check", plan, "--baseline", target)
+        source = root / "flightplans" / "baseline.yml"
+    else:
+        shutil.copytree(root / "pdb" / "E190", tmp_path / "E190")
+        target = tmp_path / "E190" / "aircraft.yaml"
+        args = ("pdb", "check", tmp_path / "E190")
+        source = target
+    target.write_bytes(source.read_text(encoding="utf-8").encode(encoding))
+    code, _, err = run(*args)
+    assert code == 2 and "Traceback" not in err
+    name = encoding[:6].upper()
+    assert f"it looks like {name} text without a byte-order mark" in err, err
+    assert "save it as UTF-8" in err
+
+
+def test_a_nul_byte_in_a_plan_is_called_binary_data_not_a_mis_saved_encoding(
+    tmp_path: Path,
+) -> None:
+    target = tmp_path / "plan.yaml"
+    target.write_bytes(b"origin: CYUL\ndestination: CYOW\x00\n")
+    code, _, err = run("cost", target)
+    assert code == 2 and "Traceback" not in err
+    assert "plan.yaml:2" in err and "character #x0000 is not allowed (binary data)" in err, err
