@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 from collections.abc import Sequence
@@ -233,6 +234,99 @@ def test_a_nul_byte_after_the_first_block_of_a_stream_names_its_line(tmp_path: P
 
 ROUTE_TEXT = "origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\n"
 YAML_TEXT = "- {origin: CYUL, destination: CYYZ, aircraft: E190, weight_kg: 45000}\n"
+
+BLANK_REFUSED = (
+    "no route text in the first 8 MiB, only blank lines; a route file begins with its CSV header "
+    "(its first line) or its YAML list of plans"
+)
+
+
+class EndlessBlankLines(io.RawIOBase):
+    """`yes ''` as standard input: blank lines without end, and how many bytes were read."""
+
+    def __init__(self) -> None:
+        self.read_bytes = 0
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer: Any) -> int:
+        if self.read_bytes > 4 * MAX_YAML_BYTES:
+            raise AssertionError("read on past the bound")
+        buffer[:] = b"\n" * len(buffer)
+        self.read_bytes += len(buffer)
+        return len(buffer)
+
+
+def test_endless_blank_standard_input_is_refused_at_a_bound_in_bounded_memory(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """`yes '' | head -c 300000000 | vnav batch - ...` took 235 s and 625 MB before 'no header'
+    (what it read kept in one buffer, stripped again each block), an endless `yes ''` without
+    end: the copy keeps only its first byte that is not blank, and refuses after 8 MiB."""
+    import sys
+    import tracemalloc
+
+    from vnav_cli.batch import routes
+
+    raw = EndlessBlankLines()
+    monkeypatch.setattr(sys, "stdin", io.TextIOWrapper(io.BufferedReader(raw)))
+    tracemalloc.start()
+    try:
+        with pytest.raises(routes.BatchError) as refused:
+            routes._stdin_copy(tmp_path)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert str(refused.value) == f"<stdin>:1: {BLANK_REFUSED}"
+    assert raw.read_bytes <= MAX_YAML_BYTES + 2 * routes._COPY_BLOCK
+    assert peak < 4 * routes._COPY_BLOCK, peak  # a block or two, not what was read
+
+
+@pytest.mark.parametrize("how", ["stdin", "fifo"])
+def test_a_stream_of_only_blank_lines_is_refused_past_the_bound(tmp_path: Path, how: str) -> None:
+    data = b"\n \r\n\t\n" * (MAX_YAML_BYTES // 5 + 1000)
+    path = tmp_path / "blank.csv"
+    if how == "fifo":
+        import os
+        import threading
+
+        os.mkfifo(path)
+        threading.Thread(target=_write_some, args=(path, data), daemon=True).start()
+        result = CliRunner().invoke(cli, ["batch", str(path), "-q", "-j", "1"])
+    else:
+        result = CliRunner().invoke(cli, ["batch", "-", "-q", "-j", "1"], input=data)
+    source = "<stdin>" if how == "stdin" else str(path)
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr == f"Error: {source}:1: {BLANK_REFUSED}\n"
+
+
+def _write_some(path: Path, data: bytes) -> None:
+    """Write data to a FIFO, as far as its reader reads (it stops at the bound)."""
+    with contextlib.suppress(BrokenPipeError), path.open("wb") as stream:
+        stream.write(data)
+
+
+@pytest.mark.parametrize(
+    ("data", "kind"),
+    [
+        (b"\n \r\n  \n" * 20_000 + YAML_TEXT.encode(), "YAML"),
+        (b"\xef\xbb\xbf\n\n" + YAML_TEXT.encode(), "YAML"),
+        (b"\n" * 3 + ROUTE_TEXT.encode(), "CSV"),
+        (b"\n" * 3, "CSV"),
+    ],
+    ids=["blank-then-yaml", "bom-then-yaml", "blank-then-csv", "only-blank"],
+)
+def test_standard_input_is_read_by_its_first_text_after_blank_lines(data: bytes, kind: str) -> None:
+    result = CliRunner().invoke(cli, ["batch", "-", "-q", "-j", "1"], input=data)
+    if kind == "YAML":
+        assert result.exit_code == 0, result.stderr
+        assert rows_of(result.stdout)[0]["status"] == "ok"
+    else:  # a CSV file's first line is its header
+        assert result.exit_code == 2
+        assert result.stderr == (
+            "Error: <stdin>:1: no header; the first line names the columns\n"
+        ), result.stderr
 
 
 @pytest.mark.parametrize("how", ["file", "stdin", "fifo"])

@@ -185,21 +185,28 @@ def readable(path: Path) -> Iterator[Path]:
         copy = Path(folder) / f"routes{path.suffix}"
         try:
             with path.open("rb") as stream, copy.open("wb") as out:
-                _copy_text(stream, out, show(path), b"")
+                _copy_text(stream, out, show(path))
         except OSError as exc:
             raise BatchError(f"{show(path)}: cannot read the route file: {reason(exc)}") from None
         yield copy
 
 
 _COPY_BLOCK = 1 << 20
+#: Blank bytes (spaces, tabs, line ends) a streamed route file may begin with: a CSV file's
+#: first line is its header, and a YAML file holds at most MAX_YAML_BYTES, so no route file
+#: has more; the stream is refused there, not read on (`yes ''` would never end).
+MAX_LEADING_BLANK = MAX_YAML_BYTES
+_BLANK = b" \t\r\n"
+_BOM = b"\xef\xbb\xbf"
 
 
-def _copy_text(stream: Any, out: Any, source: str, first: bytes) -> None:
-    """Copy a stream of route text (after its `first` bytes, already read) to out, refusing one
-    that holds a NUL byte: binary data, or a device such as /dev/zero, which would otherwise be
-    copied until the disk is full."""
-    block, line, head = first, 1, b""
-    while True:
+def _copy_text(stream: Any, out: Any, source: str) -> bytes:
+    """Copy a stream of route text to out, block by block, and give its first byte that is not
+    blank (after a byte-order mark; b"" for none). Refused: a stream that holds a NUL byte
+    (binary data, or a device such as /dev/zero, which would otherwise be copied until the disk
+    is full), and one whose first MAX_LEADING_BLANK bytes are blank."""
+    line, head, first, blank = 1, b"", b"", 0  # (blank: bytes read before `first`)
+    while block := stream.read(_COPY_BLOCK):
         if len(head) < 4:  # (the first bytes: a byte-order mark says which encoding they are)
             head += block[: 4 - len(head)]
         at = block.find(b"\0")
@@ -213,34 +220,34 @@ def _copy_text(stream: Any, out: Any, source: str, first: bytes) -> None:
                 "CSV or YAML route file"
             )
         line += block.count(b"\n")
+        if not first:
+            skip = len(_BOM) if blank == 0 and block.startswith(_BOM) else 0
+            first = block[skip:].lstrip(_BLANK)[:1]
+            blank += len(block)
+            if not first and blank > MAX_LEADING_BLANK:
+                raise BatchError(
+                    f"{source}:1: no route text in the first {MAX_LEADING_BLANK >> 20} MiB, "
+                    "only blank lines; a route file begins with its CSV header (its first line) "
+                    "or its YAML list of plans"
+                )
         out.write(block)
-        block = stream.read(_COPY_BLOCK)
-        if not block:
-            return
+    return first
 
 
 def _stdin_copy(folder: Path) -> Path:
     """Standard input copied into folder: read as a YAML list of plans when its first
-    character is `-` or `[`, else as CSV."""
+    character that is not blank is `-` or `[`, else as CSV."""
     import sys
 
     if sys.stdin is None:
         raise BatchError("<stdin>: standard input is closed; give a route file")
+    copy = folder / "routes"
     try:
-        stream = sys.stdin.buffer
-        data = stream.read(_COPY_BLOCK)
-        while data and not data.lstrip(b"\xef\xbb\xbf \t\r\n"):  # (only blank so far)
-            more = stream.read(_COPY_BLOCK)
-            if not more:
-                break
-            data += more
-        first = data.lstrip(b"\xef\xbb\xbf \t\r\n")[:1]
-        copy = folder / ("routes.yaml" if first in (b"-", b"[") else "routes.csv")
         with copy.open("wb") as out:
-            _copy_text(stream, out, "<stdin>", data)
+            first = _copy_text(sys.stdin.buffer, out, "<stdin>")
     except (OSError, ValueError) as exc:
         raise BatchError(f"<stdin>: cannot read the route file: {reason(exc)}") from None
-    return copy
+    return copy.rename(copy.with_suffix(".yaml" if first in (b"-", b"[") else ".csv"))
 
 
 class RouteFile:
