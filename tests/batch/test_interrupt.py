@@ -61,3 +61,27 @@ def test_ctrl_c_during_start_up_stops_the_batch(big: tuple[Path, Path], wait_s: 
     assert not target.exists()
     if "--resume" in text:
         assert Path(f"{target}.partial").exists()
+
+
+def test_a_stopped_pool_has_closed_its_wake_up_pipe_before_python_exits() -> None:
+    """Ctrl-C about 0.5 s into `vnav batch routes.csv -j 2 -o out.csv` (a run in a hundred or so)
+    ended with 'Exception ignored in: <module 'threading'> ... OSError: [Errno 9] Bad file
+    descriptor' after its 'interrupted' line: _stop_pool's second shutdown(wait=True) waited for
+    nothing (the first had dropped the pool's reference to its manager thread), so that thread
+    closed its wake-up pipe while Python's exit wrote to it. When _stop_pool returns, the thread
+    has ended and the pipe is closed: Python's exit finds nothing to wake."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    from vnav_cli.batch.runner import _stop_pool
+
+    pool = ProcessPoolExecutor(max_workers=2)
+    futures = [pool.submit(time.sleep, 30) for _ in range(6)]
+    time.sleep(0.2)  # the workers are costing ("sleeping"), more chunks wait
+    manager = getattr(pool, "_executor_manager_thread", None)
+    wakeup = getattr(pool, "_executor_manager_thread_wakeup", None)
+    started = time.monotonic()
+    _stop_pool(pool)
+    assert time.monotonic() - started < HANG_S
+    assert manager is not None and not manager.is_alive()
+    assert wakeup is not None and wakeup._closed
+    assert all(f.done() for f in futures)

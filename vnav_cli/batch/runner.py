@@ -438,14 +438,19 @@ def _stop_pool(pool: Any) -> None:
     shutdown(wait=False) alone can leave a worker that is still starting (loading its PDB) or
     blocked on the task queue, and Python's exit then waits for it forever (about one Ctrl-C in
     ten during start-up); terminating the workers lets the pool's manager thread end.
-    `_processes` is the pool's own table of workers (CPython 3.8 and later); without it,
-    shutdown is all there is.
+    `_processes` is the pool's own table of workers and `_executor_manager_thread` its manager
+    thread (CPython 3.9 and later); without them, shutdown is all there is.
     """
     processes = list((getattr(pool, "_processes", None) or {}).values())
+    manager = getattr(pool, "_executor_manager_thread", None)
     pool.shutdown(wait=False, cancel_futures=True)
     for process in processes:
         with contextlib.suppress(Exception):
             process.terminate()
-    # With its workers gone, the manager thread ends at once; waiting for it here keeps it from
-    # racing Python's exit, which would print a traceback of the pool's own cleanup.
-    pool.shutdown(wait=True)
+    # With its workers gone, the manager thread ends at once, closing its wake-up pipe; waiting
+    # for it here keeps it from racing Python's exit, which writes to that pipe to wake it and
+    # printed 'Exception ignored ... OSError: [Errno 9] Bad file descriptor' when the thread
+    # closed it meanwhile. (The shutdown above drops the pool's reference to the thread: a
+    # second shutdown(wait=True) would wait for nothing.)
+    if manager is not None:
+        manager.join()
