@@ -53,8 +53,14 @@ def test_ctrl_c_during_start_up_stops_the_batch(big: tuple[Path, Path], wait_s: 
     text = err.decode()
     if proc.returncode == 0:  # finished before the signal came: nothing to check
         return
-    # 130, or ended by the SIGINT itself (-2) when it came while Python was still starting: a
-    # shell reports both as 130, and the line below is vnav's all the same.
+    if text.rstrip().endswith("KeyboardInterrupt") and "vnav_cli" not in text:
+        # (a machine so loaded that the signal came while Python itself was starting, in its
+        # site or runpy, before any line of vnav's ran: nothing of vnav's to check)
+        assert not target.exists()
+        return
+    # 130, or -2: CPython ends by SIGINT itself when the KeyboardInterrupt went through C code
+    # that runs Python (an extension's import) before vnav caught it, after vnav's line all
+    # the same (seen in about one run in four at 0.15-0.17 s); a shell reports both as 130.
     assert proc.returncode in (130, -signal.SIGINT), text
     assert "Traceback" not in text and "Exception ignored" not in text, text
     assert len(text.splitlines()) == 1 and text.startswith("interrupted"), text

@@ -54,7 +54,7 @@ def test_a_cleanup_is_not_interrupted_and_the_handlers_come_back() -> None:
 @pytest.mark.parametrize(
     "args",
     [
-        ("validate", ROOT / "flightplans" / "a320-lfpg-lemd-steps.yaml"),
+        ("validate", *sorted((ROOT / "flightplans").glob("*.yaml"))),  # minutes: it lands
         ("pdb", "build", "--aircraft", "E190", "-o", "{tmp}/E190", "--jobs", "2"),  # a pool
     ],
 )
@@ -80,9 +80,7 @@ def test_sigterm_stops_a_command_in_one_line_with_status_143(
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
     text = err.decode()
-    if proc.returncode == 0:  # finished before the signal: nothing to check
-        return
-    assert proc.returncode == 143, (proc.returncode, text)
+    assert proc.returncode == 143, (proc.returncode, text)  # (0: it ended before the signal)
     assert "Traceback" not in text and "Exception ignored" not in text, text
     assert text.splitlines()[-1:] == ["terminated (SIGTERM)"], text
     deadline = time.monotonic() + 10
@@ -93,3 +91,33 @@ def test_sigterm_stops_a_command_in_one_line_with_status_143(
             break
         assert time.monotonic() < deadline, "a worker outlived the command"
         time.sleep(0.05)
+
+
+def test_sigterm_while_vnav_is_still_imported_is_handled_too(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The first tenth of a second (importing the command line): a Ctrl-C there was already
+    'interrupted', 130, but a SIGTERM ended vnav silently (-15). The handler is now installed
+    before that import; a SIGTERM during it ends the command in one line, 143."""
+    import importlib.abc
+
+    from vnav_cli import launch
+
+    seen: list[object] = []
+
+    class SigtermDuringImport(importlib.abc.MetaPathFinder):
+        def find_spec(self, name: str, *_args: object) -> None:
+            if name == "vnav_cli.cli.main":
+                seen.append(signal.getsignal(signal.SIGTERM))
+                os.kill(os.getpid(), signal.SIGTERM)
+                time.sleep(1.0)  # (the handler runs at the next bytecode)
+
+    monkeypatch.delitem(sys.modules, "vnav_cli.cli.main", raising=False)
+    monkeypatch.setattr(sys, "meta_path", [SigtermDuringImport(), *sys.meta_path])
+    before = signal.getsignal(signal.SIGTERM)
+    with pytest.raises(SystemExit) as stopped:
+        launch.main()
+    assert stopped.value.code == 143
+    assert capsys.readouterr().err == "terminated (SIGTERM)\n"
+    assert seen and seen[0] not in (signal.SIG_DFL, signal.SIG_IGN, None)
+    assert signal.getsignal(signal.SIGTERM) is before
