@@ -23,17 +23,17 @@ from vnav_cli.errors import EXIT_RESULT, VnavError, one_line
 _SEPARATORS = tuple(sep for sep in (os.sep, os.altsep) if sep)
 
 
-def names_a_folder(name: str) -> bool:
-    """Whether a file name given as text can only name a folder: it ends in a slash (`out/`),
-    or its last part is `.` or `..` (`out/.`, `.`). pathlib drops a trailing slash and `/.`
+def folder_name(name: str) -> str | None:
+    """Why a file name given as text can only name a folder ("ends in a slash": `out/`; "ends
+    in . or ..": `out/.`, `.`), else None. pathlib drops a trailing slash and `/.`
     (Path("out/.") is Path("out")), so such a name, read as a file, would be another file's:
     the one rule for every file name vnav reads or writes (cli/paths.FilePath, plan files)."""
     if name.endswith(_SEPARATORS):
-        return True
+        return "ends in a slash"
     last = name
     for sep in _SEPARATORS:
         last = last.rsplit(sep, 1)[-1]
-    return last in (".", "..")
+    return "ends in . or .." if last in (".", "..") else None
 
 
 class OutputError(VnavError):

@@ -23,7 +23,7 @@ from typing import Any, NoReturn
 
 from vnav_cli.errors import FlightPlanError, PdbError, RouteError, encoding_hint
 from vnav_cli.errors import one_line as _one_line
-from vnav_cli.outputs import names_a_folder
+from vnav_cli.outputs import folder_name
 from vnav_cli.overrides import Override, apply_overrides
 from vnav_cli.pdb.aircraft import DEFAULT_KEYS
 from vnav_cli.plan_keys import (  # noqa: F401 - KEYS and the limits are this module's API too
@@ -801,7 +801,7 @@ def _weather(check: _Checker, given: dict[str, _Node], source: str) -> WeatherSo
                 "one or the other, not both",
             )
     file = check.text(node, "weather", "the path of a NetCDF or GRIB2 weather file")
-    if names_a_folder(file):  # Path("field.nc/.") would read field.nc
+    if folder_name(file) is not None:  # Path("field.nc/.") would read field.nc
         check.fail(node.line, "weather", f"{file!r} names a folder; give a NetCDF or GRIB2 file")
     value = when.value  # text in a file; a datetime from a mapping that YAML 1.1 loaded
     departure = parse_departure_time(
@@ -952,8 +952,7 @@ def read_plan_text(path: Path, source: str | None = None) -> str:
         raise FlightPlanError("'': an empty file name; give a flight plan file")
     if path.is_dir():
         raise FlightPlanError(f"{name}: a folder, not a flight plan file")
-    if names_a_folder(name):  # Path("plan.yaml/") and Path("plan.yaml/.") are Path("plan.yaml")
-        how = "ends in a slash" if name.endswith(("/", os.sep)) else "ends in . or .."
+    if (how := folder_name(name)) is not None:  # Path("plan.yaml/.") is Path("plan.yaml")
         raise FlightPlanError(f"{name}: {how}, which names a folder; give a plan file")
     try:
         with path.open("rb") as stream:

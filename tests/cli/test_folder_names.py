@@ -2,7 +2,7 @@
 
 pathlib drops a trailing slash and a trailing `/.`: Path("out/.") is Path("out"). So `-o out/.`
 wrote a file named out, and `vnav cost plan.yaml/.` read plan.yaml (9857253 refused the slash
-only). One rule, vnav_cli.outputs.names_a_folder, for command-line names and plan keys alike.
+only). One rule, vnav_cli.outputs.folder_name, for command-line names and plan keys alike.
 """
 
 from __future__ import annotations
@@ -15,27 +15,27 @@ from tests.cli.test_hostile_options import BASELINE, PLAN, assert_usage_error, r
 
 
 @pytest.mark.parametrize(
-    ("name", "folder"),
+    ("name", "why"),
     [
-        ("out/", True),
-        ("out/.", True),
-        ("out/..", True),
-        (".", True),
-        ("..", True),
-        ("a/b/.", True),
-        ("out", False),
-        ("out.csv", False),
-        ("./out.csv", False),
-        ("../out.csv", False),
-        (".hidden", False),
-        ("out..csv", False),
-        ("...", False),
+        ("out/", "ends in a slash"),
+        ("out/.", "ends in . or .."),
+        ("out/..", "ends in . or .."),
+        (".", "ends in . or .."),
+        ("..", "ends in . or .."),
+        ("a/b/.", "ends in . or .."),
+        ("out", None),
+        ("out.csv", None),
+        ("./out.csv", None),
+        ("../out.csv", None),
+        (".hidden", None),
+        ("out..csv", None),
+        ("...", None),
     ],
 )
-def test_names_a_folder(name: str, folder: bool) -> None:
-    from vnav_cli.outputs import names_a_folder
+def test_folder_name(name: str, why: str | None) -> None:
+    from vnav_cli.outputs import folder_name
 
-    assert names_a_folder(name) is folder
+    assert folder_name(name) == why
 
 
 @pytest.mark.parametrize("tail", ["/.", "/.."])

@@ -4,7 +4,7 @@ An empty name (`-o ""`, `VNAV_COST_OUTPUT=` spelt out as an empty argument) is r
 reads Path("") as the current folder, so `-o ""` failed as '.: cannot write' after the work,
 `vnav batch -o ""` with a traceback, and `vnav pdb check ""` checked the current folder. A file
 name that can only name a folder (`-o results/`, `-o results/.`) is refused too: Path("results/")
-and Path("results/.") are Path("results") (vnav_cli.outputs.names_a_folder)."""
+and Path("results/.") are Path("results") (vnav_cli.outputs.folder_name)."""
 
 from __future__ import annotations
 
@@ -31,11 +31,10 @@ class FilePath(click.Path):
             dash = f" (or - for standard {stream})" if self.allow_dash else ""
             self.fail(f"an empty file name; give a {self._kind()}{dash}", param, ctx)
         if isinstance(value, str) and not self.dir_okay and value != "-":
-            from vnav_cli.outputs import names_a_folder
+            from vnav_cli.outputs import folder_name
 
-            if names_a_folder(value):
+            if (how := folder_name(value)) is not None:
                 # pathlib drops the slash: `-o out/` (or `out/.`) would write a file named `out`
-                how = "ends in a slash" if value.endswith(("/", os.sep)) else "ends in . or .."
                 self.fail(f"{value!r} {how}, which names a folder; give a file", param, ctx)
         converted = super().convert(value, param, ctx)
         if self.regular and value != "-":

@@ -53,6 +53,11 @@ def _cost_indexes(
     return out
 
 
+def _negative(value: str) -> bool:
+    """Whether a LOW-HIGH range that did not parse has a negative end (`-FL290`, `0.7--0.8`)."""
+    return re.match(r"^\s*-|.*-\s*-", value) is not None and value.strip() != "-"
+
+
 def _feet(value: str, fl: str | None, digits: str) -> float:
     """The altitude (ft) of one end of --altitudes."""
     number = float(digits)
@@ -69,8 +74,7 @@ def _feet(value: str, fl: str | None, digits: str) -> float:
 def _altitudes(_ctx: click.Context, _param: click.Parameter, value: str) -> tuple[float, float]:
     m = _ALTITUDES.match(value)
     if m is None:
-        negative = re.match(r"^\s*-|.*-\s*-", value) is not None and value.strip() != "-"
-        hint = "an altitude is not negative; " if negative else ""
+        hint = "an altitude is not negative; " if _negative(value) else ""
         raise click.BadParameter(f"{value!r}: {hint}expected {_ALTITUDE_FORMS}")
     low = _feet(value, m[1], m[2])
     high = _feet(value, m[3], m[4]) if m[4] else low
@@ -91,7 +95,7 @@ def _mach_bounds(_ctx: click.Context, _param: click.Parameter, value: str) -> tu
     m = _MACHS.match(value)
     if m is None:
         hint = ""
-        if re.match(r"^\s*-|.*-\s*-", value) is not None and value.strip() != "-":
+        if _negative(value):
             hint = "a Mach number is not negative; "
         elif whole := [e.strip() for e in value.split("-") if _WHOLE_MACH.fullmatch(e.strip())]:
             hint = f"{whole[0]} has no decimal point (Mach 0.78 is M0.78, 0.78 or .78); "

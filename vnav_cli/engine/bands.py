@@ -166,7 +166,8 @@ def walk(
 
 
 def band_time_s(air_nm: np.ndarray, tas_kt: np.ndarray) -> np.ndarray:
-    """The time of an air distance flown at a TAS (method.md eq. 5): a band's at its
+    """The time of an air distance flown at a TAS (method.md 5.1 and 5.2; eq. 5 of section 2,
+    distance over speed, on the air distance and TAS): a band's at its
     mid-altitude TAS, a speed change's at the mean of its initial and final TAS."""
     return air_nm / tas_kt * 3600.0
 
