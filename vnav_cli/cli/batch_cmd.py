@@ -64,7 +64,8 @@ if TYPE_CHECKING:
     "-j",
     "--jobs",
     type=WholeRange(min=1, max=MAX_JOBS),
-    help="Processes costing routes; 1 costs in this process.  [default: the number of CPUs]",
+    help="Processes costing routes; 1 costs in this process; never more than the routes make "
+    "chunks (--jobs 256 over 2 routes starts 2).  [default: the number of CPUs]",
 )
 @click.option(
     "--scheduler",
@@ -105,9 +106,12 @@ def batch(**options: Any) -> None:
     ROUTES (`-`: standard input) is a CSV file with one flight a row, an `origin` and a
     `destination` column and any flight-plan key as a further column (an empty cell takes the
     template's value), or a YAML file holding a list of flight plans. See docs/batch.md. A
-    route that cannot be costed gets an error row and the batch goes on; exit status 0 when
-    every route was costed, 1 when some have an error row, 2 when the batch cannot start (an
-    input it cannot use: a route file without an origin column, a bad template).
+    route that cannot be costed gets an error row and the batch goes on. Exit status: 0 when
+    every route was costed; 1 when some have an error row, or the results could not be
+    written; 2 when the batch cannot start (an input it cannot use: a route file without an
+    origin column, a bad template, a --scheduler it cannot reach) or stops part-way on one (a
+    route file line that cannot be read as CSV, a worker that failed); 130 interrupted
+    (Ctrl-C); 143 terminated (SIGTERM).
 
     \b
     Examples:
