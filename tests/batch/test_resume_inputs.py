@@ -192,3 +192,17 @@ def test_a_malformed_json_line_is_named_by_its_line(
     partial.write_bytes(b"\n".join(lines))
     code, _, err = run("batch", routes, "-o", target, "--resume", *OPTIONS)
     assert code == 2 and err.startswith(f"Error: {partial}:3: cannot resume: the line is not JSON")
+
+
+def test_a_partial_file_re_saved_with_windows_line_ends_says_so(
+    interrupted: tuple[Path, Path, Path],
+) -> None:
+    """A partial file an editor re-saved with \\r\\n after every line said 'its header is not
+    this batch's' (the header is the first line it compares), not what is wrong."""
+    routes, template, target = interrupted
+    partial = Path(f"{target}.partial")
+    partial.write_bytes(partial.read_bytes().replace(b"\n", b"\r\n"))
+    code, err = resume(routes, template, target)
+    why = "cannot resume: the line ends in \\r\\n, which vnav does not write"
+    assert code == 2 and err.startswith(f"Error: {partial}:1: {why}"), err
+    assert len(err.splitlines()) == 1 and not target.exists()

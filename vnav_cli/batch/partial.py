@@ -171,6 +171,8 @@ class PartialFile:
                 first = stream.readline()
                 number = 1
                 if first != head:
+                    if first.endswith(b"\r\n"):  # (re-saved by an editor: every line so)
+                        self._mismatch("the line ends in \\r\\n, which vnav does not write", 1)
                     self._mismatch("its header is not this batch's", 1)
                 keep = offset = len(first)
             for line in stream:
