@@ -314,8 +314,11 @@ NOT_AN_ADDRESS = "is not a Dask scheduler address; give tcp://HOST:PORT (or tls:
         ("", NOT_AN_ADDRESS),
         ("tcp://127.0.0.1:99999", NOT_AN_ADDRESS),
         ("inproc://x", NOT_AN_ADDRESS),
+        ("tcp://127.0.0.1:0", NOT_AN_ADDRESS),  # was 'cannot reach' (port 0)
+        ("tcp://user@127.0.0.1:1", NOT_AN_ADDRESS),  # was passed on to Dask
+        ("tcp://127.0.0.1:1?x=1", NOT_AN_ADDRESS),
     ],
-    ids=["refused", "nonsense", "empty", "port", "inproc"],
+    ids=["refused", "nonsense", "empty", "port", "inproc", "port-0", "user", "query"],
 )
 def test_a_bad_scheduler_is_one_line_and_leaves_nothing(
     routes: Path, tmp_path: Path, address: str, says: str
@@ -402,3 +405,13 @@ def test_an_interrupted_batch_in_process_leaves_the_signal_handlers_as_they_were
     assert result.exit_code == 130, result.output
     assert "interrupted" in result.stderr
     assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+
+
+@pytest.mark.needs_extra("dask")
+def test_a_malformed_scheduler_is_refused_before_the_routes_are_read(tmp_path: Path) -> None:
+    """The address was checked after the route file had been read and counted (seconds for a
+    large one, or standard input waited for): now it is the option's own check."""
+    fifo = tmp_path / "routes.csv"
+    os.mkfifo(fifo)  # nothing ever writes it: reading it would wait for ever
+    err = one_line(vnav("batch", fifo, "--scheduler", "nonsense"), 2)
+    assert NOT_AN_ADDRESS in err, err

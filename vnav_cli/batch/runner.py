@@ -192,9 +192,13 @@ def scheduler_host_port(address: str) -> tuple[str, int]:
     try:
         parts = urlsplit(f"//{rest}")
         host, port = parts.hostname, parts.port
+        # (a user, a query or a fragment is no part of a Dask address: Dask would try it as it
+        # is; port 0 is no port a scheduler listens on)
+        extra = parts.username is not None or parts.query or parts.fragment or "?" in rest
     except ValueError:
         host = port = None
-    if scheme.lower() not in DASK_SCHEMES or not host or port is None or parts.path:
+        extra = True
+    if scheme.lower() not in DASK_SCHEMES or not host or not port or parts.path or extra:
         raise BatchError(
             f"--scheduler: {address!r} is not a Dask scheduler address; give {DASK_ADDRESS}"
         )
@@ -368,9 +372,29 @@ def _pool_worker(job: BatchJob) -> None:
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "pthread_sigmask"):  # (held while it was forked: _sigint_held)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     warm(job)
     gc.freeze()
+
+
+@contextmanager
+def _sigint_held() -> Iterator[None]:
+    """Within: SIGINT held back (blocked) in this thread, as the pool forks its workers, which
+    start with it blocked until _pool_worker ignores it: a Ctrl-C at that moment reached a
+    worker still running this process's handler, which printed 'Process ForkProcess-2:' and a
+    traceback. This process gets the Ctrl-C on leaving. (Where signal masks are not, nothing.)"""
+    import signal
+
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    before = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, before)
 
 
 @contextmanager
@@ -407,7 +431,8 @@ def _executor(
         # Start the workers now (a pool forks them at its first task): they load what they need
         # while this process reads the routes of the first chunk. (Inside the try: a Ctrl-C or
         # SIGTERM while they start must terminate them too.)
-        pool.submit(int)
+        with _sigint_held():
+            pool.submit(int)
         yield submit_local, processes
     except BaseException:
         _stop_pool(pool)  # interrupted or failed: finish no chunk
@@ -453,4 +478,5 @@ def _stop_pool(pool: Any) -> None:
     # closed it meanwhile. (The shutdown above drops the pool's reference to the thread: a
     # second shutdown(wait=True) would wait for nothing.)
     if manager is not None:
-        manager.join()
+        with contextlib.suppress(RuntimeError):  # (a Ctrl-C within its start(): not started)
+            manager.join()

@@ -70,6 +70,7 @@ if TYPE_CHECKING:
 @click.option(
     "--scheduler",
     metavar="ADDRESS",
+    callback=lambda _ctx, _param, value: _scheduler_address(value),
     help="Cost on a Dask cluster instead, e.g. tcp://scheduler.example:8786 (dask extra).",
 )
 @click.option(
@@ -289,6 +290,16 @@ def _batch(
         _summary(tally, skip, elapsed, output, "routes" if optimize else "flights")
     if tally.errors:
         sys.exit(1)
+
+
+def _scheduler_address(value: str | None) -> str | None:
+    """--scheduler, refused at once when it is no Dask address (before the routes are read), in
+    the one line of its BatchError."""
+    if value is not None:
+        from vnav_cli.batch.runner import scheduler_host_port
+
+        scheduler_host_port(value)
+    return value
 
 
 def _stop(sink: PartialFile | None, bar: Progress | None) -> None:
