@@ -91,3 +91,36 @@ def test_a_stopped_pool_has_closed_its_wake_up_pipe_before_python_exits() -> Non
     assert manager is not None and not manager.is_alive()
     assert wakeup is not None and wakeup._closed
     assert all(f.done() for f in futures)
+
+
+_RESULT_FD = -1  # the pool's result pipe, as a forked worker has it
+
+
+def _half_a_result() -> None:
+    """A worker's task that writes the start of a result and no more, as a worker terminated
+    while it sends a large chunk's results does."""
+    import struct
+
+    os.write(_RESULT_FD, struct.pack("!i", 1 << 20) + b"the start of a chunk's results")
+    time.sleep(HANG_S)
+
+
+def test_stopping_a_pool_whose_worker_was_cut_off_mid_result_does_not_hang() -> None:
+    """The manager thread of a pool whose worker was terminated part-way through sending its
+    results waits for the rest for ever; a cleanup that waits for the thread must end it."""
+    import threading
+    from concurrent.futures import ProcessPoolExecutor
+
+    from vnav_cli.batch.runner import _stop_pool
+
+    global _RESULT_FD
+    pool = ProcessPoolExecutor(max_workers=1)
+    _RESULT_FD = pool._result_queue._writer.fileno()  # type: ignore[attr-defined]
+    pool.submit(_half_a_result)
+    time.sleep(1.0)  # the worker has written its half result, the manager thread reads it
+    manager = getattr(pool, "_executor_manager_thread", None)
+    stopping = threading.Thread(target=_stop_pool, args=(pool,), daemon=True)
+    stopping.start()
+    stopping.join(HANG_S / 2)
+    assert not stopping.is_alive(), "_stop_pool waits for ever"
+    assert manager is not None and not manager.is_alive()

@@ -52,6 +52,9 @@ DASK_CONNECT_TIMEOUT_S = 5.0
 #: The Dask protocols a scheduler is reached by from another machine (an address without one
 #: is tcp://), and what --scheduler's message says is allowed.
 DASK_SCHEMES = ("tcp", "tls", "ws", "wss")
+#: How long stopping a local pool waits for a terminated worker, then for its manager thread (s):
+#: each takes well under a second; the bound only keeps a Ctrl-C from waiting for ever.
+STOP_WAIT_S = 10.0
 DASK_ADDRESS = "tcp://HOST:PORT (or tls://, ws://, wss://), e.g. tcp://scheduler.example:8786"
 
 
@@ -468,10 +471,22 @@ def _stop_pool(pool: Any) -> None:
     """
     processes = list((getattr(pool, "_processes", None) or {}).values())
     manager = getattr(pool, "_executor_manager_thread", None)
+    results = getattr(pool, "_result_queue", None)
     pool.shutdown(wait=False, cancel_futures=True)
     for process in processes:
         with contextlib.suppress(Exception):
             process.terminate()
+    for process in processes:
+        with contextlib.suppress(Exception):
+            process.join(STOP_WAIT_S)
+            if process.is_alive():
+                process.kill()
+                process.join(STOP_WAIT_S)
+    # A worker terminated while it sent a chunk's results leaves the manager thread reading
+    # the rest for ever: this process's end of the result pipe, which it never writes to, is
+    # closed, so that the thread reads the end of the pipe instead, and ends.
+    with contextlib.suppress(Exception):
+        results._writer.close()  # type: ignore[union-attr]
     # With its workers gone, the manager thread ends at once, closing its wake-up pipe; waiting
     # for it here keeps it from racing Python's exit, which writes to that pipe to wake it and
     # printed 'Exception ignored ... OSError: [Errno 9] Bad file descriptor' when the thread
@@ -479,4 +494,4 @@ def _stop_pool(pool: Any) -> None:
     # second shutdown(wait=True) would wait for nothing.)
     if manager is not None:
         with contextlib.suppress(RuntimeError):  # (a Ctrl-C within its start(): not started)
-            manager.join()
+            manager.join(STOP_WAIT_S)
