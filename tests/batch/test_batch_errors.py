@@ -133,8 +133,8 @@ def test_a_bug_while_costing_one_flight_gives_an_error_row(
         (b"- origin: CYUL\n\tdestination: CYYZ\n", 2, "malformed YAML: found character '\\t' that "
          "cannot start any token (while scanning for the next token)"),
         (b"- origin: CYUL: CYYZ\n", 1, "malformed YAML: mapping values are not allowed here"),
-        (b"- {origin: CYUL}\n- {origin: \x00}\n", 2, "malformed YAML: character #x0000 is not "
-         "allowed"),
+        (b"- {origin: CYUL}\n- {origin: \x00}\n", 2, "not a route file: it holds a NUL byte "
+         "(binary data); give a CSV or YAML route file"),
         (b"- {origin: CYUL}\n- {origin: \xe9}\n", 2, "not UTF-8 text (byte 28)"),
         (b"- origin: CYUL\n  destination: CYYZ\n  origin: KJFK\n", 3, "origin: duplicate key "
          "(first given at line 1); give each key once"),
@@ -157,8 +157,7 @@ def test_a_route_file_that_cannot_be_read_names_the_file_and_line(
 
 def test_a_route_file_too_large_to_read_whole(tmp_path: Path) -> None:
     path = tmp_path / "routes.yml"
-    with path.open("wb") as stream:
-        stream.truncate(MAX_YAML_BYTES + 1)  # sparse: nothing is written
+    path.write_bytes(b"#" * (MAX_YAML_BYTES + 1))  # (zeros, a sparse file's, are binary data)
     code, out, err = run("batch", str(path), "--jobs", "1")
     assert (code, out, err) == (2, "", f"Error: {path}: larger than 8 MiB; use a CSV route file\n")
 
@@ -232,6 +231,64 @@ def test_a_nul_byte_after_the_first_block_of_a_stream_names_its_line(tmp_path: P
     assert result.stderr == f"Error: <stdin>:60002: {NUL_REFUSED}\n"
 
 
+def _route_file(tmp_path: Path, name: str, data: bytes, how: str) -> tuple[str, dict[str, Any]]:
+    """(the route file argument, CliRunner.invoke's keywords) giving data as a regular file, a
+    FIFO (as `<(cat rn.csv)` does) or standard input."""
+    path = tmp_path / name
+    if how == "stdin":
+        return "-", {"input": data}
+    if how == "fifo":
+        import os
+        import threading
+
+        os.mkfifo(path)
+        threading.Thread(target=_write_some, args=(path, data), daemon=True).start()
+    else:
+        path.write_bytes(data)
+    return str(path), {}
+
+
+@pytest.mark.parametrize("how", ["file", "fifo", "stdin"])
+@pytest.mark.parametrize(
+    ("name", "data", "line"),
+    [
+        ("rn.csv", HEAD + b"\nCYUL,CYVR,E190,45000\nCY\0UL,CYVR,E190,45000\n", 3),
+        (
+            "rn.csv",
+            HEAD + b"\n" + b"CYUL,CYVR,E190,45000\n" * 60_000 + b"CYUL,CYVR,E190,4\x005000\n",
+            60_002,
+        ),
+        ("rn.yaml", b"- {origin: CYUL}\n- {origin: CY\0UL}\n", 2),
+    ],
+    ids=["csv", "csv-far", "yaml"],
+)
+def test_a_nul_byte_refuses_the_route_file_whichever_way_it_comes(
+    tmp_path: Path, how: str, name: str, data: bytes, line: int
+) -> None:
+    """`CY\\0UL,CYVR,...` on line 3 of rn.csv gave that row an error row when rn.csv was a
+    regular file ('2 routes: 1 ok, 1 error', exit 1), and `vnav batch <(cat rn.csv)` refused the
+    file (exit 2): the same bytes are refused, naming the line, whichever way they come."""
+    argument, how_given = _route_file(tmp_path, name, data, how)
+    result = CliRunner().invoke(cli, ["batch", argument, "-q", "-j", "1"], **how_given)
+    source = "<stdin>" if how == "stdin" else argument
+    assert (result.exit_code, result.stdout) == (2, ""), result.stderr
+    assert result.stderr == f"Error: {source}:{line}: {NUL_REFUSED}\n"
+
+
+@pytest.mark.parametrize("how", ["file", "fifo", "stdin"])
+def test_a_yaml_route_file_too_large_is_refused_whichever_way_it_comes(
+    tmp_path: Path, how: str
+) -> None:
+    """From standard input the message named vnav's temporary copy, not <stdin>, and a FIFO
+    was copied whole first; a NUL byte past the first 8 MiB is not looked for, as in a file."""
+    data = YAML_TEXT.encode() * (MAX_YAML_BYTES // len(YAML_TEXT) + 1) + b"\0"
+    argument, how_given = _route_file(tmp_path, "routes.yaml", data, how)
+    result = CliRunner().invoke(cli, ["batch", argument, "-q", "-j", "1"], **how_given)
+    source = "<stdin>" if how == "stdin" else argument
+    assert (result.exit_code, result.stdout) == (2, ""), result.stderr
+    assert result.stderr == f"Error: {source}: larger than 8 MiB; use a CSV route file\n"
+
+
 ROUTE_TEXT = "origin,destination,aircraft,weight_kg\nCYUL,CYYZ,E190,45000\n"
 YAML_TEXT = "- {origin: CYUL, destination: CYYZ, aircraft: E190, weight_kg: 45000}\n"
 
@@ -296,9 +353,11 @@ def test_a_stream_of_only_blank_lines_is_refused_past_the_bound(tmp_path: Path, 
         result = CliRunner().invoke(cli, ["batch", str(path), "-q", "-j", "1"])
     else:
         result = CliRunner().invoke(cli, ["batch", "-", "-q", "-j", "1"], input=data)
-    source = "<stdin>" if how == "stdin" else str(path)
     assert result.exit_code == 2, result.stderr
-    assert result.stderr == f"Error: {source}:1: {BLANK_REFUSED}\n"
+    if how == "stdin":  # CSV or YAML: not known
+        assert result.stderr == f"Error: <stdin>:1: {BLANK_REFUSED}\n"
+    else:  # a CSV file by its name: as a regular file whose first line is blank is refused
+        assert result.stderr == f"Error: {path}:1: no header; the first line names the columns\n"
 
 
 def _write_some(path: Path, data: bytes) -> None:

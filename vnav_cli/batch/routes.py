@@ -97,23 +97,24 @@ def unknown_key_hint(key: str) -> str:
     return f"unknown key {key!r}; {hint}"
 
 
-def _read_text(path: Path, limit: int, what: str) -> str:
+def _read_text(path: Path, limit: int, what: str, source: str) -> str:
     try:
         with path.open("rb") as stream:
             data = stream.read(limit + 1)
     except FileNotFoundError:
-        raise BatchError(f"{path}: no such {what}") from None
+        raise BatchError(f"{source}: no such {what}") from None
     except (OSError, ValueError) as exc:
         reason = getattr(exc, "strerror", None) or exc
-        raise BatchError(f"{path}: cannot read the {what}: {reason}") from None
+        raise BatchError(f"{source}: cannot read the {what}: {reason}") from None
+    _Text(source).see(data)  # (as a copy of a stream sees its first limit + 1 bytes)
     if len(data) > limit:
-        raise BatchError(f"{path}: larger than {limit >> 20} MiB; use a CSV route file")
+        raise BatchError(f"{source}: larger than {limit >> 20} MiB; use a CSV route file")
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
         raise BatchError(
-            f"{path}:{line}: not UTF-8 text (byte {exc.start}){encoding_hint(data)}"
+            f"{source}:{line}: not UTF-8 text (byte {exc.start}){encoding_hint(data)}"
         ) from None
 
 
@@ -123,6 +124,36 @@ def _other_encoding(source: str, head: bytes) -> BatchError | None:
     read as binary data (NUL bytes) or as bytes that are not UTF-8."""
     hint = encoding_hint(head)
     return BatchError(f"{source}:1: not UTF-8 text (byte 0){hint}") if hint else None
+
+
+#: The first bytes of a route file that say whether its NUL bytes are text of another encoding
+#: (errors.encoding_hint reads as many).
+_HEAD_BYTES = 256
+
+
+class _Text:
+    """A route file's bytes seen block by block, as they are read or copied, whichever way the
+    file comes (a regular file, a pipe, standard input): a NUL byte refuses it, naming its line
+    (no CSV or YAML text holds one: it is binary data, or text of another encoding, which its
+    first bytes may say); and the line ends it has."""
+
+    def __init__(self, source: str) -> None:
+        self.source, self.head, self.line_ends = source, b"", 0
+
+    def see(self, block: bytes) -> None:
+        if len(self.head) < _HEAD_BYTES:
+            self.head += block[: _HEAD_BYTES - len(self.head)]
+        at = block.find(b"\0")
+        if at >= 0:
+            other = _other_encoding(self.source, self.head)
+            if other is not None:
+                raise other
+            line = self.line_ends + block.count(b"\n", 0, at) + 1
+            raise BatchError(
+                f"{self.source}:{line}: not a route file: it holds a NUL byte (binary data); "
+                "give a CSV or YAML route file"
+            )
+        self.line_ends += block.count(b"\n")
 
 
 def read_template(path: Path) -> Template:
@@ -185,7 +216,8 @@ def readable(path: Path) -> Iterator[Path]:
         copy = Path(folder) / f"routes{path.suffix}"
         try:
             with path.open("rb") as stream, copy.open("wb") as out:
-                _copy_text(stream, out, show(path))
+                yaml = path.suffix.lower() in (".yaml", ".yml")
+                _copy_text(stream, out, show(path), yaml)
         except OSError as exc:
             raise BatchError(f"{show(path)}: cannot read the route file: {reason(exc)}") from None
         yield copy
@@ -200,36 +232,36 @@ _BLANK = b" \t\r\n"
 _BOM = b"\xef\xbb\xbf"
 
 
-def _copy_text(stream: Any, out: Any, source: str) -> bytes:
+def _copy_text(stream: Any, out: Any, source: str, yaml: bool | None) -> bytes:
     """Copy a stream of route text to out, block by block, and give its first byte that is not
-    blank (after a byte-order mark; b"" for none). Refused: a stream that holds a NUL byte
-    (binary data, or a device such as /dev/zero, which would otherwise be copied until the disk
-    is full), and one whose first MAX_LEADING_BLANK bytes are blank."""
-    line, head, first, blank = 1, b"", b"", 0  # (blank: bytes read before `first`)
+    blank (after a byte-order mark; b"" for none); `yaml`: whether it is a YAML route file
+    (None: not known, YAML when that byte is `-` or `[`), which is read whole later, so at most
+    MAX_YAML_BYTES of it are copied. Refused: a stream that holds a NUL byte (binary data, or a
+    device such as /dev/zero, which would otherwise be copied until the disk is full), and one
+    whose first MAX_LEADING_BLANK bytes are blank."""
+    text, first, size = _Text(source), b"", 0  # (size: bytes before this block)
     while block := stream.read(_COPY_BLOCK):
-        if len(head) < 4:  # (the first bytes: a byte-order mark says which encoding they are)
-            head += block[: 4 - len(head)]
-        at = block.find(b"\0")
-        if at >= 0:
-            other = _other_encoding(source, head)
-            if other is not None:
-                raise other
-            line += block.count(b"\n", 0, at)
-            raise BatchError(
-                f"{source}:{line}: not a route file: it holds a NUL byte (binary data); give a "
-                "CSV or YAML route file"
-            )
-        line += block.count(b"\n")
         if not first:
-            skip = len(_BOM) if blank == 0 and block.startswith(_BOM) else 0
+            skip = len(_BOM) if size == 0 and block.startswith(_BOM) else 0
             first = block[skip:].lstrip(_BLANK)[:1]
-            blank += len(block)
-            if not first and blank > MAX_LEADING_BLANK:
-                raise BatchError(
-                    f"{source}:1: no route text in the first {MAX_LEADING_BLANK >> 20} MiB, "
-                    "only blank lines; a route file begins with its CSV header (its first line) "
-                    "or its YAML list of plans"
-                )
+            if yaml is None and first:
+                yaml = first in (b"-", b"[")
+        if yaml:  # (as a regular YAML file is read: its first MAX_YAML_BYTES + 1 bytes)
+            block = block[: MAX_YAML_BYTES + 1 - size]
+        text.see(block)
+        size += len(block)
+        if yaml and size > MAX_YAML_BYTES:
+            raise BatchError(
+                f"{source}: larger than {MAX_YAML_BYTES >> 20} MiB; use a CSV route file"
+            )
+        if not first and size > MAX_LEADING_BLANK:
+            if yaml is False:  # as a CSV file whose first line is blank is refused
+                raise BatchError(f"{source}:1: no header; the first line names the columns")
+            raise BatchError(
+                f"{source}:1: no route text in the first {MAX_LEADING_BLANK >> 20} MiB, "
+                "only blank lines; a route file begins with its CSV header (its first line) "
+                "or its YAML list of plans"
+            )
         out.write(block)
     return first
 
@@ -244,7 +276,7 @@ def _stdin_copy(folder: Path) -> Path:
     copy = folder / "routes"
     try:
         with copy.open("wb") as out:
-            first = _copy_text(sys.stdin.buffer, out, "<stdin>")
+            first = _copy_text(sys.stdin.buffer, out, "<stdin>", None)
     except (OSError, ValueError) as exc:
         raise BatchError(f"<stdin>: cannot read the route file: {reason(exc)}") from None
     return copy.rename(copy.with_suffix(".yaml" if first in (b"-", b"[") else ".csv"))
@@ -263,7 +295,11 @@ class RouteFile:
             other = _other_encoding(self.source, stream.read(4))
         if other is not None:
             raise other
-        if self.kind == "csv":
+        self._text = _Text(self.source)  # (a YAML file's bytes: seen as _read_yaml reads them)
+        if self.kind == "csv":  # a NUL byte anywhere refuses it, as a copy of a pipe refuses it
+            with self._open_bytes() as stream:
+                for block in iter(lambda: stream.read(_COPY_BLOCK), b""):
+                    self._text.see(block)
             self.columns = self._csv_header()
         else:
             self._yaml_rows = self._read_yaml()
@@ -306,11 +342,6 @@ class RouteFile:
             raise BatchError(f"{self.source}:1: no header; the first line names the columns")
         names = [cell.strip() for cell in header]
         known = _keys() + tuple(CSV_ONLY)
-        if any("\0" in name for name in names):
-            raise BatchError(
-                f"{self.source}:1: not a route file: it holds a NUL byte (binary data); give a "
-                "CSV or YAML route file"
-            )
         if any(_UNDECODED.search(name) for name in names):
             raise BatchError(
                 f"{self.source}:1: not UTF-8 text (a byte of the header cannot be decoded)"
@@ -343,7 +374,7 @@ class RouteFile:
 
         too_many = "; use a CSV route file, read row by row"
         rules = Rules(BatchError, "a route file", max_nodes=MAX_YAML_VALUES, too_many=too_many)
-        text = _read_text(self.path, MAX_YAML_BYTES, "route file")
+        text = _read_text(self.path, MAX_YAML_BYTES, "route file", self.source)
         root = compose_plan_yaml(text, self.source, rules)
         if root is None or not isinstance(root.value, list):
             line = 1 if root is None else root.line
@@ -362,9 +393,7 @@ class RouteFile:
         """About how many routes the file holds (lines less the header), for a progress bar."""
         if self._yaml_rows is not None:
             return len(self._yaml_rows)
-        with self.path.open("rb") as stream:
-            lines = sum(block.count(b"\n") for block in iter(lambda: stream.read(1 << 20), b""))
-        return max(0, lines - 1)
+        return max(0, self._text.line_ends - 1)  # (a CSV file's bytes, seen on opening it)
 
     def distinct(self, key: str) -> set[str]:
         """The distinct non-empty values routes give for a key, as text (a CSV file's cells read
