@@ -435,7 +435,7 @@ def test_a_utf16_or_utf32_route_file_is_named_as_such(
     ("header", "message"),
     [
         (HEAD + b",\x9cX\x01", "not UTF-8 text (a byte of the header cannot be decoded)"),
-        (HEAD + b"," + b"x" * 300, "x" * 40 + "...: unknown key '" + "x" * 40 + "...'"),
+        (HEAD + b"," + b"x" * 300, "x" * 40 + "...: unknown key '" + "x" * 40 + "'...; "),
     ],
 )
 def test_a_header_the_file_cannot_mean_is_named_briefly(

@@ -89,12 +89,13 @@ def _keys() -> tuple[str, ...]:
     return KEYS
 
 
-def unknown_key_hint(key: str) -> str:
-    """`unknown key 'x'; did you mean 'y'?`, as flight-plan messages say it."""
+def unknown_key_hint(key: str, cut: bool = False) -> str:
+    """`unknown key 'x'; did you mean 'y'?`, as flight-plan messages say it; `cut`: key is the
+    start of a longer name (`unknown key 'xxx'...`: the ellipsis is no part of the name)."""
     keys = _keys()
     close = difflib.get_close_matches(key, keys, n=1)
     hint = f"did you mean '{close[0]}'?" if close else f"the keys are {', '.join(keys)}"
-    return f"unknown key {key!r}; {hint}"
+    return f"unknown key {key!r}{'...' if cut else ''}; {hint}"
 
 
 def _read_text(path: Path, limit: int, what: str, source: str) -> str:
@@ -350,8 +351,9 @@ class RouteFile:
             if not name:
                 raise BatchError(f"{self.source}:1: column {index + 1} has no name")
             if name not in known:
-                short = name if len(name) <= 40 else name[:40] + "..."
-                raise BatchError(f"{self.source}:1: {one_line(short)}: {unknown_key_hint(short)}")
+                short, cut = name[:40], len(name) > 40
+                shown = one_line(short) + ("..." if cut else "")
+                raise BatchError(f"{self.source}:1: {shown}: {unknown_key_hint(short, cut)}")
             if name in NOT_IN_CSV:
                 also = [c for c, (key, _) in CSV_ONLY.items() if key == name]
                 column = f"a {also[0]} column, or " if also else ""
