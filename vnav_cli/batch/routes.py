@@ -136,10 +136,10 @@ class _Text:
     """A route file's bytes seen block by block, as they are read or copied, whichever way the
     file comes (a regular file, a pipe, standard input): a NUL byte refuses it, naming its line
     (no CSV or YAML text holds one: it is binary data, or text of another encoding, which its
-    first bytes may say); and the line ends it has."""
+    first bytes may say); and the lines it has."""
 
     def __init__(self, source: str) -> None:
-        self.source, self.head, self.line_ends = source, b"", 0
+        self.source, self.head, self.line_ends, self.last = source, b"", 0, b""
 
     def see(self, block: bytes) -> None:
         if len(self.head) < _HEAD_BYTES:
@@ -155,6 +155,11 @@ class _Text:
                 "give a CSV or YAML route file"
             )
         self.line_ends += block.count(b"\n")
+        self.last = block[-1:] or self.last
+
+    def lines(self) -> int:
+        """The lines seen: their line ends, and a last line without one."""
+        return self.line_ends + (self.last not in (b"", b"\n"))
 
 
 def read_template(path: Path) -> Template:
@@ -395,7 +400,7 @@ class RouteFile:
         """About how many routes the file holds (lines less the header), for a progress bar."""
         if self._yaml_rows is not None:
             return len(self._yaml_rows)
-        return max(0, self._text.line_ends - 1)  # (a CSV file's bytes, seen on opening it)
+        return max(0, self._text.lines() - 1)  # (a CSV file's bytes, seen on opening it)
 
     def distinct(self, key: str) -> set[str]:
         """The distinct non-empty values routes give for a key, as text (a CSV file's cells read
