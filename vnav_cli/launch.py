@@ -12,7 +12,12 @@ import sys
 def main() -> None:
     try:
         # (light: the signal module and a few lines; SIGTERM is then handled from here on)
-        from vnav_cli.cli.signals import stop_status, stopped_by, terminate_as_interrupt
+        from vnav_cli.cli.signals import (
+            interruption,
+            stop_status,
+            stopped_by,
+            terminate_as_interrupt,
+        )
     except KeyboardInterrupt:
         sys.stderr.write("interrupted\n")
         raise SystemExit(130) from None
@@ -26,7 +31,9 @@ def main() -> None:
                 # one line.
                 warnings.simplefilter("ignore")
             from vnav_cli.cli.main import main as command_line
-        except KeyboardInterrupt as exc:  # (or signals.Terminated)
-            sys.stderr.write(f"{stopped_by(exc)}\n")
-            raise SystemExit(stop_status(exc)) from None
+        except (KeyboardInterrupt, RuntimeError) as exc:  # (or signals.Terminated)
+            if (stop := interruption(exc)) is None:
+                raise
+            sys.stderr.write(f"{stopped_by(stop)}\n")
+            raise SystemExit(stop_status(stop)) from None
         command_line()

@@ -121,3 +121,60 @@ def test_sigterm_while_vnav_is_still_imported_is_handled_too(
     assert capsys.readouterr().err == "terminated (SIGTERM)\n"
     assert seen and seen[0] not in (signal.SIG_DFL, signal.SIG_IGN, None)
     assert signal.getsignal(signal.SIGTERM) is before
+
+
+def _wrapped_interrupt() -> RuntimeError:
+    """What Python 3.11 raises for a Ctrl-C that comes while a class is being made (a
+    descriptor's __set_name__ interrupted): a RuntimeError whose cause is the interrupt."""
+    error = RuntimeError("Error calling __set_name__ on '_Thing' instance 'x' in 'Owner'")
+    error.__cause__ = KeyboardInterrupt()
+    return error
+
+
+def test_a_ctrl_c_wrapped_by_python_while_vnav_is_imported_is_an_interruption(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Ctrl-C about 0.33 s into a command gave a traceback ending in that RuntimeError, exit 1."""
+    import importlib.abc
+
+    from vnav_cli import launch
+
+    class InterruptedImport(importlib.abc.MetaPathFinder):
+        def find_spec(self, name: str, *_args: object) -> None:
+            if name == "vnav_cli.cli.main":
+                raise _wrapped_interrupt()
+
+    monkeypatch.delitem(sys.modules, "vnav_cli.cli.main", raising=False)
+    monkeypatch.setattr(sys, "meta_path", [InterruptedImport(), *sys.meta_path])
+    with pytest.raises(SystemExit) as stopped:
+        launch.main()
+    assert stopped.value.code == 130
+    assert capsys.readouterr().err == "interrupted\n"
+
+
+def test_a_wrapped_ctrl_c_during_a_command_is_an_interruption(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from vnav_cli.cli import main as command_line
+
+    def interrupted(*_args: object, **_kwargs: object) -> None:
+        raise _wrapped_interrupt()
+
+    monkeypatch.setattr(command_line.cli, "main", interrupted)
+    with pytest.raises(SystemExit) as stopped:
+        command_line.main()
+    assert stopped.value.code == 130
+    assert capsys.readouterr().err == "interrupted\n"
+
+
+def test_a_runtime_error_that_is_no_interruption_is_not_hidden(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from vnav_cli.cli import main as command_line
+
+    def broken(*_args: object, **_kwargs: object) -> None:
+        raise RuntimeError("a bug")
+
+    monkeypatch.setattr(command_line.cli, "main", broken)
+    with pytest.raises(RuntimeError, match="a bug"):
+        command_line.main()

@@ -179,7 +179,7 @@ _WRITE_ERRNOS = (errno.ENOSPC, errno.EPIPE, errno.EFBIG, errno.EIO, errno.EBADF,
 def main() -> None:
     """Entry point of the console script: Ctrl-C at any moment is `interrupted`, exit 130, and
     SIGTERM `terminated (SIGTERM)`, exit 143, each after the same cleanup (cli/signals.py)."""
-    from vnav_cli.cli.signals import stop_status, stopped_by, terminate_as_interrupt
+    from vnav_cli.cli.signals import interruption, stop_status, stopped_by, terminate_as_interrupt
     from vnav_cli.cli.stdout import ClosedPipe, flush_stdout
 
     code: int | str | None = 0
@@ -192,6 +192,11 @@ def main() -> None:
         cause = exc.args[0] if isinstance(exc, CommandInterrupted) and exc.args else exc
         click.echo(stopped_by(cause), err=True)
         code = stop_status(cause)
+    except RuntimeError as exc:  # a Ctrl-C that Python 3.11 wrapped (signals.interruption)
+        if (stop := interruption(exc)) is None:
+            raise
+        click.echo(stopped_by(stop), err=True)
+        code = stop_status(stop)
     except ClosedPipe:  # the reader of a pipe has what it wanted (`vnav pdb list | head -1`)
         code = 0
     except click.ClickException as exc:

@@ -28,6 +28,17 @@ class Terminated(KeyboardInterrupt):
         self.signum = signum
 
 
+def interruption(exc: BaseException | None) -> KeyboardInterrupt | None:
+    """The Ctrl-C or SIGTERM behind exc: exc itself, or the one Python 3.11 wrapped when it came
+    while a class was being made (`RuntimeError: Error calling __set_name__`, its cause: during
+    an import, a tenth of a second into a command), else None."""
+    for _ in range(8):  # (a chain of causes, not a cycle)
+        if exc is None or isinstance(exc, KeyboardInterrupt):
+            return exc
+        exc = exc.__cause__
+    return None
+
+
 def stopped_by(exc: BaseException | None) -> str:
     """What stopped a command, as its one line says: `interrupted` or `terminated (SIGTERM)`."""
     return "terminated (SIGTERM)" if isinstance(exc, Terminated) else "interrupted"
