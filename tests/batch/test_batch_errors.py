@@ -505,3 +505,27 @@ def test_a_csv_error_part_way_of_a_resumed_run_leaves_no_partial_file(
     assert code == 2 and err.startswith(f"Error: {routes}:32: cannot read the CSV file"), err
     assert "not kept" in err and "resume" not in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["routes.csv"]
+
+
+@pytest.mark.parametrize("how", ["file", "stdin"])
+@pytest.mark.parametrize(
+    ("kind", "encoding"),
+    [("csv", "utf-16-le"), ("csv", "utf-16-be"), ("csv", "utf-32-le"), ("yaml", "utf-16-le")],
+)
+def test_a_route_file_in_utf16_or_utf32_without_a_mark_is_named_as_such(
+    tmp_path: Path, how: str, kind: str, encoding: str
+) -> None:
+    """Without a byte-order mark a CSV route file was 'it holds a NUL byte (binary data)': the
+    NUL bytes beside every character say what it most likely is (errors.encoding_hint)."""
+    data = (ROUTE_TEXT if kind == "csv" else YAML_TEXT).encode(encoding)
+    args = ["-q", "-j", "1"]
+    if how == "stdin":
+        result = CliRunner().invoke(cli, ["batch", "-", *args], input=data)
+    else:
+        path = tmp_path / f"routes.{kind}"
+        path.write_bytes(data)
+        result = CliRunner().invoke(cli, ["batch", str(path), *args])
+    assert result.exit_code == 2, result.stderr
+    name = encoding[:6].upper()
+    assert f"it looks like {name} text without a byte-order mark" in result.stderr
+    assert "save it as UTF-8" in result.stderr and len(result.stderr.splitlines()) == 1
