@@ -235,3 +235,28 @@ def test_check_flags_a_max_altitude_above_the_cruise_table(tmp_path: Path) -> No
         "altitude of cruise_mach.csv.gz, 41000 ft; a plan the limit allows higher would be "
         "refused as outside the table"
     ]
+
+
+@pytest.mark.needs_extra("model")
+@pytest.mark.parametrize("folder", ["E190", "b738", "A333"])
+def test_a_build_into_a_folder_named_after_another_type_is_refused(
+    tmp_path: Path, folder: str
+) -> None:
+    """`pdb build --aircraft A320 -o pdbs/E190` built the A320 into a new folder named E190:
+    plans naming the E190 on that search path flew the A320 (only the summary's '(A320)'
+    said so). Refused before any work, nothing written."""
+    target = tmp_path / folder
+    code, _, err = run("pdb", "build", "--aircraft", "A320", "-o", str(target))
+    assert code == 2 and "Traceback" not in err, err
+    assert f"{folder} is another aircraft type's; build the A320 into a folder named A320" in err
+    assert not target.exists()
+
+
+def test_a_folder_named_after_the_type_or_no_type_may_be_built_into() -> None:
+    from vnav_cli.model.build_many import BuildRefusedError, refuse_misnamed_folders
+
+    known = {"A320", "E190", "B738"}
+    for name in ("A320", "a320", "A320-tuned", "my-pdb"):
+        refuse_misnamed_folders({"A320": Path("pdbs") / name}, known)  # no error
+    with pytest.raises(BuildRefusedError, match="E190 is another aircraft type's"):
+        refuse_misnamed_folders({"A320": Path("pdbs") / "E190"}, known)

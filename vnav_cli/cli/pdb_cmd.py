@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
 import time
 from pathlib import Path
+from typing import Any
 
 import click
 
@@ -315,6 +317,7 @@ def build_cmd(
         build_many.refuse_existing(out_dirs.values())
     build_many.refuse_non_pdb(out_dirs.values())
     build_many.refuse_other_aircraft(out_dirs)
+    build_many.refuse_misnamed_folders(out_dirs, _known_types(build_many))
     if build_all:
         for code, why in NOT_BUILDABLE.items():
             click.echo(f"skipped {code}: {why}", err=True)
@@ -367,6 +370,18 @@ def build_cmd(
     click.echo(summary)
     if model_name != "openap":
         _check_built(out_dir, str(aircraft))
+
+
+def _known_types(build_many: Any) -> set[str]:
+    """The aircraft type names a PDB folder could be taken for: the shipped PDBs' and every
+    type OpenAP can build (when the model extra is installed)."""
+    from vnav_cli.errors import ModelError
+    from vnav_cli.pdb.search import shipped_pdb_dir
+
+    known = {p.name for p in shipped_pdb_dir().iterdir() if p.is_dir()}
+    with contextlib.suppress(ModelError):
+        known.update(build_many.buildable_types())
+    return known
 
 
 def _refuse_partial_write(folder: Path, code: str) -> bool | None:

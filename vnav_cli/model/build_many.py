@@ -299,6 +299,22 @@ def refuse_other_aircraft(out_dirs: Mapping[str, Path]) -> None:
             )
 
 
+def refuse_misnamed_folders(out_dirs: Mapping[str, Path], known: Iterable[str]) -> None:
+    """BuildRefusedError for a folder to build a type into that is named after another known
+    aircraft type (`--aircraft A320 -o pdbs/E190`): a PDB folder's name is the aircraft's name
+    in plans and on the command line, so plans naming the E190 on that search path would fly
+    the A320, whose name only the output's summary line would show."""
+    names = {name.upper() for name in known}
+    for code, path in out_dirs.items():
+        folder = path.name.upper()
+        if folder != code.upper() and folder in names:
+            raise BuildRefusedError(
+                f"-o/--output: {show(path)}: a PDB folder's name is its aircraft's name in plans "
+                f"and on the command line, and {path.name} is another aircraft type's; build "
+                f"the {code} into a folder named {code} (or one no aircraft type is named)"
+            )
+
+
 class BuildRefusedError(VnavError):
     """An output folder of a build that holds files already (bad usage: exit status 2)."""
 
