@@ -94,6 +94,17 @@ def test_a_weather_field_that_is_not_a_regular_file_is_refused_not_read_for_ever
     out = tmp_path / "out.csv"
     args = ["batch", str(routes), "--weather", str(field), "-j", "1", "-q", "-o", str(out)]
     result = CliRunner().invoke(cli, args)
+    # --weather is refused as the option it is, before anything is written (82578c6; it gave
+    # every route an error row, exit 1)
+    assert result.exit_code == 2 and "Traceback" not in result.stderr, result.stderr
+    assert "'--weather'" in result.stderr and "is not a regular file" in result.stderr
+    assert not out.exists()
+    # a route file's weather column naming it: that route's error row, the batch goes on
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,weather,departure_time\n"
+        f"CYUL,CYYZ,E190,45000,{field},2026-12-15T10:00:00Z\n"
+    )
+    result = CliRunner().invoke(cli, ["batch", str(routes), "-j", "1", "-q", "-o", str(out)])
     assert result.exit_code == 1 and "Traceback" not in result.stderr, result.stderr
     assert "not a regular file; a weather field is read from a NetCDF" in out.read_text()
 
