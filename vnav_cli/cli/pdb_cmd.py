@@ -317,7 +317,8 @@ def build_cmd(
         build_many.refuse_existing(out_dirs.values())
     build_many.refuse_non_pdb(out_dirs.values())
     build_many.refuse_other_aircraft(out_dirs)
-    build_many.refuse_misnamed_folders(out_dirs, _known_types(build_many))
+    if model_name == "openap":  # (a BADA model's name is not a type's: A320-232 may be the A320)
+        build_many.refuse_misnamed_folders(out_dirs, _known_types(build_many))
     if build_all:
         for code, why in NOT_BUILDABLE.items():
             click.echo(f"skipped {code}: {why}", err=True)
