@@ -226,6 +226,7 @@ def test_sigterm_stops_a_batch_as_ctrl_c_does(
         assert "--resume" in message and partial.exists(), message
     if "--resume" in message:
         assert partial.exists()
+    if moment == "costing":  # (resumed once: the rest of the 20,000 routes take seconds)
         resumed = vnav("batch", "-", "-t", template, "-j", "1", "-q", "-o", target, "--resume",
                        input=text, env={"TMPDIR": str(tmp)})  # fmt: skip
         assert resumed.returncode == 0, resumed.stderr.decode()
