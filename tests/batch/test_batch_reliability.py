@@ -150,6 +150,25 @@ def many(tmp_path_factory: pytest.TempPathFactory) -> tuple[bytes, Path]:
     return b"origin,destination,weight_kg\n" + b"CYUL,CYYZ,45000\n" * N_ROUTES, template
 
 
+def _until_costing(proc: subprocess.Popen[bytes], partial: Path) -> None:
+    """Wait until the batch has written its first rows (or has ended)."""
+    deadline = time.monotonic() + HANG_S
+    while time.monotonic() < deadline and proc.poll() is None:
+        if partial.exists() and partial.read_bytes().count(b"\n") > 1:
+            return
+        time.sleep(0.02)
+
+
+def _reap(proc: subprocess.Popen[bytes]) -> bool:
+    """End the batch's process group (whatever is left of it): True when nothing was left."""
+    workers_gone = _group_gone(proc.pid, 10)
+    if not workers_gone:
+        os.killpg(proc.pid, signal.SIGKILL)
+    proc.kill()
+    proc.wait()
+    return workers_gone
+
+
 def _group_gone(pgid: int, within_s: float) -> bool:
     """True once no process is left in the process group (the batch and its workers)."""
     deadline = time.monotonic() + within_s
@@ -192,11 +211,7 @@ def test_sigterm_stops_a_batch_as_ctrl_c_does(
         )
     try:
         if moment == "costing":  # once the first rows are written
-            deadline = time.monotonic() + HANG_S
-            while time.monotonic() < deadline and proc.poll() is None:
-                if partial.exists() and partial.read_bytes().count(b"\n") > 1:
-                    break
-                time.sleep(0.02)
+            _until_costing(proc, partial)
         else:
             time.sleep(float(moment))
         proc.send_signal(signal.SIGTERM)  # the main process only, as `kill PID` does
@@ -204,11 +219,7 @@ def test_sigterm_stops_a_batch_as_ctrl_c_does(
     except subprocess.TimeoutExpired:
         pytest.fail(f"the batch did not stop after SIGTERM at {moment}")
     finally:
-        workers_gone = _group_gone(proc.pid, 10)
-        if not workers_gone:
-            os.killpg(proc.pid, signal.SIGKILL)
-        proc.kill()
-        proc.wait()
+        workers_gone = _reap(proc)
     message = err.decode()
     assert workers_gone, f"pool workers left running after SIGTERM at {moment}: {message}"
     assert not list(tmp.iterdir()), list(tmp.iterdir())  # no vnav-routes-* copy left
@@ -222,11 +233,10 @@ def test_sigterm_stops_a_batch_as_ctrl_c_does(
     assert "Traceback" not in message and "Exception ignored" not in message, message
     assert len(message.splitlines()) == 1 and message.startswith("terminated"), message
     assert not target.exists()
-    if moment == "costing":
-        assert "--resume" in message and partial.exists(), message
     if "--resume" in message:
         assert partial.exists()
     if moment == "costing":  # (resumed once: the rest of the 20,000 routes take seconds)
+        assert "--resume" in message and partial.exists(), message
         resumed = vnav("batch", "-", "-t", template, "-j", "1", "-q", "-o", target, "--resume",
                        input=text, env={"TMPDIR": str(tmp)})  # fmt: skip
         assert resumed.returncode == 0, resumed.stderr.decode()
@@ -250,21 +260,13 @@ def test_sigterm_to_the_whole_process_group_stops_the_batch(
         command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True
     )
     try:
-        deadline = time.monotonic() + HANG_S
-        while time.monotonic() < deadline and proc.poll() is None:
-            if partial.exists() and partial.read_bytes().count(b"\n") > 1:
-                break
-            time.sleep(0.02)
+        _until_costing(proc, partial)
         os.killpg(proc.pid, signal.SIGTERM)
         _, err = proc.communicate(timeout=HANG_S)
     except subprocess.TimeoutExpired:
         pytest.fail("the batch did not stop after SIGTERM to its process group")
     finally:
-        workers_gone = _group_gone(proc.pid, 10)
-        if not workers_gone:
-            os.killpg(proc.pid, signal.SIGKILL)
-        proc.kill()
-        proc.wait()
+        workers_gone = _reap(proc)
     message = err.decode()
     assert workers_gone, message
     assert proc.returncode != 0, "the batch ended before the SIGTERM sent while it costed"

@@ -473,13 +473,9 @@ def test_a_tagged_number_in_plain_decimal_is_that_number(tmp_path: Path, value: 
     assert out.splitlines()[1].split(",")[1:] == plain_out.splitlines()[1].split(",")[1:]
 
 
-@pytest.mark.parametrize("encoding", ["utf-16", "utf-32"])
-@pytest.mark.parametrize("kind", ["plan", "baseline", "aircraft.yaml"])
-def test_a_file_saved_as_utf_16_or_32_is_named_as_such(
-    tmp_path: Path, encoding: str, kind: str
-) -> None:
-    """Windows' "Unicode" text: the message said 'not UTF-8 text (byte 0)', and of a plan 'is
-    it a flight plan?', where the byte-order mark says what the file is and what to do."""
+def _saved_as(tmp_path: Path, kind: str, encoding: str) -> tuple[object, ...]:
+    """A sample plan, the baseline or an aircraft.yaml saved in `encoding` under tmp_path, and
+    the command that reads it."""
     import shutil
 
     root = Path(__file__).resolve().parents[2]
@@ -498,7 +494,17 @@ def test_a_file_saved_as_utf_16_or_32_is_named_as_such(
         args = ("pdb", "check", tmp_path / "E190")
         source = target
     target.write_bytes(source.read_text(encoding="utf-8").encode(encoding))
-    code, _, err = run(*args)
+    return args
+
+
+@pytest.mark.parametrize("encoding", ["utf-16", "utf-32"])
+@pytest.mark.parametrize("kind", ["plan", "baseline", "aircraft.yaml"])
+def test_a_file_saved_as_utf_16_or_32_is_named_as_such(
+    tmp_path: Path, encoding: str, kind: str
+) -> None:
+    """Windows' "Unicode" text: the message said 'not UTF-8 text (byte 0)', and of a plan 'is
+    it a flight plan?', where the byte-order mark says what the file is and what to do."""
+    code, _, err = run(*_saved_as(tmp_path, kind, encoding))
     assert code == 2 and "Traceback" not in err
     name = encoding.upper()
     assert "not UTF-8 text" in err and f"; it is {name} text" in err and "save it as UTF-8" in err
@@ -512,25 +518,7 @@ def test_a_file_saved_as_utf_16_or_32_without_a_mark_is_named_as_such(
     """Without a byte-order mark the bytes decode (a NUL byte is UTF-8), and the message was
     'character #x0000 is not allowed': it now says what the NUL bytes beside every character
     most likely are."""
-    import shutil
-
-    root = Path(__file__).resolve().parents[2]
-    plan = root / "flightplans" / "e190-cyul-cyvr-4.yaml"
-    if kind == "plan":
-        target = tmp_path / "plan.yaml"
-        args: tuple[object, ...] = ("cost", target)
-        source = plan
-    elif kind == "baseline":
-        target = tmp_path / "baseline.yml"
-        args = ("check", plan, "--baseline", target)
-        source = root / "flightplans" / "baseline.yml"
-    else:
-        shutil.copytree(root / "pdb" / "E190", tmp_path / "E190")
-        target = tmp_path / "E190" / "aircraft.yaml"
-        args = ("pdb", "check", tmp_path / "E190")
-        source = target
-    target.write_bytes(source.read_text(encoding="utf-8").encode(encoding))
-    code, _, err = run(*args)
+    code, _, err = run(*_saved_as(tmp_path, kind, encoding))
     assert code == 2 and "Traceback" not in err
     name = encoding[:6].upper()
     assert f"it looks like {name} text without a byte-order mark" in err, err

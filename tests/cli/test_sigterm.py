@@ -17,6 +17,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.batch.test_batch_reliability import _group_gone
 from tests.conftest import skip_unless_ci
 from vnav_cli.cli.signals import (
     Terminated,
@@ -83,14 +84,7 @@ def test_sigterm_stops_a_command_in_one_line_with_status_143(
     assert proc.returncode == 143, (proc.returncode, text)  # (0: it ended before the signal)
     assert "Traceback" not in text and "Exception ignored" not in text, text
     assert text.splitlines()[-1:] == ["terminated (SIGTERM)"], text
-    deadline = time.monotonic() + 10
-    while True:  # no worker outlives the command
-        try:
-            os.killpg(proc.pid, 0)
-        except ProcessLookupError:
-            break
-        assert time.monotonic() < deadline, "a worker outlived the command"
-        time.sleep(0.05)
+    assert _group_gone(proc.pid, 10), "a worker outlived the command"
 
 
 def test_sigterm_while_vnav_is_still_imported_is_handled_too(

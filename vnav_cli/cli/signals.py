@@ -15,6 +15,7 @@ import signal
 from collections.abc import Iterator
 from contextlib import contextmanager
 from types import FrameType
+from typing import Any
 
 #: The exit status of a command that Ctrl-C (SIGINT) stopped.
 INTERRUPTED_STATUS = 130
@@ -67,15 +68,8 @@ def terminate_as_interrupt() -> Iterator[None]:
         signal.signal(signum, signal.SIG_IGN)  # a second one must not interrupt the cleanup
         raise Terminated(signum)
 
-    try:
-        previous = signal.signal(signal.SIGTERM, on_sigterm)
-    except ValueError:  # not the main thread
+    with _handlers({signal.SIGTERM: on_sigterm}):
         yield
-        return
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
 
 
 @contextmanager
@@ -84,9 +78,19 @@ def cleanup_uninterrupted() -> Iterator[None]:
     Ctrl-C, or the one a terminal sends to the whole process group, must not cut it short);
     the handlers before are restored after, so that a program that called vnav in-process
     can still be stopped."""
+    with _handlers({signal.SIGINT: signal.SIG_IGN, signal.SIGTERM: signal.SIG_IGN}):
+        yield
+
+
+@contextmanager
+def _handlers(handlers: dict[int, Any]) -> Iterator[None]:
+    """Within: these signal handlers; the ones before are restored after. Outside the main
+    thread signals cannot be handled: nothing changes."""
+    before: dict[int, Any] = {}
     try:
-        before = {s: signal.signal(s, signal.SIG_IGN) for s in (signal.SIGINT, signal.SIGTERM)}
-    except ValueError:  # not the main thread
+        for signum, handler in handlers.items():
+            before[signum] = signal.signal(signum, handler)
+    except ValueError:  # not the main thread (nothing was set)
         yield
         return
     try:
