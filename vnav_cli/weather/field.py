@@ -61,11 +61,10 @@ class WeatherField:
                 raise WeatherError(f"{self.source}: the {axis} axis is not strictly monotonic")
 
     def _stacked(self) -> np.ndarray:
-        """The three values of every node side by side, (nodes, 3): one gather a corner."""
+        """The three values of every node as rows, (3, nodes): one gather of all corners."""
         cached = self.__dict__.get("_stacked_values")
         if cached is None:
-            cached = np.stack([self.east_kt, self.north_kt, self.isa_dev_c], axis=-1)
-            cached = cached.reshape(-1, 3)
+            cached = np.stack([self.east_kt.ravel(), self.north_kt.ravel(), self.isa_dev_c.ravel()])
             object.__setattr__(self, "_stacked_values", cached)
         return cached
 
@@ -165,28 +164,28 @@ class WeatherField:
             self.longitude(lon_deg),
         )
         shape, n = t.shape, t.size
+        if not n:
+            return np.zeros(shape), np.zeros(shape), np.zeros(shape)
         grids = self._grids()
-        # each axis's lower node and weights (1 - f, f) of its two nodes, as rows over the points
-        flat = np.zeros(n, dtype=np.intp)
-        weight = np.ones((1, n))
-        for k, (grid, q) in enumerate(zip(grids, (t, h, y, x), strict=True)):
+        # each axis's lower node (the cell's first corner's flat index) and fraction
+        flat: np.ndarray | int = 0
+        fractions = []
+        for grid, q in zip(grids, (t, h, y, x), strict=True):
             i, f = grid.cell(q.ravel())
-            if k == 3:
-                lon_i = i
             flat = flat + i * grid.stride
-            w = np.empty((2, n))
-            w[0] = 1.0 - f
-            w[1] = f
-            # the corners' weights in the order of (t, h, y, x) bits, the last axis fastest
-            weight = (weight[:, None, :] * w[None, :, :]).reshape(2 << k, n)
-        index = flat[:, None] + self._corner_offsets()  # (points, 16 corners) flat nodes
+            fractions.append(f)
+        lon_i = i
+        index = self._corner_offsets()[:, None] + flat  # (16 corners, points) flat nodes
         if grids[3].wraps:  # the wrapped column is the first
-            index += _UPPER_LON * ((lon_i + 1) % self.lon_deg.size - lon_i - 1)[:, None]
-        corners = self._stacked().take(index, axis=0)  # (points, 16 corners, 3 values)
-        weights = np.ascontiguousarray(weight.T)
-        total = np.einsum("pc,pcv->pv", weights, corners).reshape(*shape, 3)
-        out = [total[..., j] for j in range(3)]
-        return out[0], out[1], out[2]
+            index += _UPPER_LON[:, None] * ((lon_i + 1) % self.lon_deg.size - lon_i - 1)
+        # (3 values, 16 corners, points), reduced in pairs along each axis, the last (the
+        # corners' fastest bit) first: v0 * (1 - f) + v1 * f, which is v0 exactly at f = 0
+        values = self._stacked().take(index, axis=1)
+        for f in reversed(fractions):
+            pairs = values.reshape(3, -1, 2, n)
+            values = pairs[:, :, 0] * (1.0 - f) + pairs[:, :, 1] * f
+        east, north, isa = values.reshape(3, *shape)
+        return east, north, isa
 
     def _grids(self) -> tuple[_Grid, ...]:
         """The four axes as `_Grid`s, made once: time, level, latitude, longitude (wrapped)."""
