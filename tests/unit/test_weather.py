@@ -504,3 +504,35 @@ def test_a_variable_in_another_unit_or_beyond_any_atmosphere_is_refused(
         var[:] = np.asarray(var[:]) * scale + (1.0 if scale != 1.0 else 0.0)
     with pytest.raises(WeatherError, match=message.replace("(", r"\(").replace(".", r"\.")):
         read_field(path)
+
+
+def test_a_flight_of_a_batch_is_sampled_only_where_it_moves(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A batch samples the field only for the flights that fly a band or leg: a short flight
+    whose climb, cruise or descent is over while a long one's goes on is not sampled again at
+    each of the long one's bands and legs. A batch of a 275 nm and an 80 nm flight sampled
+    395 points against 357 for the two alone (the short one alone is a batch too: the
+    altitudes it tries); now 347 against 340. The work is counted, not the time."""
+    from vnav_cli.weather.field import WeatherField
+
+    path = _uniform(tmp_path, 30.0, -10.0, 5.0)
+    long_text = _with(path)
+    short_text = long_text.replace("destination: CYYZ", "destination: CYOW")
+    points = []
+    sample = WeatherField.sample
+
+    def counted(self: WeatherField, time_s: np.ndarray, *rest: np.ndarray) -> object:
+        points.append(np.size(time_s))
+        return sample(self, time_s, *rest)
+
+    monkeypatch.setattr(WeatherField, "sample", counted)
+    alone = []
+    for text in (long_text, short_text):
+        points.clear()
+        _batch(tmp_path, [text])
+        alone.append(sum(points))
+    points.clear()
+    together = _batch(tmp_path, [long_text, short_text])
+    assert all(not isinstance(r, Exception) for r in together)
+    assert sum(points) <= 1.05 * sum(alone), (sum(points), alone)

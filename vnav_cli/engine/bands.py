@@ -100,10 +100,15 @@ def walk(
             gs_all = None
         else:
             winds[:used] = along
+    # Through a field, a flight that flies no band k is sampled where it was at the band
+    # before (it has not moved): the field's last answer serves it (FieldAlong._at), and only
+    # the flights that fly the band are sampled again. Its figures for the band are not used.
+    held_ft = mids[0]
     for k in range(used):
         v = valid[k]
         if not constant:  # (a field: its mid-band temperature when the band begins)
-            isa = isas[k] = run.isa_at(d, mids[k], e)
+            held_ft = mids[k] if k == 0 else np.where(v, mids[k], held_ft)
+            isa = isas[k] = run.isa_at(d, held_ft, e)
         at: list[np.ndarray | Placed] = [
             speed_at,
             w,
@@ -118,7 +123,7 @@ def walk(
         if gs_all is not None and tas_all is not None:  # (both or neither)
             grounds[k] = ground = ground_nm(dist, gs_all[k], tas_all[k], v)
         elif not calm:  # the band's time at its mid-altitude TAS, over the ground
-            mid = mids[k]
+            mid = mids[k] if constant else held_ft
             tas = schedule.tas_kt(speed, mid, isa) if tas_all is None else tas_all[k]
             ground, winds[k] = run.over_ground(dist, tas, d, mid, v, e)
             grounds[k] = ground

@@ -40,8 +40,13 @@ def cruise_leg(
     `gs_kt`: the leg's ground speed when it is known beforehand (a positive one, in a wind the
     same everywhere: WindSampler.uniform).
     """
-    dist = end_nm - start.distance_nm
     sampler, e = run.inputs.isa, start.elapsed_s
+    if e is not None and not mask.all():
+        # Through a field, a flight that does not fly this leg stays where it is: it is
+        # sampled where it was at the leg before, and the field's last answer serves it
+        # (FieldAlong._at). Its figures for the leg are not used.
+        end_nm = np.where(mask, end_nm, start.distance_nm)
+    dist = end_nm - start.distance_nm
     mid_e = None  # through a field: about when the flight is at mid-leg
     if e is not None:
         mid_nm = start.distance_nm + 0.5 * dist
