@@ -203,7 +203,11 @@ def test_a_lookup_returns_a_number_in_the_tables_range_or_raises_a_range_error(
             assert not inside and str(exc).startswith(f"{name}: ")
             continue
         assert inside
-        assert math.isfinite(scalar) and values.min() <= scalar <= values.max()
+        # (within round-off: v0 * (1 - t) + v1 * t can pass the larger of the two by an ulp,
+        # 92.73222000000001 against a largest value of 92.73222; as test_pdb_table allows)
+        slack = 1e-9 * max(1.0, float(np.abs(values).max()))
+        assert math.isfinite(scalar)
+        assert values.min() - slack <= scalar <= values.max() + slack
         assert array.tolist() == pytest.approx([scalar, scalar], rel=1e-12, abs=1e-9)
     try:
         every = table.lookup_all(*coords)
