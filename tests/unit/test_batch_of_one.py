@@ -28,8 +28,8 @@ AIRPORTS += ["CYOW", "CYYZ", "CYVR", "KSFO", "KSAN", "KLAS", "KEWR", "KLGA"]
 PLAN_FILES = ["e190-cyul-cyvr-4.yaml", "a320-lfpg-lemd-steps.yaml", "a333-klax-kmsp-4.yaml"]
 
 
-def odd_flight(rng: random.Random):  # type: ignore[no-untyped-def]
-    base, pdb = read_plan(ROOT / "flightplans" / rng.choice(PLAN_FILES))
+def odd_flight(rng: random.Random, plan_file: str | None = None):  # type: ignore[no-untyped-def]
+    base, pdb = read_plan(ROOT / "flightplans" / (plan_file or rng.choice(PLAN_FILES)))
     ac = pdb.aircraft
     a, b = rng.sample(AIRPORTS, 2)
     route = build_route((find_airport(a), find_airport(b)))
@@ -114,3 +114,20 @@ def test_the_sample_holds_what_it_claims() -> None:
     assert len({it[1].aircraft.name for _, it in ok}) == len(PLAN_FILES)
     for r, (plan, _pdb, _route) in ok:
         check_segments(r, plan.weight_kg)
+
+
+def test_a_large_batch_of_one_aircraft_costs_every_flight_as_alone() -> None:
+    """80 odd flights of one aircraft: a batch that large walks a climb or descent by the
+    flights that fly it alone (engine/bands.py, COMPACT_MIN_FLIGHTS; the batches above are
+    mostly smaller, by aircraft), which must change no figure of any flight, nor its errors
+    and warnings."""
+    from vnav_cli.engine import bands
+
+    rng = random.Random(23)
+    items = [odd_flight(rng, "a320-lfpg-lemd-steps.yaml") for _ in range(80)]
+    assert len(items) >= 2 * bands.COMPACT_MIN_FLIGHTS
+    results = _cost_plans(items)
+    assert any(isinstance(r, VnavError) for r in results)
+    assert any(r.warnings for r in results if not isinstance(r, VnavError))
+    for got, item in zip(results, items, strict=True):
+        assert_same(got, alone(item))

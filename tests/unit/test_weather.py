@@ -536,3 +536,42 @@ def test_a_flight_of_a_batch_is_sampled_only_where_it_moves(
     together = _batch(tmp_path, [long_text, short_text])
     assert all(not isinstance(r, Exception) for r in together)
     assert sum(points) <= 1.05 * sum(alone), (sum(points), alone)
+
+
+def test_a_large_batch_through_a_jet_stream_costs_every_flight_as_alone(tmp_path: Path) -> None:
+    """40 flights of routes from 80 to 1,000 nm through a field that varies in place, height
+    and time, costed as one batch: each costs to the last bit what it costs alone. A batch that
+    large walks a climb or descent by the flights that fly it alone (engine/bands.py,
+    COMPACT_MIN_FLIGHTS), and a flight whose phase is over keeps its last sample of the field:
+    neither may change what any flight samples where it flies."""
+    import random
+
+    from vnav_cli.engine import bands
+
+    grid = jet_stream(
+        T0 - 3600.0 + 3600.0 * np.arange(8), np.arange(50.0, 29.9, -1.0),
+        np.arange(-95.0, -64.9, 1.0), core_lat_deg=42.0, drift_kt_per_h=5.0,
+    )  # fmt: skip
+    path = write_era5_netcdf(tmp_path / "jet.nc", grid)
+    airports = ["CYUL", "CYOW", "CYYZ", "KBOS", "KJFK", "KPHL", "KPIT", "KCLE", "KDTW", "KBUF"]
+    rng = random.Random(3)
+    texts = []
+    while len(texts) < 40:
+        a, b = rng.sample(airports, 2)
+        minute = rng.randrange(0, 180)
+        texts.append(
+            f"name: flight {len(texts)}\naircraft: E190\norigin: {a}\ndestination: {b}\n"
+            f"weight_kg: {rng.randrange(36000, 50000)}\n"
+            f"cruise_altitude_ft: {rng.randrange(25000, 40000, 1000)}\n"
+            f"cruise_mach: {rng.choice([0.74, 0.78])}\nweather: {path.name}\n"
+            f"departure_time: 2026-12-15T{10 + minute // 60:02d}:{minute % 60:02d}:00Z\n"
+        )
+    assert len(texts) >= bands.COMPACT_MIN_FLIGHTS
+    together = _batch(tmp_path, texts)
+    assert sum(not isinstance(r, Exception) for r in together) >= 30
+    for got, text in zip(together, texts, strict=True):
+        (want,) = _batch(tmp_path, [text])
+        if isinstance(want, Exception):
+            assert type(got) is type(want) and str(got) == str(want)
+        else:
+            assert got == want

@@ -9,6 +9,8 @@ an ISA profile, the deviation at the band's start) is carried from band to band.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from vnav_cli.engine.log import BAND, PHASE, SPEED_CHANGE, Log
@@ -17,6 +19,18 @@ from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import FlightState
 from vnav_cli.pdb.table import Placed, Table
 from vnav_cli.wind import ground_speed_kt
+
+#: A walk that some flights of a batch do not fly (their climb or descent is over, or not
+#: theirs: a step climb, a phase below the crossover) is walked by the others alone when they
+#: are at most this share of a batch of at least COMPACT_MIN_FLIGHTS: a fifth of the work or
+#: more saved pays for taking their inputs (Run.subset); a flight alone needs none of it.
+COMPACT_SHARE = 0.8
+COMPACT_MIN_FLIGHTS = 32
+
+
+def _of_rows(values: Any, rows: np.ndarray) -> Any:
+    """These flights' values of a per-flight array (a number is the same for all)."""
+    return values[rows] if isinstance(values, np.ndarray) and values.ndim else values
 
 
 def walk(
@@ -42,8 +56,26 @@ def walk(
         state.weight_kg,
         state.elapsed_s,
     )
-    if not go.any():
+    n_go = int(np.count_nonzero(go))
+    if not n_go:
         return end_state
+    if run.m >= COMPACT_MIN_FLIGHTS and n_go <= COMPACT_SHARE * run.m:
+        # Walked by the flights that fly it alone: each flight's bands are the same, and so
+        # are its figures (every one is computed flight by flight), at a fraction of the work.
+        rows = np.flatnonzero(go)
+        flown = walk(
+            run.subset(rows),
+            table,
+            phase,
+            schedule,
+            _of_rows(speed, rows),
+            state.take(rows),
+            to_altitude_ft[rows],
+            np.ones(n_go, dtype=bool),
+            log.for_flights(rows),
+            _of_rows(step, rows),
+        )
+        return end_state.put(rows, flown)
     lower0 = np.where(
         climbing,
         np.floor(alt0 / BAND_FT + 1e-9) * BAND_FT,

@@ -129,6 +129,15 @@ class Log:
 
     def __init__(self) -> None:
         self._blocks: list[Rows | Kept] = []
+        self._flight_of: np.ndarray | None = None  # (for_flights)
+
+    def for_flights(self, rows: np.ndarray) -> Log:
+        """This log, for a run of these of its flights alone (Run.subset): rows added through
+        it are numbered by this log's flights (flight k of the run is rows[k]), in its blocks."""
+        out = object.__new__(type(self))
+        out._blocks = self._blocks
+        out._flight_of = rows if self._flight_of is None else self._flight_of[rows]
+        return out
 
     def add(self, mask: np.ndarray, **cols: Any) -> None:
         """Rows for the flights (and bands) where `mask` is True.
@@ -145,7 +154,7 @@ class Log:
             at = band * mask.shape[1] + flight  # (one take of the flat array, not a 2-D index)
         if not len(flight):
             return
-        out: dict[str, np.ndarray] = {"flight": flight}
+        out = {"flight": flight if self._flight_of is None else self._flight_of[flight]}
         n = len(flight)
         for k in COLUMNS[1:]:
             v = cols[k] if k in cols else _DEFAULTS[k]

@@ -48,6 +48,11 @@ class Run:
     def with_status(self, status: Status) -> Run:
         return replace(self, status=status)
 
+    def subset(self, rows: np.ndarray) -> Run:
+        """These flights (distinct rows, in order) alone, numbered 0.. in their order; what
+        they fail or are warned of is this run's status's too (Status.subset)."""
+        return Run(self.pdb, self.inputs.take(rows), self.status.subset(rows))
+
     def cruise_speed(self, altitude_ft: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The Mach number each flight cruises at at this altitude, the speed shown (kt or
         Mach) and its Schedule: the cruise Mach, or below its crossover the capped IAS."""

@@ -42,6 +42,24 @@ class FlightState:
             None if e is None else e[rows],
         )
 
+    def put(self, rows: np.ndarray, other: FlightState) -> FlightState:
+        """This state with `other`'s (a state of these rows' flights alone) at these rows."""
+        e0, e1 = self.elapsed_s, other.elapsed_s
+        if (e0 is None) != (e1 is None):
+            raise ValueError("FlightState.put: one state has a clock and the other none")
+
+        def merged(mine: np.ndarray, theirs: np.ndarray) -> np.ndarray:
+            out = np.array(mine, dtype=np.float64)
+            out[rows] = theirs
+            return out
+
+        return FlightState(
+            merged(self.distance_nm, other.distance_nm),
+            merged(self.altitude_ft, other.altitude_ft),
+            merged(self.weight_kg, other.weight_kg),
+            None if e0 is None or e1 is None else merged(e0, e1),
+        )
+
 
 class Status:
     """Per flight: the first error met (the flight is then dead) and the warnings, in order."""
@@ -65,3 +83,27 @@ class Status:
         held = self.warnings[i]
         if message not in held:
             self.warnings[i] = [*held, message]
+
+    def subset(self, rows: np.ndarray) -> Status:
+        """The status of these flights (distinct rows, in order) alone, numbered 0.. in their
+        order: what they fail or are warned of is this status's too, at their own numbers."""
+        return _SubStatus(self, rows)
+
+
+class _SubStatus(Status):
+    """Status.subset: a view of some flights of a status, which failures and warnings reach.
+    It has no errors or warnings of its own to read (AttributeError): read the status's."""
+
+    def __init__(self, parent: Status, rows: np.ndarray) -> None:
+        self._parent, self._rows = parent, rows
+        self.alive = parent.alive[rows]
+        self.n_failed = int(len(rows) - np.count_nonzero(self.alive))
+
+    def fail(self, i: int, error: VnavError) -> None:
+        if self.alive[i]:
+            self.alive[i] = False
+            self.n_failed += 1
+            self._parent.fail(int(self._rows[i]), error)
+
+    def warn(self, i: int, message: str) -> None:
+        self._parent.warn(int(self._rows[i]), message)
