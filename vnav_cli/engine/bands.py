@@ -93,7 +93,10 @@ def walk(
     )
     # (0 for a band a flight does not fly: its fuel and distance are then exactly 0)
     fractions = np.where(valid, np.abs(ends - starts) / BAND_FT, 0.0)
-    d, w, e = state.distance_nm, state.weight_kg, state.elapsed_s
+    # (d and w are Python floats for a flight alone in still air: see `alone` below)
+    d: Any = state.distance_nm
+    w: Any = state.weight_kg
+    e = state.elapsed_s
     start_nm, start_w, isas, fuels, dists, grounds, winds, times, clocks = (
         np.empty_like(starts) for _ in range(9)
     )
@@ -108,17 +111,27 @@ def walk(
     # and, without an ISA profile, the deviation (axes: speed, weight, ISA, altitude). A single
     # flight takes the scalar kernel, which needs none of it.
     many = run.m > 1
-    speed_at = table.place(0, speed) if many else speed
+    speed_at: Any = table.place(0, speed) if many else speed
     lowers_at = table.place(3, lowers[:used]) if many else lowers
     isa_at = table.place(2, run.isa_at(d, alt0, e)) if many and run.inputs.isa.constant else None
     calm, constant = run.inputs.wind.calm, run.inputs.isa.constant
     mids = 0.5 * (starts[:used] + ends[:used])
     # With one ISA deviation per flight, the deviation and, in a wind, each band's TAS at its
     # mid-altitude do not depend on where the band is flown: every band's is found at once.
-    isa = run.isa_at(d, alt0, e) if constant else isas[0]  # (else found at every band)
+    isa: Any = run.isa_at(d, alt0, e) if constant else isas[0]  # (else found at every band)
     tas_all = None if calm or not constant else schedule.tas_kt(speed, mids, isa)
     if constant:
         isas[:used] = isa
+    # A flight alone in still air with one deviation: the same loop on Python floats, which
+    # are the same IEEE doubles as a batch's arrays (and so the same figures), at a fraction of
+    # the cost of arrays of one.
+    alone = not many and calm and constant
+    bands_at: Any = lowers_at
+    parts: Any = fractions
+    if alone:
+        speed_at, isa = float(speed[0]), float(isa[0])
+        bands_at, parts = lowers[:used, 0].tolist(), fractions[:used, 0].tolist()
+        d, w = float(d[0]), float(w[0])
     if calm:  # in still air the ground distance is the air distance, and there is no wind
         grounds, winds[:used] = dists, 0.0
     # A wind the same everywhere (WindSampler.uniform): every band's ground speed is known
@@ -145,10 +158,10 @@ def walk(
             speed_at,
             w,
             isa if isa_at is None else isa_at,
-            lowers_at[k],
+            bands_at[k],
         ]
         fuel, dist = run.lookup(table, at, v)
-        fraction = fractions[k]
+        fraction = parts[k]
         fuel = fuel * fraction
         dist = dist * fraction
         ground = dist
@@ -199,6 +212,8 @@ def walk(
         time=times[:used],
         start_s=clocks[:used],
     )
+    if alone:
+        d, w = np.array([d]), np.array([w])
     return FlightState(d, end_state.altitude_ft, w, e)
 
 

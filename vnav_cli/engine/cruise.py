@@ -65,6 +65,8 @@ def cruise_leg(
         if sampler.constant
         else sampler.at(start.distance_nm + 0.5 * dist, start.altitude_ft, mid_e)
     )
+    if isinstance(start.weight_kg, float):  # a flight alone, on Python floats (Enroute._legs)
+        isa = float(isa[0])
     w, alt = start.weight_kg, start.altitude_ft
     table = run.pdb.cruise_mach
     tas = atm.mach_to_tas_kt(mach, alt, isa) if tas_kt is None else tas_kt
@@ -138,7 +140,11 @@ def log_legs(
     many = len(masks) > 1
     # (np.array of the rows, each of the flights' shape: np.vstack makes each one 2-D first)
     mask = np.array(masks) if many else masks[0]
-    cols = {k: np.array([c[k] for c in legs]) if many else legs[0][k] for k in legs[0]}
+    # (a flight alone's legs are numbers: as rows of one flight, the shape of the mask)
+    cols = {
+        k: np.array([c[k] for c in legs]).reshape(mask.shape) if many else legs[0][k]
+        for k in legs[0]
+    }
     speed = np.array([s for s, _ in shown]) if many else shown[0][0]
     schedule = np.array([k for _, k in shown]) if many else shown[0][1]
     log.add(

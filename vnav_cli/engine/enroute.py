@@ -7,6 +7,8 @@ meets it. One leg of cruise is vnav_cli/engine/cruise.py's.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from vnav_cli import atmosphere as atm
@@ -174,6 +176,17 @@ class Enroute:
             legs_gs_kt = ground_speed_kt(tas, inp.wind.along_kt, 0.0)
             if not (legs_gs_kt > 0.0).all():
                 legs_gs_kt = None
+        # A flight alone in still air with one deviation: the same loop on Python floats (the
+        # same IEEE doubles as a batch's arrays, and so the same figures), at a fraction of the
+        # cost of arrays of one.
+        alone = run.m == 1 and inp.wind.calm and inp.isa.constant and st.elapsed_s is None
+        legs_end: Any = ends
+        mach_of: Any = mach
+        tas_of: Any = tas
+        if alone:
+            st = _alone_in_numbers(st)
+            legs_end, mach_of = ends[:, 0].tolist(), float(mach[0])
+            tas_of = None if tas is None else float(tas[0])
         for k in range(int(np.count_nonzero(valid.any(axis=1)))):
             # (with no flight failed, every flight is alive: row k of valid has one at least)
             v = valid[k]
@@ -182,14 +195,16 @@ class Enroute:
                 if not v.any():
                     break
             failures = status.n_failed
-            cols, st = cruise_leg(run, st, ends[k], v, mach, tas, flow, placed, gs, legs_gs_kt)
+            cols, st = cruise_leg(
+                run, st, legs_end[k], v, mach_of, tas_of, flow, placed, gs, legs_gs_kt
+            )
             flow, gs = cols.pop("flow"), cols.pop("gs")
             masks.append(v)
             legs.append(cols)
             if status.n_failed != failures:  # where this flight's en-route part went wrong
                 failed = v & ~status.alive
                 self._error_nm = np.where(failed, cols["end_nm"], self._error_nm)
-        return st
+        return _alone_in_arrays(st) if alone else st
 
     def drop_steps(self, mask: np.ndarray, from_step: np.ndarray) -> None:
         """Leave out step climbs `from_step` on, for the flights in mask: they cruise on at the
@@ -320,3 +335,15 @@ def _first_of_run(flight: np.ndarray, step: np.ndarray) -> np.ndarray:
     starts = np.ones(n, dtype=bool)
     starts[1:] = (flight[1:] != flight[:-1]) | (step[1:] != step[:-1])
     return np.maximum.accumulate(np.where(starts, np.arange(n), 0))
+
+
+def _alone_in_numbers(st: FlightState) -> FlightState:
+    """A flight alone's state (arrays of one, no clock) as Python floats (Enroute._legs)."""
+    numbers: Any = (float(st.distance_nm[0]), float(st.altitude_ft[0]), float(st.weight_kg[0]))
+    return FlightState(*numbers)
+
+
+def _alone_in_arrays(st: FlightState) -> FlightState:
+    """_alone_in_numbers undone: arrays of one."""
+    numbers: Any = (st.distance_nm, st.altitude_ft, st.weight_kg)
+    return FlightState(*(np.array([x], dtype=np.float64) for x in numbers))

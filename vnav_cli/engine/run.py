@@ -19,7 +19,7 @@ from vnav_cli.engine.inputs import FlightInputs
 from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import Status
 from vnav_cli.errors import VnavError
-from vnav_cli.pdb.table import Placed, Table
+from vnav_cli.pdb.table import PdbRangeError, Placed, Table
 from vnav_cli.speeds import SPEED_LIMIT_ALTITUDE_FT, cruise_mach
 from vnav_cli.wind import ground_speed_kt
 
@@ -103,13 +103,26 @@ class Run:
         self, table: Table, coords: Sequence[np.ndarray | Placed], mask: np.ndarray
     ) -> tuple[Any, ...]:
         """Every output of a table for every flight; flights in mask outside the grid fail.
-        A coordinate is an array or the same placed in the table's grid (Table.place)."""
+        A coordinate is an array or the same placed in the table's grid (Table.place); or
+        every one a Python float, for a flight alone: its outputs are floats then."""
+        if isinstance(coords[0], float):
+            return self._lookup_one(table, coords, mask)
         values, outside = table.lookup_each(*coords)
         if outside is not None and outside.any():
             xs = [c.x if isinstance(c, Placed) else c for c in coords]
             for i in np.flatnonzero(mask & outside):
                 self.status.fail(int(i), table.range_error(*(float(x[i]) for x in xs)))
         return values
+
+    def _lookup_one(self, table: Table, point: Sequence[float], mask: np.ndarray) -> list[float]:
+        """Run.lookup of a flight alone, at a point of Python floats (Table.lookup_each's single
+        point: the scalar kernel, clamped onto the grid when outside, which fails the flight)."""
+        try:
+            return table.lookup_point(point)
+        except PdbRangeError as exc:
+            if mask[0]:
+                self.status.fail(0, exc)
+            return table.lookup_point(table.clamped(point))
 
     def speed_change(
         self,
@@ -132,7 +145,11 @@ class Run:
         """A weight below the OEW (after a band, leg or speed change): the plan's weight cannot
         carry the fuel the route burns. The message says how short the flight is at least."""
         oew_kg = self.oew_kg
-        if weight_kg.size == 1:  # (a flight alone: a comparison costs a tenth of a reduction)
+        if isinstance(weight_kg, float):  # (a flight alone, on Python floats)
+            if not weight_kg < oew_kg:
+                return
+            weight_kg, distance_nm = np.array([weight_kg]), np.array([distance_nm])
+        elif weight_kg.size == 1:  # (a flight alone: a comparison costs a tenth of a reduction)
             if not weight_kg[0] < oew_kg:
                 return
         elif not weight_kg.size or weight_kg.min() >= oew_kg:  # (one reduction, not two)

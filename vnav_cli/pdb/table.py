@@ -401,6 +401,19 @@ class Table:
         # exactly, so the upper corners of this axis need not be read at all
         return Placed(x, kn.cell_offsets[k][i], t if np.count_nonzero(t) else None, bad)
 
+    def lookup_point(self, point: Sequence[float]) -> list[float]:
+        """Every output at one point (Python floats, axis order): lookup_each's single point,
+        without arrays; a point outside the grid raises PdbRangeError (`clamped` brings it in)."""
+        return self._kernel.all_at(point)
+
+    def clamped(self, point: Sequence[float]) -> list[float]:
+        """A point brought onto the grid, each coordinate to its nearest bound (NaN onto the
+        first node), as lookup_each clamps a point outside it."""
+        return [
+            g[0] if x != x else min(max(x, g[0]), g[-1])
+            for x, g in zip(point, self._kernel.grids, strict=True)
+        ]
+
     def lookup_all_masked(
         self, *coords: np.ndarray | Placed
     ) -> tuple[tuple[np.ndarray, ...], np.ndarray]:
@@ -434,11 +447,7 @@ class Table:
                 values = kn.all_at(point)
             except PdbRangeError:  # clamped onto the grid, as below
                 off_grid = True
-                point = [
-                    g[0] if x != x else min(max(x, g[0]), g[-1])  # NaN onto the first node
-                    for x, g in zip(point, kn.grids, strict=True)
-                ]
-                values = kn.all_at(point)
+                values = kn.all_at(self.clamped(point))
             single = tuple([np.array([v]) for v in values])
             return single, np.array([True]) if off_grid else None
         fast = self._fast_array()
