@@ -221,6 +221,17 @@ class _Kernel:
         C, D = B + s2, B + s1
         E = D + s2
         out = []
+        if t3 == 0.0:
+            # On a node of the last axis (a band's altitude always is): v0 * 1 + v1 * 0 is v0
+            # exactly, and the upper corners of that axis need not be read (as the array path,
+            # which leaves such an axis out)
+            for f in flats:
+                a0 = f[b] * u2 + f[c] * t2
+                a1 = f[d] * u2 + f[e] * t2
+                a2 = f[B] * u2 + f[C] * t2
+                a3 = f[D] * u2 + f[E] * t2
+                out.append((a0 * u1 + a1 * t1) * u0 + (a2 * u1 + a3 * t1) * t0)
+            return out
         for f in flats:
             a0 = (f[b] * u3 + f[b + s3] * t3) * u2 + (f[c] * u3 + f[c + s3] * t3) * t2
             a1 = (f[d] * u3 + f[d + s3] * t3) * u2 + (f[e] * u3 + f[e + s3] * t3) * t2
