@@ -55,14 +55,18 @@ def with_times(rows: Rows) -> Rows:
     time_s = c["time"].copy()
     kind = np.where(untimed, kind, -1)
     band = np.flatnonzero(kind == BAND)
-    if len(band):
-        mid = 0.5 * (c["start_alt"][band] + c["end_alt"][band])
-        mid_tas = tas_kt(c["schedule"][band], c["speed0"][band], mid, c["isa"][band])
-        time_s[band] = band_time_s(c["dist"][band], mid_tas)
     change = np.flatnonzero(kind == SPEED_CHANGE)
-    if len(change):
-        mean_tas = 0.5 * (start_tas_kt(c, change) + end_tas_kt(c, change))
-        time_s[change] = band_time_s(c["dist"][change], mean_tas)
+    # Every TAS needed, found at once: each band's at its mid-altitude, each speed change's at
+    # its start and at its end (start_tas_kt, end_tas_kt)
+    nb, nc = len(band), len(change)
+    at = np.concatenate([band, change, change])
+    mid = 0.5 * (c["start_alt"][band] + c["end_alt"][band])
+    altitude = np.concatenate([mid, c["start_alt"][change], c["end_alt"][change]])
+    speed = np.concatenate([c["speed0"][band], c["speed0"][change], c["speed1"][change]])
+    tas = tas_kt(c["schedule"][at], speed, altitude, c["isa"][at])
+    time_s[band] = band_time_s(c["dist"][band], tas[:nb])
+    mean_tas = 0.5 * (tas[nb : nb + nc] + tas[nb + nc :])
+    time_s[change] = band_time_s(c["dist"][change], mean_tas)
     return Rows({**c, "time": time_s})
 
 

@@ -81,7 +81,7 @@ def walk(
         np.floor(alt0 / BAND_FT + 1e-9) * BAND_FT,
         np.ceil(alt0 / BAND_FT - 1e-9) * BAND_FT - BAND_FT,
     )
-    n_bands = int(np.max(np.where(go, np.ceil(remaining / BAND_FT), 0.0))) + 1
+    n_bands = int(np.where(go, np.ceil(remaining / BAND_FT), 0.0).max()) + 1
     j = np.arange(n_bands, dtype=np.float64)[:, None]
     lowers = lower0 + np.where(climbing, BAND_FT, -BAND_FT) * j  # (bands, flights)
     ends = np.where(
@@ -97,8 +97,9 @@ def walk(
     d: Any = state.distance_nm
     w: Any = state.weight_kg
     e = state.elapsed_s
-    start_nm, start_w, isas, fuels, dists, grounds, winds, times, clocks = (
-        np.empty_like(starts) for _ in range(9)
+    # (rows of one block: one allocation, not nine)
+    start_nm, start_w, isas, fuels, dists, grounds, winds, times, clocks = np.empty(
+        (9, *starts.shape)
     )
     # In still air a band's time is computed from the log (assemble.with_times); in a wind it
     # is computed here, from the TAS the ground speed needed (by the same formula, band_time_s,

@@ -5,6 +5,8 @@ vnav_cli/engine/enroute.py.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from vnav_cli import atmosphere as atm
@@ -93,7 +95,10 @@ def cruise_leg(
         )
     # (held at the OEW, which a flight below it fails at the leg's end, so that it meets the
     # OEW error rather than the edge of the table's grid)
-    mid_kg = np.maximum(w - 0.5 * flow_estimate_kg_h * time_s / 3600.0, run.oew_kg)
+    mid_kg: Any = w - 0.5 * flow_estimate_kg_h * time_s / 3600.0
+    # (max of floats is np.maximum's answer, NaN too, without numpy's cost for a flight alone)
+    oew_kg = run.oew_kg
+    mid_kg = max(mid_kg, oew_kg) if isinstance(mid_kg, float) else np.maximum(mid_kg, oew_kg)
     (ff_kg_h,) = run.lookup(
         table, [at_mach, mid_kg, isa if at_isa is None else at_isa, at_alt], mask
     )
@@ -114,7 +119,8 @@ def cruise_leg(
         cols["start_s"] = e
     if wind is not None:  # (in still air the log's default, 0)
         cols["wind"] = wind
-    if mask.all():  # (every flight flies the leg, as a flight alone does: no selection)
+    if mask[0] if mask.size == 1 else mask.all():  # (every flight flies the leg, as a flight
+        # alone does: no selection)
         end = FlightState(end_nm, alt, w - fuel, None if e is None else e + time_s)
     else:
         end = FlightState(

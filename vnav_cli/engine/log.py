@@ -158,7 +158,13 @@ class Log:
         n = len(flight)
         for k in COLUMNS[1:]:
             v = cols[k] if k in cols else _DEFAULTS[k]
-            ndim = v.ndim if isinstance(v, np.ndarray) else np.ndim(v)
+            ndim = (
+                v.ndim
+                if isinstance(v, np.ndarray)
+                else 0
+                if isinstance(v, int | float)
+                else np.ndim(v)
+            )
             if ndim == 0:
                 # (np.empty and fill, not np.full: the same values, at a third of its cost on
                 # the few rows of a flight alone)
