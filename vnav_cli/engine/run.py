@@ -119,9 +119,9 @@ class Run:
         point: the scalar kernel, clamped onto the grid when outside, which fails the flight)."""
         try:
             return table.lookup_point(point)
-        except PdbRangeError as exc:
-            if mask[0]:
-                self.status.fail(0, exc)
+        except PdbRangeError:
+            if mask[0]:  # (a new error, as the array path makes: not one holding these frames)
+                self.status.fail(0, table.range_error(*point))
             return table.lookup_point(table.clamped(point))
 
     def speed_change(
