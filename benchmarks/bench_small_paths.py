@@ -6,8 +6,10 @@ small-batch path is worth its lines. Two are kept, and this prints why:
 
 - `Table.lookup_each` of one point takes the scalar kernel (`_Kernel.all_at`, also
   `Table.lookup`): the engine costing a single flight (a batch of one) looks up one point at a
-  time. Shown: one point by each path, and `cost_flight` of a sample plan with the scalar
-  kernel and with every one-point lookup sent through the array path instead.
+  time. And a flight alone in still air walks its bands and flies its cruise legs on Python
+  floats (`vnav_cli.engine.run.ALONE_IN_FLOATS`), in the loops that take a batch's arrays.
+  Shown: one point by each path, and `cost_flight` of a sample plan as it is and with every
+  one-point lookup sent through the array path and the loops on arrays of one instead.
 - The atmosphere's float forms (`vnav_cli/atmosphere.py`, e.g. `ias_to_tas_kt(float, ...)`):
   the reference simulation integrates one aircraft, a float at a time. Shown: one call of
   each form, and `simulate` of a sample plan with the float forms and with every float call
@@ -31,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from vnav_cli import atmosphere as atm
+from vnav_cli.engine import run as engine_run
 from vnav_cli.engine.api import cost_flight
 from vnav_cli.pdb.table import Table
 from vnav_cli.plan import read_plan
@@ -80,6 +83,8 @@ class ArraysOnly:
         for name, fn in self.saved.items():
             setattr(atm, name, through_arrays(fn))
         self.lookup_each = Table.lookup_each
+        self.floats = engine_run.ALONE_IN_FLOATS
+        engine_run.ALONE_IN_FLOATS = False
 
         def lookup_each(table: Table, *coords: Any) -> Any:
             first = coords[0]
@@ -96,6 +101,7 @@ class ArraysOnly:
         for name, fn in self.saved.items():
             setattr(atm, name, fn)
         Table.lookup_each = self.lookup_each  # type: ignore[method-assign]
+        engine_run.ALONE_IN_FLOATS = self.floats
 
 
 def main() -> None:

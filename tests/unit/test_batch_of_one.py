@@ -11,6 +11,7 @@ import dataclasses
 import random
 from pathlib import Path
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -131,3 +132,20 @@ def test_a_large_batch_of_one_aircraft_costs_every_flight_as_alone() -> None:
     assert any(r.warnings for r in results if not isinstance(r, VnavError))
     for got, item in zip(results, items, strict=True):
         assert_same(got, alone(item))
+
+
+def test_a_flight_alone_costs_the_same_on_floats_as_on_arrays_of_one(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """A flight alone in still air walks and cruises on Python floats (engine.run
+    ALONE_IN_FLOATS); on arrays of one, as a batch's loops take them, it costs the same bits,
+    errors and warnings included (odd flights of every sample aircraft, steps, profiles)."""
+    from vnav_cli.engine import run as engine_run
+
+    rng = random.Random(5)
+    items = [odd_flight(rng) for _ in range(12)]
+    items = [(dataclasses.replace(p, wind=Wind()), pdb, r) for p, pdb, r in items]
+    floats = [alone(item) for item in items]
+    monkeypatch.setattr(engine_run, "ALONE_IN_FLOATS", False)
+    for want, item in zip(floats, items, strict=True):
+        assert_same(alone(item), want)

@@ -27,6 +27,11 @@ from vnav_cli.wind import ground_speed_kt
 ALT_EPS_FT = 1e-6
 BAND_FT = 1000.0
 START_ALTITUDE_FT = 2000.0  # the method starts and ends at 2,000 ft (method.md 5.1)
+#: A flight alone in still air with one ISA deviation walks its bands and flies its cruise legs
+#: on Python floats, in the loops that take a batch's arrays (bands.walk, Enroute._legs): the
+#: same IEEE doubles, and so the same figures, without numpy's cost of arrays of one.
+#: benchmarks/bench_small_paths.py turns it off to show what that saves.
+ALONE_IN_FLOATS = True
 
 
 @dataclass(frozen=True)
