@@ -13,7 +13,6 @@ from typing import Any
 
 import numpy as np
 
-from vnav_cli.engine import run as engine_run
 from vnav_cli.engine.log import BAND, PHASE, SPEED_CHANGE, Log
 from vnav_cli.engine.run import ALT_EPS_FT, BAND_FT, Run, ground_nm
 from vnav_cli.engine.schedule import Schedule
@@ -127,7 +126,7 @@ def walk(
     # A flight alone in still air with one deviation: the same loop on Python floats, which
     # are the same IEEE doubles as a batch's arrays (and so the same figures), at a fraction of
     # the cost of arrays of one.
-    alone = not many and calm and constant and engine_run.ALONE_IN_FLOATS
+    alone = run.in_floats
     bands_at: Any = lowers_at
     parts: Any = fractions
     if alone:

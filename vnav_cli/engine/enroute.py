@@ -12,7 +12,6 @@ from typing import Any
 import numpy as np
 
 from vnav_cli import atmosphere as atm
-from vnav_cli.engine import run as engine_run
 from vnav_cli.engine.bands import walk
 from vnav_cli.engine.cruise import cruise_leg, log_legs
 from vnav_cli.engine.log import Log, Rows
@@ -180,8 +179,7 @@ class Enroute:
         # A flight alone in still air with one deviation: the same loop on Python floats (the
         # same IEEE doubles as a batch's arrays, and so the same figures), at a fraction of the
         # cost of arrays of one.
-        alone = run.m == 1 and inp.wind.calm and inp.isa.constant and st.elapsed_s is None
-        alone = alone and engine_run.ALONE_IN_FLOATS
+        alone = run.in_floats
         legs_end: Any = ends
         mach_of: Any = mach
         tas_of: Any = tas

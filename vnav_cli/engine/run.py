@@ -50,6 +50,13 @@ class Run:
     def oew_kg(self) -> float:
         return float(self.pdb.aircraft.oew_kg)
 
+    @property
+    def in_floats(self) -> bool:
+        """A flight alone in still air with one ISA deviation (so no field, no clock): its band
+        and cruise-leg loops run on Python floats (ALONE_IN_FLOATS)."""
+        inp = self.inputs
+        return self.m == 1 and inp.wind.calm and inp.isa.constant and ALONE_IN_FLOATS
+
     def with_status(self, status: Status) -> Run:
         return replace(self, status=status)
 
