@@ -362,6 +362,18 @@ def _snapshot(folder: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(folder.iterdir()) if p.is_file()}
 
 
+def _refused_a320_force_build(folder: Path) -> list[str]:
+    """`vnav pdb build --aircraft A320 --force -o FOLDER`, checked to be a usage error that
+    leaves every file of FOLDER as it was: its error lines."""
+    before = _snapshot(folder)
+    code, out, err = run(
+        "pdb", "build", "--aircraft", "A320", "-o", str(folder), "--force", "-j", "1"
+    )
+    assert (code, out) == (2, ""), err
+    assert _snapshot(folder) == before
+    return err.splitlines()
+
+
 @pytest.mark.parametrize("folder_name", ["mine", "A320"])
 def test_build_force_refuses_another_aircraft_s_pdb(
     tmp_path: Path, small_grid: None, folder_name: str
@@ -370,17 +382,11 @@ def test_build_force_refuses_another_aircraft_s_pdb(
     wrote the A320 over it, exit 0: --force rebuilds a PDB, of the aircraft it holds only."""
     folder = tmp_path / folder_name
     shutil.copytree(ROOT / "pdb" / "E190", folder)
-    before = _snapshot(folder)
-    code, out, err = run(
-        "pdb", "build", "--aircraft", "A320", "-o", str(folder), "--force", "-j", "1"
-    )
-    assert (code, out) == (2, ""), err
-    assert err.splitlines() == [
+    assert _refused_a320_force_build(folder) == [
         f"Error: -o/--output: {folder} holds the E190 PDB (the name in its aircraft.yaml), not "
         "the A320's; --force rebuilds a PDB folder of the same aircraft only: give an empty or "
         "new folder, or remove this one first"
     ]
-    assert _snapshot(folder) == before
 
 
 @pytest.mark.parametrize(
@@ -394,17 +400,11 @@ def test_build_force_refuses_a_pdb_whose_aircraft_is_unknown(
     folder = tmp_path / "A320"
     shutil.copytree(ROOT / "pdb" / "E190", folder)
     (folder / "aircraft.yaml").write_text(text, encoding="utf-8")
-    before = _snapshot(folder)
-    code, out, err = run(
-        "pdb", "build", "--aircraft", "A320", "-o", str(folder), "--force", "-j", "1"
-    )
-    assert (code, out) == (2, ""), err
-    assert err.splitlines() == [
+    assert _refused_a320_force_build(folder) == [
         f"Error: -o/--output: {folder}: its aircraft.yaml gives no aircraft name vnav can read, "
         "so it may hold another aircraft's PDB than the A320; --force rebuilds a PDB folder of "
         "the same aircraft only: give an empty or new folder, or remove this one first"
     ]
-    assert _snapshot(folder) == before
 
 
 @pytest.mark.needs_extra("model")
