@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
@@ -56,3 +57,40 @@ def test_chunk_sizes() -> None:
     assert chunk_rows_for(10000, 2) == 1667
     assert chunk_rows_for(10**6, 16) == 2000
     assert chunk_rows_for(0, 4) == 1
+    assert chunk_rows_for(10**6, 16, most=4000) == 4000
+
+
+def test_routes_through_a_field_go_in_larger_chunks_when_they_write_one_row_each() -> None:
+    from vnav_cli.batch.costing import BatchJob
+    from vnav_cli.batch.routes import Template
+    from vnav_cli.batch.runner import MAX_CHUNK_ROWS, MAX_FIELD_CHUNK_ROWS, most_chunk_rows
+
+    assert MAX_FIELD_CHUNK_ROWS > MAX_CHUNK_ROWS
+    weather = Template(values={"weather": "/data/era5.nc"})  # as --weather sets it
+    assert most_chunk_rows(BatchJob("r.csv", "csv", ("aircraft",))) == MAX_CHUNK_ROWS
+    assert most_chunk_rows(BatchJob("r.csv", "csv", ("aircraft",), weather)) == 4000
+    assert most_chunk_rows(BatchJob("r.csv", "csv", ("aircraft", "weather"))) == 4000
+    phases = BatchJob("r.csv", "csv", ("aircraft",), weather, phases=True)
+    assert most_chunk_rows(phases) == MAX_CHUNK_ROWS
+
+
+def test_a_batch_through_a_field_is_run_in_the_larger_chunks(monkeypatch: Any) -> None:
+    """runner.run sizes its chunks by most_chunk_rows: 4,000 routes through a field, 2,000 in
+    still air (each chunk's costing replaced by a record of its size)."""
+    from vnav_cli.batch import runner
+    from vnav_cli.batch.costing import BatchJob
+    from vnav_cli.batch.routes import RouteRow, Template
+
+    sizes: list[int] = []
+
+    def record(rows: list[RouteRow], job: BatchJob, fmt: str) -> list[Any]:
+        sizes.append(len(rows))
+        return [("", "ok", None)] * len(rows)
+
+    monkeypatch.setattr(runner, "formatted_chunk", record)
+    rows = [RouteRow(k, k + 1, {"aircraft": "E190"}, {}) for k in range(1, 12001)]
+    for template, largest in ((Template(values={"weather": "/f.nc"}), 4000), (Template(), 2000)):
+        sizes.clear()
+        job = BatchJob("r.csv", "csv", ("aircraft",), template)
+        runner.run(rows, job, "csv", lambda text: None, total=len(rows))
+        assert sizes == [largest] * (12000 // largest)

@@ -36,6 +36,14 @@ from vnav_cli.batch.routes import BatchError, RouteRow
 #: that each worker has CHUNKS_PER_WORKER chunks to keep busy.
 MIN_CHUNK_ROWS, MAX_CHUNK_ROWS = 500, 2000
 CHUNKS_PER_WORKER = 3
+#: Through a weather field, up to MAX_FIELD_CHUNK_ROWS: every band and leg samples the field for
+#: the chunk's flights at once, some seventy numpy calls whatever their number, and twice the
+#: flights a call halve that share. 100,000 routes through the benchmark's field
+#: (benchmarks/bench_batch.py --weather) took 12-17 % less CPU in chunks of 4,000 than of 2,000
+#: (none less in chunks of 8,000), for a worker's peak of 350 MiB, not 250; in still air no less
+#: (8.7-9.3 s against 8.9-9.7, 2026-12-25), so there the chunks and their memory stay as they
+#: were. With --phases (ten or so output rows a flight) they stay at MAX_CHUNK_ROWS too.
+MAX_FIELD_CHUNK_ROWS = 4000
 #: Routes per chunk at most with --optimize: a route's search costs some thousand candidates,
 #: a stage of every route of a chunk in one batch (about 8 MB a route at the peak, so 64
 #: routes hold some 500 MiB), and a chunk of a few dozen routes already costs each stage of
@@ -79,19 +87,30 @@ class Plan:
     chunk_rows: int | None = None  # None: from the route count and the workers
 
 
-def chunk_rows_for(routes: int, workers: int) -> int:
-    """Routes per chunk for a batch of about `routes` on `workers` (a few chunks each)."""
+def chunk_rows_for(routes: int, workers: int, most: int = MAX_CHUNK_ROWS) -> int:
+    """Routes per chunk for a batch of about `routes` on `workers` (a few chunks each), at most
+    `most`."""
     per_worker = -(-max(routes, 1) // max(1, workers))
     share = -(-per_worker // CHUNKS_PER_WORKER)
-    return min(MAX_CHUNK_ROWS, max(min(MIN_CHUNK_ROWS, per_worker), share))
+    return min(most, max(min(MIN_CHUNK_ROWS, per_worker), share))
 
 
-def pool_processes(plan: Plan, routes: int | None, optimize: bool = False) -> int:
+def most_chunk_rows(job: BatchJob) -> int:
+    """The largest chunk for a batch's routes: MAX_FIELD_CHUNK_ROWS when they fly through a
+    weather field (--weather, or a template's or a column's `weather`) and write one row each."""
+    field = "weather" in job.template.values or "weather" in job.columns
+    return MAX_FIELD_CHUNK_ROWS if field and not job.phases else MAX_CHUNK_ROWS
+
+
+def pool_processes(
+    plan: Plan, routes: int | None, optimize: bool = False, most: int = MAX_CHUNK_ROWS
+) -> int:
     """The processes worth starting for about `routes` (None: not known): plan.jobs, but no
-    more than the chunks the routes make (--jobs 256 over 2 routes: 2)."""
+    more than the chunks the routes make (--jobs 256 over 2 routes: 2); `most`: the largest
+    chunk (most_chunk_rows)."""
     if routes is None:
         return plan.jobs
-    size = plan.chunk_rows or chunk_rows_for(routes, min(plan.jobs, max(1, routes)))
+    size = plan.chunk_rows or chunk_rows_for(routes, min(plan.jobs, max(1, routes)), most)
     if optimize and not plan.chunk_rows:
         size = min(size, MAX_OPTIMIZE_CHUNK_ROWS)
     return max(1, min(plan.jobs, -(-routes // size)))
@@ -296,12 +315,13 @@ def run(
     tally = tally if tally is not None else Tally()
     done = skip
     remaining = None if total is None else max(0, total - skip)
-    processes = pool_processes(plan, remaining, job.optimize is not None)
+    most = most_chunk_rows(job)
+    processes = pool_processes(plan, remaining, job.optimize is not None, most)
     with _executor(job, plan, fmt, client, processes) as (submit, workers):
         if plan.chunk_rows:
             size = plan.chunk_rows
         else:
-            size = MAX_CHUNK_ROWS if total is None else chunk_rows_for(total - skip, workers)
+            size = most if total is None else chunk_rows_for(total - skip, workers, most)
             if job.optimize is not None:
                 size = min(size, MAX_OPTIMIZE_CHUNK_ROWS)
         inline = plan.scheduler is None and plan.jobs <= 1
