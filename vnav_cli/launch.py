@@ -6,10 +6,18 @@ PYTHONWARNINGS)."""
 
 from __future__ import annotations
 
+import os
 import sys
+
+#: numpy's OpenBLAS starts a thread per core when numpy is imported, and they spin for a while
+#: waiting for matrix work that vnav never gives them (its arithmetic is element by element):
+#: some 0.1 s of CPU a command, taken on a 2-core machine from a batch's workers as they start.
+#: One thread, unless the user's environment says otherwise.
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "1")
 
 
 def main() -> None:
+    os.environ.setdefault(*BLAS_THREADS)  # (before anything imports numpy)
     try:
         # (light: the signal module and a few lines; SIGTERM is then handled from here on)
         from vnav_cli.cli.signals import (

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -34,3 +35,34 @@ def test_the_launcher_runs_the_command_line() -> None:
         [sys.executable, "-m", "vnav_cli", "--version"], capture_output=True, text=True, check=False
     )
     assert done.returncode == 0 and "vnav" in done.stdout.lower()
+
+
+#: Runs `vnav --version`, then reports the BLAS thread setting and the threads numpy started.
+_BLAS_THREADS = """
+import os, sys
+sys.argv = ["vnav", "--version"]
+from vnav_cli.launch import main
+try:
+    main()
+except SystemExit:
+    pass
+import numpy
+tasks = len(os.listdir("/proc/self/task")) if os.path.isdir("/proc/self/task") else 1
+print(os.environ.get("OPENBLAS_NUM_THREADS"), tasks)
+"""
+
+
+def test_the_command_line_keeps_numpy_to_one_blas_thread_unless_told_otherwise() -> None:
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    done = subprocess.run(
+        [sys.executable, "-c", _BLAS_THREADS], capture_output=True, text=True, env=env, check=True
+    )
+    assert done.stdout.split()[-2:] == ["1", "1"]  # the setting, and no thread beside the main
+    told = subprocess.run(
+        [sys.executable, "-c", _BLAS_THREADS],
+        capture_output=True,
+        text=True,
+        env={**env, "OPENBLAS_NUM_THREADS": "2"},
+        check=True,
+    )
+    assert told.stdout.split()[-2] == "2"
