@@ -24,8 +24,10 @@ def e190(tmp_path: Path) -> Path:
 
 def same(a, b) -> None:  # type: ignore[no-untyped-def]
     assert a.aircraft == b.aircraft
-    for name, table in a.tables().items():
-        other = b.tables()[name]
+    assert (a.holding is None) == (b.holding is None)
+    tables = {**a.tables(), **({"holding": a.holding} if a.holding is not None else {})}
+    for name, table in tables.items():
+        other = b.holding if name == "holding" else b.tables()[name]
         assert table.axes == other.axes and table.outputs == other.outputs
         for g, h in zip(table.grids, other.grids, strict=True):
             np.testing.assert_array_equal(g, h)
@@ -38,8 +40,11 @@ def test_cached_tables_equal_the_csv(
 ) -> None:
     monkeypatch.setenv("VNAV_CACHE_DIR", str(tmp_path / "cache"))
     first = cache.load(e190)  # reads the CSVs, writes the entry
-    assert len(list((tmp_path / "cache").glob("*.npz"))) == 1
+    (entry,) = (tmp_path / "cache").glob("*.npz")
+    with np.load(entry) as data:  # every table's floats in one array, and how to cut them
+        assert sorted(data) == ["aircraft/info", "floats", "layout"]
     second = cache.load(e190)  # from the entry
+    assert first.holding is not None  # (the optional table too)
     same(first, second)
     same(read_pdb(e190), second)
     assert repr(second.aircraft) == repr(read_pdb(e190).aircraft)  # types too (int, tuple)

@@ -3,7 +3,11 @@
 A PDB folder is read from its CSV files once (and validated, with every check of the format);
 its tables (and its checked aircraft.yaml, as the text of Python literals) are then kept as one
 .npz file in the user's cache folder, under a key made of the
-content of the folder's files (a digest of each file's name and bytes) and vnav's version. Any
+content of the folder's files (a digest of each file's name and bytes) and vnav's version. An
+entry holds three arrays: every table's grids and values end to end in one array of floats, the
+layout that cuts them out again (JSON text) and the aircraft info: reading an .npz member costs
+some 0.3 ms whatever its size, and an entry of an array per grid and output (66 of them) took
+20 ms to read, most of a command's PDB. Any
 change to any file gives a new key, so a stale entry is never used, even when an edited file
 keeps its size and modification time (as `cp -p` or `tar x` can leave it). The cache is an
 optimisation only: when its folder cannot be written, or an entry cannot be read, vnav reads the
@@ -20,6 +24,8 @@ import ast
 import contextlib
 import dataclasses
 import hashlib
+import json
+import math
 import os
 from pathlib import Path
 
@@ -65,10 +71,17 @@ def content_digest(folder: Path) -> str:
 _READER_RULES = 5
 
 
+#: The layout of an entry: part of its key, so that an entry of another layout is never read
+#: (2: the tables in one array of floats and a layout; 1: an array per grid and output).
+_LAYOUT = 2
+
+
 def _key(folder: Path) -> str:
     """A digest of everything a PDB's tables depend on: its files' content, the names of its
-    other entries (a subfolder, which the reader refuses), the reader's rules and vnav's version."""
-    h = hashlib.sha256(f"vnav {__version__} pdb-cache {_READER_RULES}\n".encode())
+    other entries (a subfolder, which the reader refuses), the reader's rules, the entry's
+    layout and vnav's version."""
+    rules = f"vnav {__version__} pdb-cache {_READER_RULES} layout {_LAYOUT}\n"
+    h = hashlib.sha256(rules.encode())
     h.update(content_digest(folder).encode())
     for entry in sorted(folder.iterdir(), key=lambda p: p.name):
         if not entry.is_file():
@@ -99,16 +112,24 @@ def _from_cache(folder: Path, entry: Path) -> Pdb | None:
         return None
     try:
         with np.load(entry, allow_pickle=False) as data:
-            tables = {}
-            names = [*TABLE_SPECS, *(n for n in OPTIONAL_TABLE_SPECS if f"{n}/axes" in data)]
-            for name in names:
-                axes = tuple(str(a) for a in data[f"{name}/axes"])
-                outputs = tuple(str(o) for o in data[f"{name}/outputs"])
-                grids = tuple(data[f"{name}/grid/{a}"] for a in axes)
-                values = {o: data[f"{name}/values/{o}"] for o in outputs}
-                tables[name] = Table(name, axes, grids, outputs, values)
+            layout = json.loads(str(data["layout"]))
+            floats = data["floats"]
             # Parsing aircraft.yaml again would take longer than reading all the tables.
             info = str(data["aircraft/info"]) if "aircraft/info" in data else None
+        tables = {}
+        for name, axes, outputs, shape, at in layout["tables"]:
+            grids = []
+            for size in shape:
+                grids.append(floats[at : at + size])
+                at += size
+            n = math.prod(shape)
+            values = {
+                o: floats[at + k * n : at + (k + 1) * n].reshape(shape)
+                for k, o in enumerate(outputs)
+            }
+            tables[name] = Table(name, tuple(axes), tuple(grids), tuple(outputs), values)
+        if [*TABLE_SPECS] != [n for n in tables if n not in OPTIONAL_TABLE_SPECS]:
+            return None  # (an entry from another table set)
         aircraft = read_aircraft_yaml(folder) if info is None else _aircraft(info)
     except Exception:  # a damaged or foreign entry: read the CSV files instead
         return None
@@ -116,17 +137,22 @@ def _from_cache(folder: Path, entry: Path) -> Pdb | None:
 
 
 def _store(pdb: Pdb, entry: Path) -> None:
-    arrays: dict[str, np.ndarray] = {}
     stored = dict(pdb.tables())
     if pdb.holding is not None:
         stored["holding"] = pdb.holding
+    pieces: list[np.ndarray] = []
+    layout: list[list[object]] = []  # (name, axes, outputs, shape, where its floats begin)
+    at = 0
     for name, table in stored.items():
-        arrays[f"{name}/axes"] = np.array(table.axes)
-        arrays[f"{name}/outputs"] = np.array(table.outputs)
-        for axis, grid in zip(table.axes, table.grids, strict=True):
-            arrays[f"{name}/grid/{axis}"] = grid
-        for output in table.outputs:
-            arrays[f"{name}/values/{output}"] = table.values[output]
+        shape = [int(g.size) for g in table.grids]
+        layout.append([name, list(table.axes), list(table.outputs), shape, at])
+        for part in (*table.grids, *(table.values[o] for o in table.outputs)):
+            pieces.append(np.ravel(part))
+            at += pieces[-1].size
+    arrays: dict[str, np.ndarray] = {
+        "layout": np.array(json.dumps({"tables": layout})),
+        "floats": np.concatenate(pieces).astype(np.float64, copy=False),
+    }
     info = _literals(pdb.aircraft)
     if info is not None:
         arrays["aircraft/info"] = np.array(info)
