@@ -81,26 +81,56 @@ def end_tas_kt(c: dict[str, np.ndarray], at: np.ndarray) -> np.ndarray:
 
 
 def warn_slow_climbs(rows: Rows, status: Status) -> None:
-    """The warning for a climb band slower than 300 ft/min."""
+    """The warning for climb bands slower than 300 ft/min: one for each run of such bands one
+    after the other in one phase of a flight (of one step climb), in the order flown, which
+    names the altitudes, weights and rates of the run (a heavy aircraft near its ceiling has a
+    dozen such bands, and a warning for each said the same thing a dozen times)."""
     c = rows.cols
     at = np.flatnonzero(_CLIMBS[c["phase"]] & (c["kind"] == BAND) & (c["time"] > 0.0))
     roc = (c["end_alt"][at] - c["start_alt"][at]) / (c["time"][at] / 60.0)
     slow = roc < MIN_USEFUL_ROC_FPM
     if not slow.any():
         return
-    rs = at[slow]
+    where = np.flatnonzero(slow)  # (positions among the climb bands: a run's are consecutive)
+    rs = at[where]
+    flight, phase, step = c["flight"][rs], c["phase"][rs], c["step"][rs]
+    starts = np.ones(len(rs), dtype=bool)
+    starts[1:] = (
+        (where[1:] != where[:-1] + 1)
+        | (flight[1:] != flight[:-1])
+        | (phase[1:] != phase[:-1])
+        | (step[1:] != step[:-1])
+        | (np.abs(c["start_alt"][rs[1:]] - c["end_alt"][rs[:-1]]) > 1e-6)
+    )
+    first = np.flatnonzero(starts)
+    last = np.r_[first[1:], len(rs)] - 1
+    rates = roc[slow]
+    low_rate = np.minimum.reduceat(rates, first)
+    high_rate = np.maximum.reduceat(rates, first)
     lowers = np.floor(c["start_alt"][rs] / BAND_FT + 1e-9) * BAND_FT
+    weights = c["start_w"][rs]
     # (read as lists: formatting Python floats is several times faster than numpy scalars)
-    for flight, phase, lower, weight_kg, rate in zip(
-        *(a.tolist() for a in (c["flight"][rs], c["phase"][rs], lowers, c["start_w"][rs])),
-        roc[slow].tolist(),
+    for i, p, lower, upper, w0, w1, r0, r1, n in zip(
+        *(
+            a.tolist()
+            for a in (
+                flight[first], phase[first], lowers[first], lowers[last] + BAND_FT,
+                weights[first], weights[last], low_rate, high_rate, last - first + 1,
+            )
+        ),
         strict=True,
-    ):
+    ):  # fmt: skip
+        weight, rate = f"{w0:.0f}", f"{r0:.0f}"
+        if n > 1:
+            if f"{w1:.0f}" != weight:
+                weight = f"{weight}-{w1:.0f}"
+            if f"{r1:.0f}" != rate:
+                rate = f"{rate} to {r1:.0f}"
+        these = "these weights and temperatures" if n > 1 else "this weight and temperature"
         status.warn(
-            flight,
-            f"{PHASE_NAMES[phase]}: the climb through {lower:.0f}-{lower + BAND_FT:.0f} "
-            f"ft at {weight_kg:.0f} kg is only {rate:.0f} ft/min: above the aircraft's "
-            "climb capability at this weight and temperature",
+            i,
+            f"{PHASE_NAMES[p]}: the climb through {lower:.0f}-{upper:.0f} ft at {weight} kg is "
+            f"only {rate} ft/min: above the aircraft's climb capability at {these}",
         )
 
 

@@ -300,7 +300,9 @@ def judge(result: FlightResult | VnavError, profile: Profile, plan: FlightPlan) 
 
 
 #: The engine's warnings (vnav_cli/engine/assemble.py, enroute.py) that leave a candidate out.
-_SLOW_CLIMB = re.compile(r"(?P<phase>[a-z_0-9]+): the climb through .* is only -?\d+ ft/min")
+_SLOW_CLIMB = re.compile(
+    r"(?P<phase>[a-z_0-9]+): the climb through .* is only -?\d+( to -?\d+)? ft/min"
+)
 _SKIPPED_STEP = re.compile(r"step climb at .* nm skipped: ")
 
 
