@@ -12,12 +12,15 @@ import sys
 #: numpy's OpenBLAS starts a thread per core when numpy is imported, and they spin for a while
 #: waiting for matrix work that vnav never gives them (its arithmetic is element by element):
 #: some 0.1 s of CPU a command, taken on a 2-core machine from a batch's workers as they start.
-#: One thread, unless the user's environment says otherwise.
+#: One thread, unless the user's environment sets a number of threads OpenBLAS reads (it reads
+#: OPENBLAS_NUM_THREADS, else GOTO_NUM_THREADS, else OMP_NUM_THREADS).
 BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "1")
+BLAS_THREAD_SETTINGS = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
 
 
 def main() -> None:
-    os.environ.setdefault(*BLAS_THREADS)  # (before anything imports numpy)
+    if not any(os.environ.get(name) for name in BLAS_THREAD_SETTINGS):
+        os.environ.setdefault(*BLAS_THREADS)  # (before anything imports numpy)
     try:
         # (light: the signal module and a few lines; SIGTERM is then handled from here on)
         from vnav_cli.cli.signals import (

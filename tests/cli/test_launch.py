@@ -53,16 +53,19 @@ print(os.environ.get("OPENBLAS_NUM_THREADS"), tasks)
 
 
 def test_the_command_line_keeps_numpy_to_one_blas_thread_unless_told_otherwise() -> None:
-    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    settings = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
+    env = {k: v for k, v in os.environ.items() if k not in settings}
     done = subprocess.run(
         [sys.executable, "-c", _BLAS_THREADS], capture_output=True, text=True, env=env, check=True
     )
     assert done.stdout.split()[-2:] == ["1", "1"]  # the setting, and no thread beside the main
-    told = subprocess.run(
-        [sys.executable, "-c", _BLAS_THREADS],
-        capture_output=True,
-        text=True,
-        env={**env, "OPENBLAS_NUM_THREADS": "2"},
-        check=True,
-    )
-    assert told.stdout.split()[-2] == "2"
+    for name in settings:  # a user's own number of threads, in any form OpenBLAS reads, stays
+        told = subprocess.run(
+            [sys.executable, "-c", _BLAS_THREADS],
+            capture_output=True,
+            text=True,
+            env={**env, name: "2"},
+            check=True,
+        )
+        shown = told.stdout.split()[-2]
+        assert shown == ("2" if name == "OPENBLAS_NUM_THREADS" else "None"), name
