@@ -73,3 +73,17 @@ def _plan() -> object:
     from vnav_cli.plan import read_plan
 
     return read_plan(A333)[0]
+
+
+def test_a_flight_cruised_lower_names_each_slow_band_once() -> None:
+    """A route too short for the planned altitude is flown at lower ones too: the climbs to
+    them share the planned climb's lower bands, which are warned about once, as at the planned
+    altitude (a climb in still air does not depend on the destination)."""
+    planned = _cost(weight_kg="225000", cruise_altitude_ft="39000")
+    lower = _cost(weight_kg="225000", cruise_altitude_ft="39000", destination="KPHX")
+    assert lower.cruise_altitude_ft < 39000.0  # type: ignore[attr-defined]
+    slow = [w for w in lower.warnings if SLOW.match(w)]  # type: ignore[attr-defined]
+    assert slow == [w for w in planned.warnings if SLOW.match(w)]  # type: ignore[attr-defined]
+    spans = [(m["phase"], float(m["lo"]), float(m["hi"])) for m in map(SLOW.match, slow) if m]
+    for k, (phase, lo, hi) in enumerate(spans):  # no band in two warnings of one phase
+        assert all(p != phase or h <= lo or low >= hi for p, low, h in spans[k + 1 :])

@@ -10,12 +10,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import partial
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, TypeVar
 
 import numpy as np
 
 from vnav_cli.engine.assemble import (
+    SlowBand,
     results,
+    slow_bands,
+    slow_climb_warnings,
     warn_ias_cruise,
     warn_skipped_steps,
     warn_slow_climbs,
@@ -29,6 +32,8 @@ from vnav_cli.engine.run import BAND_FT, Run
 from vnav_cli.engine.state import Status
 from vnav_cli.errors import FlightPlanError, VnavError
 from vnav_cli.weather.along import cost_through_fields
+
+_W = TypeVar("_W")
 
 #: Lowest cruise altitude tried for a flight too short for its planned one (ft).
 LOWEST_CRUISE_ALTITUDE_FT = 3000.0
@@ -104,8 +109,8 @@ def _cost_many(
         tried = inputs if first else inputs.take(flights, cruise_altitude_ft=alts)
         run = Run(pdb, tried, Status(len(flights)))
         attempt = fly(run)
-        climb_warnings = Status(len(flights))
-        warn_slow_climbs(attempt.climb_rows, climb_warnings)
+        # (the slow bands, worded once a flight's altitudes tried are merged: _Search.warnings)
+        climb_bands = slow_bands(attempt.climb_rows, len(flights))
         climbs = _ByFlight(attempt.climb_rows, run.m)
         # (lists, not numpy scalars, read a flight at a time)
         closed, fits, needed = (
@@ -115,7 +120,7 @@ def _cost_many(
             error = run.status.errors[r]
             got = error if error is not None else n_tried + r if closed[r] else None
             search[i].tried[alt] = _Tried(
-                climb_warnings.warnings[r],
+                climb_bands[r],
                 attempt.enroute_warnings[r] if error is None and fits[r] else [],
                 got,
                 needed[r],
@@ -185,7 +190,7 @@ class _ByFlight:
 class _Tried(NamedTuple):
     """What flying one flight at one cruise altitude gave."""
 
-    climb_warnings: Sequence[str]
+    climb_bands: Sequence[SlowBand]  # its climb's bands slower than 300 ft/min
     enroute_warnings: Sequence[str]
     result: VnavError | int | None  # the error, the closed candidate's number, or None: no fit
     needed_nm: float  # climb and estimated descent
@@ -234,18 +239,19 @@ class _Search:
         return _candidates(alt)
 
     def warnings(self, length_nm: float) -> list[str]:
-        """The warnings of the altitudes tried from the planned one down to the chosen one."""
+        """The warnings of the altitudes tried from the planned one down to the chosen one (the
+        slow climb bands of each once: the climbs to two altitudes share their lower bands)."""
         chosen = self.chosen_ft
         if len(self.tried) == 1 and chosen == self.planned_ft:  # (most flights: as below)
             tried = self.tried[chosen]
             if not tried.enroute_warnings:
-                return _merge([], tried.climb_warnings)
-        out: list[str] = []
+                return slow_climb_warnings(tried.climb_bands) if tried.climb_bands else []
+        out: list[str | SlowBand] = []
         for alt in sorted(self.tried, reverse=True):
             if alt < chosen:  # type: ignore[operator]
                 break
             tried = self.tried[alt]
-            out = _merge(out, tried.climb_warnings)
+            out = _merge(out, tried.climb_bands)
             if alt == chosen and alt < self.planned_ft:
                 out = _merge(
                     out,
@@ -255,7 +261,7 @@ class _Search:
                     ],
                 )
             out = _merge(out, tried.enroute_warnings)
-        return out
+        return slow_climb_warnings(out)
 
 
 #: How far above the guessed altitude the window of lower altitudes tried starts (ft).
@@ -301,8 +307,8 @@ def _candidates(altitude_ft: float) -> list[float]:
     return out
 
 
-def _merge(first: Sequence[str], then: Sequence[str]) -> list[str]:
-    """Warnings in order, each once."""
+def _merge(first: Sequence[_W], then: Sequence[_W]) -> list[_W]:
+    """Warnings (or slow bands) in order, each once."""
     out = list(first)
     out.extend(w for w in then if w not in out)
     return out

@@ -8,8 +8,9 @@ when someone reads them).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -80,58 +81,89 @@ def end_tas_kt(c: dict[str, np.ndarray], at: np.ndarray) -> np.ndarray:
     return tas_kt(c["schedule"][at], c["speed1"][at], c["end_alt"][at], c["isa"][at])
 
 
-def warn_slow_climbs(rows: Rows, status: Status) -> None:
-    """The warning for climb bands slower than 300 ft/min: one for each run of such bands one
-    after the other in one phase of a flight (of one step climb), in the order flown, which
-    names the altitudes, weights and rates of the run (a heavy aircraft near its ceiling has a
-    dozen such bands, and a warning for each said the same thing a dozen times)."""
+class SlowBand(NamedTuple):
+    """A climb band flown slower than MIN_USEFUL_ROC_FPM (its phase code and step number)."""
+
+    phase: int
+    step: int
+    start_ft: float
+    end_ft: float
+    weight_kg: float
+    rate_fpm: float
+
+
+def slow_bands(rows: Rows, m: int) -> list[list[SlowBand]]:
+    """Each of m flights' climb bands slower than MIN_USEFUL_ROC_FPM, in the rows' order."""
+    out: list[list[SlowBand]] = [[] for _ in range(m)]
     c = rows.cols
     at = np.flatnonzero(_CLIMBS[c["phase"]] & (c["kind"] == BAND) & (c["time"] > 0.0))
     roc = (c["end_alt"][at] - c["start_alt"][at]) / (c["time"][at] / 60.0)
     slow = roc < MIN_USEFUL_ROC_FPM
     if not slow.any():
-        return
-    where = np.flatnonzero(slow)  # (positions among the climb bands: a run's are consecutive)
-    rs = at[where]
-    flight, phase, step = c["flight"][rs], c["phase"][rs], c["step"][rs]
-    starts = np.ones(len(rs), dtype=bool)
-    starts[1:] = (
-        (where[1:] != where[:-1] + 1)
-        | (flight[1:] != flight[:-1])
-        | (phase[1:] != phase[:-1])
-        | (step[1:] != step[:-1])
-        | (np.abs(c["start_alt"][rs[1:]] - c["end_alt"][rs[:-1]]) > 1e-6)
-    )
-    first = np.flatnonzero(starts)
-    last = np.r_[first[1:], len(rs)] - 1
-    rates = roc[slow]
-    low_rate = np.minimum.reduceat(rates, first)
-    high_rate = np.maximum.reduceat(rates, first)
-    lowers = np.floor(c["start_alt"][rs] / BAND_FT + 1e-9) * BAND_FT
-    weights = c["start_w"][rs]
-    # (read as lists: formatting Python floats is several times faster than numpy scalars)
-    for i, p, lower, upper, w0, w1, r0, r1, n in zip(
-        *(
-            a.tolist()
-            for a in (
-                flight[first], phase[first], lowers[first], lowers[last] + BAND_FT,
-                weights[first], weights[last], low_rate, high_rate, last - first + 1,
-            )
-        ),
+        return out
+    rs = at[slow]
+    # (read as lists: Python floats format several times faster than numpy scalars)
+    for i, *band in zip(
+        *(c[k][rs].tolist() for k in ("flight", "phase", "step", "start_alt", "end_alt")),
+        c["start_w"][rs].tolist(),
+        roc[slow].tolist(),
         strict=True,
-    ):  # fmt: skip
-        weight, rate = f"{w0:.0f}", f"{r0:.0f}"
-        if n > 1:
-            if f"{w1:.0f}" != weight:
-                weight = f"{weight}-{w1:.0f}"
-            if f"{r1:.0f}" != rate:
-                rate = f"{rate} to {r1:.0f}"
-        these = "these weights and temperatures" if n > 1 else "this weight and temperature"
-        status.warn(
-            i,
-            f"{PHASE_NAMES[p]}: the climb through {lower:.0f}-{upper:.0f} ft at {weight} kg is "
-            f"only {rate} ft/min: above the aircraft's climb capability at {these}",
-        )
+    ):
+        out[i].append(SlowBand(*band))
+    return out
+
+
+def slow_climb_warnings(items: Sequence[str | SlowBand]) -> list[str]:
+    """A flight's warnings (`items`: texts, and its slow climb bands in the order flown), with
+    each run of slow bands one after the other (one phase, of one step climb, each beginning
+    where the one before ends) as one warning that names its altitudes, weights and rates: a
+    heavy aircraft near its ceiling has a dozen such bands, and a warning for each said the
+    same thing a dozen times."""
+    out: list[str] = []
+    run: list[SlowBand] = []
+    for item in [*items, ""]:
+        if (
+            run
+            and isinstance(item, SlowBand)
+            and (item.phase, item.step) == (run[-1].phase, run[-1].step)
+            and abs(item.start_ft - run[-1].end_ft) <= 1e-6
+        ):
+            run.append(item)
+            continue
+        if run:
+            out.append(_slow_run(run))
+            run = []
+        if isinstance(item, SlowBand):
+            run = [item]
+        elif item:
+            out.append(item)
+    return out
+
+
+def _slow_run(run: Sequence[SlowBand]) -> str:
+    first, last = run[0], run[-1]
+    lower = math.floor(first.start_ft / BAND_FT + 1e-9) * BAND_FT
+    upper = math.floor(last.start_ft / BAND_FT + 1e-9) * BAND_FT + BAND_FT
+    weight = f"{first.weight_kg:.0f}"
+    rates = [b.rate_fpm for b in run]
+    rate = f"{min(rates):.0f}"
+    if len(run) > 1:
+        if f"{last.weight_kg:.0f}" != weight:
+            weight = f"{weight}-{last.weight_kg:.0f}"
+        if f"{max(rates):.0f}" != rate:
+            rate = f"{rate} to {max(rates):.0f}"
+    these = "these weights and temperatures" if len(run) > 1 else "this weight and temperature"
+    return (
+        f"{PHASE_NAMES[first.phase]}: the climb through {lower:.0f}-{upper:.0f} ft at {weight} "
+        f"kg is only {rate} ft/min: above the aircraft's climb capability at {these}"
+    )
+
+
+def warn_slow_climbs(rows: Rows, status: Status) -> None:
+    """The warnings for climb bands slower than 300 ft/min (slow_climb_warnings)."""
+    for i, bands in enumerate(slow_bands(rows, len(status.warnings))):
+        for text in slow_climb_warnings(bands) if bands else ():
+            status.warn(i, text)
 
 
 def warn_skipped_steps(rows: Rows, inputs: Any, status: Status) -> None:

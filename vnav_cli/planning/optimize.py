@@ -279,7 +279,8 @@ def judge(result: FlightResult | VnavError, profile: Profile, plan: FlightPlan) 
 
     The engine is the judge of what was flown: it warns about every climb band slower than
     MIN_CLIMB_FPM (its rate from the climb table: the band's distance over its TAS gives its
-    time; the last band before the top of climb or the end of a step is the slowest) and about
+    time; the last band before the top of climb or the end of a step is the slowest; one
+    warning for each run of such bands in a phase) and about
     every step climb it left out, and a route too short for the altitude is cruised lower.
     """
     if isinstance(result, VnavError):
