@@ -156,10 +156,13 @@ class FieldAlong:
             # sampled again)
             same = _bits_equal(d, ld) & _bits_equal(h, lh) & _bits_equal(e, le)
             moved = np.flatnonzero(~same)
-            new = self._sampled(moved, d[moved], h[moved], e[moved])
-            out = tuple(a.copy() for a in last[1])
-            for a, b in zip(out, new, strict=True):
-                a[moved] = b
+            if len(moved) == len(d):  # (all of them: sampled as the first time)
+                out = self._sampled(None, d, h, e)
+            else:
+                new = self._sampled(moved, d[moved], h[moved], e[moved])
+                out = tuple(a.copy() for a in last[1])
+                for a, b in zip(out, new, strict=True):
+                    a[moved] = b
         self._last = ((d, h, e), out)
         return out
 
