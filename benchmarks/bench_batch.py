@@ -2,10 +2,12 @@
 
 Targets (issue "One costing engine"): at least 8,000 flights/s end to end for 10,000 routes and
 10,000 flights/s for 100,000 on the 2-core machine, with memory flat in the number of routes.
-The routes are generated free of error rows (the last column says if any are left). Each size
+The routes are generated free of error rows (the errors column says if any are left). Each size
 runs `vnav batch --quiet` in a fresh process and reports flights per second (wall, start-up
-included) and the peak resident memory of the largest process of the run (ru_maxrss of
-RUSAGE_CHILDREN, the main process or one worker).
+included), the peak resident memory of the largest process of the run (ru_maxrss of
+RUSAGE_CHILDREN, the main process or one worker) and the CPU time of all its processes (user
+and system): other work on a shared machine slows a run's wall time far more than its CPU time,
+which tells two versions' work apart when the wall times cannot.
 
     python benchmarks/bench_batch.py                   # 1,000, 10,000 and 100,000 routes
     python benchmarks/bench_batch.py --sizes 1000,10000 --jobs 2
@@ -124,18 +126,22 @@ def write_routes(
 #: module changed since its .pyc was written: some 0.1 s that no user's second run pays).
 USER_ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
 
-# Runs one batch in a child of a fresh interpreter, so that RUSAGE_CHILDREN sees only that run.
+# Runs one batch in a child of a fresh interpreter, so that RUSAGE_CHILDREN sees only that run:
+# the peak RSS of its largest process, and the CPU time of all of them (user and system).
 _MEASURE = """
 import resource, subprocess, sys
 subprocess.run(sys.argv[1:], check=False, stdout=subprocess.DEVNULL)
-print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+use = resource.getrusage(resource.RUSAGE_CHILDREN)
+print(use.ru_maxrss, use.ru_utime + use.ru_stime)
 """
 
 
 def run_batch(
     routes: Path, results: Path, jobs: int | None, weather: Path | None = None
-) -> tuple[float, float, int]:
-    """Wall time (s) of `vnav batch`, the peak RSS of its largest process (MiB), error rows."""
+) -> tuple[float, float, int, float]:
+    """Wall time (s) of `vnav batch`, the peak RSS of its largest process (MiB), error rows,
+    and the CPU time of all its processes (s): on a shared machine, other work slows the wall
+    time of a run far more than its CPU time, which tells two versions' work apart better."""
     command = [sys.executable, "-m", "vnav_cli", "batch", str(routes), "-o", str(results)]
     command += ["--quiet"] + (["--jobs", str(jobs)] if jobs else [])
     command += ["--weather", str(weather)] if weather else []
@@ -148,10 +154,11 @@ def run_batch(
         env=USER_ENV,
     )
     wall_s = time.perf_counter() - t0
-    peak_mib = int(done.stdout.split()[-1]) / 1024.0  # ru_maxrss is in KiB on Linux
+    rss_kib, cpu_s = done.stdout.split()[-2:]
+    peak_mib = int(rss_kib) / 1024.0  # ru_maxrss is in KiB on Linux
     with results.open(encoding="utf-8", newline="") as stream:
         errors = sum(row["status"] != "ok" for row in csv.DictReader(stream))
-    return wall_s, peak_mib, errors
+    return wall_s, peak_mib, errors, float(cpu_s)
 
 
 def main() -> None:
@@ -164,7 +171,10 @@ def main() -> None:
     args = parser.parse_args()
     sizes = [int(s) for s in args.sizes.split(",") if s]
     repeats = max(1, args.repeats)
-    print(f"{'routes':>8}  {'wall (s)':>9}  {'flights/s':>9}  {'peak RSS (MiB)':>14}  errors")
+    print(
+        f"{'routes':>8}  {'wall (s)':>9}  {'flights/s':>9}  {'peak RSS (MiB)':>14}  errors  "
+        f"{'CPU (s)':>8}"
+    )
     with tempfile.TemporaryDirectory(prefix="vnav-bench-") as tmp:
         field = write_field(Path(tmp) / "field.nc") if args.weather else None
         runs: dict[int, list[float]] = {n: [] for n in sizes}
@@ -173,9 +183,12 @@ def main() -> None:
         for _ in range(repeats):  # (the sizes in turn, so that a slow spell hits them all)
             for n in sizes:
                 routes, results = Path(tmp) / f"routes-{n}.csv", Path(tmp) / f"results-{n}.csv"
-                wall_s, peak_mib, errors = run_batch(routes, results, args.jobs, field)
+                wall_s, peak_mib, errors, cpu_s = run_batch(routes, results, args.jobs, field)
                 runs[n].append(n / wall_s)
-                print(f"{n:>8}  {wall_s:>9.2f}  {n / wall_s:>9.0f}  {peak_mib:>14.1f}  {errors}")
+                print(
+                    f"{n:>8}  {wall_s:>9.2f}  {n / wall_s:>9.0f}  {peak_mib:>14.1f}  {errors:>6}  "
+                    f"{cpu_s:>8.2f}"
+                )
         if repeats > 1:
             for n in sizes:
                 rates = runs[n]
