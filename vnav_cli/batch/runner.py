@@ -26,6 +26,7 @@ from typing import Any, Protocol
 from urllib.parse import urlsplit
 
 from vnav_cli.batch.costing import BatchJob, cost_chunk, warm
+from vnav_cli.batch.memory import keep_freed_memory
 from vnav_cli.batch.output import Tally, format_rows
 from vnav_cli.batch.routes import BatchError, RouteRow
 
@@ -398,6 +399,7 @@ def _pool_worker(job: BatchJob) -> None:
     if hasattr(signal, "pthread_sigmask"):  # (held while it was forked: _sigint_held)
         signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    keep_freed_memory()  # (a forked worker has it from the main process already)
     warm(job)
     gc.freeze()
 
@@ -439,6 +441,7 @@ def _executor(
 
             yield submit_dask, workers
         return
+    keep_freed_memory()  # (this process's, which a pool's forked workers inherit; not Dask's)
     if plan.jobs <= 1:
         yield _Inline(job, fmt).submit, 1
         return
