@@ -15,7 +15,7 @@ import operator
 import os
 import re
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import MISSING, dataclass, field, fields
+from dataclasses import MISSING, dataclass, field, fields, replace
 from datetime import datetime
 from pathlib import Path
 from types import MappingProxyType
@@ -187,6 +187,19 @@ def made_plan(**values: Any) -> FlightPlan:
     plan = object.__new__(FlightPlan)
     object.__setattr__(plan, "__dict__", state)
     return plan
+
+
+def replaced_plan(plan: FlightPlan, **changes: Any) -> FlightPlan:
+    """dataclasses.replace(plan, **changes) as made_plan makes a plan, from a plan's fields
+    rather than every field passed by name: 1 us against 4 (the optimizer makes one a
+    candidate, some thousand a route)."""
+    if not changes.keys() <= _PLAN_FIELDS.keys():
+        replace(plan, **changes)  # raises the TypeError that names the field
+    state = vars(plan).copy()
+    state.update(changes)
+    out = object.__new__(FlightPlan)
+    object.__setattr__(out, "__dict__", state)
+    return out
 
 
 # --- YAML with lines -----------------------------------------------------------------------------

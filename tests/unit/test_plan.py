@@ -565,3 +565,27 @@ def test_made_plan_is_the_plan_flightplan_makes() -> None:
         made_plan(**{k: v for k, v in given.items() if k != "cruise_mach"})
     with pytest.raises(TypeError, match="unexpected keyword argument 'mach'"):
         made_plan(**given, mach=0.78)
+
+
+def test_replaced_plan_is_the_plan_dataclasses_replace_makes() -> None:
+    """replaced_plan (the optimizer's quick replace) gives what dataclasses.replace gives: equal,
+    the same fields in the same order, the plan it was made from unchanged; an unknown field is
+    replace's TypeError."""
+    import dataclasses
+
+    from vnav_cli.plan import StepClimb, replaced_plan
+
+    plan, _ = read_plan(Path(__file__).parents[2] / "flightplans" / "a320-lfpg-lemd-fuel-plan.yaml")
+    before = dict(vars(plan))
+    changes = {
+        "cruise_altitude_ft": 37000.0,
+        "cruise_mach": 0.8,
+        "step_climbs": (StepClimb(300.0, 39000.0, 0),),
+        "cost_index_kg_h": 600.0,
+    }
+    made, expected = replaced_plan(plan, **changes), dataclasses.replace(plan, **changes)
+    assert made == expected and repr(made) == repr(expected)
+    assert list(vars(made)) == list(vars(expected))
+    assert vars(plan) == before and made is not plan
+    with pytest.raises(TypeError, match="mach"):
+        replaced_plan(plan, mach=0.78)

@@ -48,7 +48,7 @@ from vnav_cli.engine.api import cost_many
 from vnav_cli.engine.assemble import MIN_USEFUL_ROC_FPM
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import VnavError
-from vnav_cli.plan import FlightPlan, StepClimb, made_plan
+from vnav_cli.plan import FlightPlan, StepClimb, replaced_plan
 from vnav_cli.planning import limits
 from vnav_cli.speeds import cruise_mach as cruise_speed
 
@@ -165,11 +165,11 @@ class Profile:
     def plan(self, plan: FlightPlan, cost_index_kg_h: float | None = None) -> FlightPlan:
         """The plan flying this profile (everything else as given)."""
         ci = plan.cost_index_kg_h if cost_index_kg_h is None else cost_index_kg_h
-        return _replaced(
+        return replaced_plan(
             plan,
             cruise_altitude_ft=self.altitude_ft,
             cruise_mach=self.mach,
-            step_climbs=tuple([StepClimb(at, alt, 0) for at, alt in self.steps]),
+            step_climbs=tuple([_step_climb(at, alt) for at, alt in self.steps]),
             cost_index_kg_h=ci,
         )
 
@@ -182,10 +182,10 @@ class Profile:
         return f"{text}, steps to {steps}"
 
 
-def _replaced(plan: FlightPlan, **changes: Any) -> FlightPlan:
-    """dataclasses.replace(plan, **changes), made by plan.made_plan: running FlightPlan's
-    __init__ field by field took a third of the optimizer's own time, a plan a candidate."""
-    return made_plan(**(vars(plan) | changes))
+@functools.lru_cache(maxsize=4096)
+def _step_climb(at_nm: float, altitude_ft: float) -> StepClimb:
+    """A profile's step climb as a plan holds it (the same few hundred, again and again)."""
+    return StepClimb(at_nm, altitude_ft, 0)
 
 
 @dataclass(frozen=True)
@@ -287,17 +287,20 @@ def judge(result: FlightResult | VnavError, profile: Profile, plan: FlightPlan) 
         message = str(result).removeprefix(f"{plan.source}: ")
         return Outcome(profile, reason=REASON_PDB, detail=message)
     t = result.totals
-    out = Outcome(profile, t.fuel_kg, t.time_min, t.toc_nm, t.tod_nm)
+    reason, detail = None, ""
     if result.cruise_altitude_ft < profile.altitude_ft - 1e-6:
-        return replace(out, reason=REASON_SHORT)
-    for warning in result.warnings:
-        slow = _SLOW_CLIMB.match(warning)
-        if slow is not None:
-            reason = REASON_STEP if slow["phase"] == "step_climb" else REASON_TOC
-            return replace(out, reason=reason, detail=warning)
-        if _SKIPPED_STEP.match(warning):
-            return replace(out, reason=REASON_DESCENT, detail=warning)
-    return out
+        reason = REASON_SHORT
+    else:
+        for warning in result.warnings:
+            slow = _SLOW_CLIMB.match(warning)
+            if slow is not None:
+                reason = REASON_STEP if slow["phase"] == "step_climb" else REASON_TOC
+            elif _SKIPPED_STEP.match(warning):
+                reason = REASON_DESCENT
+            if reason is not None:
+                detail = warning
+                break
+    return Outcome(profile, t.fuel_kg, t.time_min, t.toc_nm, t.tod_nm, reason, detail)
 
 
 #: The engine's warnings (vnav_cli/engine/assemble.py, enroute.py) that leave a candidate out.
@@ -683,7 +686,7 @@ def _search(
                 pending[cell] = waiting
                 for a, o in states.items():
                     t = trend.get((cell, a))
-                    if t is None or t.prefix != o.profile:
+                    if t is None or (t.prefix is not o.profile and t.prefix != o.profile):
                         t = trend[(cell, a)] = _Trend(o.profile)
                     if t.stopped or not may_step(o, at_nm, a + step_ft, step_levels):
                         continue
@@ -691,18 +694,22 @@ def _search(
                     origins.append((at_nm, t))
         if candidates:
             later = points[k + group : k + group + 1]
-            tods = [
-                o.tod_nm
-                for cell, states in ready.items()
-                for a, o in states.items()
-                if a + step_ft in step_levels and not _stopped(trend.get((cell, a)), o)
-            ]
-            tods.extend(
-                o.tod_nm
-                for waiting in pending.values()
-                for _, o in waiting
-                if o.profile.final_altitude_ft + step_ft in step_levels
-            )
+
+            def tods() -> list[float]:
+                out = [
+                    o.tod_nm
+                    for cell, states in ready.items()
+                    for a, o in states.items()
+                    if a + step_ft in step_levels and not _stopped(trend.get((cell, a)), o)
+                ]
+                out.extend(
+                    o.tod_nm
+                    for waiting in pending.values()
+                    for _, o in waiting
+                    if o.profile.final_altitude_ft + step_ft in step_levels
+                )
+                return out
+
             last = _likely_last(len(candidates), later[0] if later else None, tods)
             ahead = None
             if last:
@@ -751,18 +758,22 @@ def _search(
 FEW_CANDIDATES = 16
 
 
-def _likely_last(n_candidates: int, next_nm: float | None, tods_nm: Sequence[float]) -> bool:
+def _likely_last(
+    n_candidates: int, next_nm: float | None, tods_nm: Callable[[], Sequence[float]]
+) -> bool:
     """Whether a stage is likely a search's last to ask: few candidates are left, or no later
     point (next_nm the next) lies before the top of descent of a profile flown so far that
-    may step again (one more step climb moves it no later, as a rule)."""
+    may step again (tods_nm gives them; one more step climb moves it no later, as a rule)."""
     if n_candidates <= FEW_CANDIDATES or next_nm is None:
         return True
-    return next_nm >= max(tods_nm, default=-math.inf) - _EPS_NM
+    return next_nm >= max(tods_nm(), default=-math.inf) - _EPS_NM
 
 
 def _stopped(trend: _Trend | None, outcome: Outcome) -> bool:
     """Whether the state flying this outcome's profile has stopped stepping."""
-    return trend is not None and trend.prefix == outcome.profile and trend.stopped
+    if trend is None or not trend.stopped:
+        return False
+    return trend.prefix is outcome.profile or trend.prefix == outcome.profile
 
 
 def _plan_of(outcome: Outcome | None, plan: FlightPlan, ci: float) -> list[FlightPlan]:
