@@ -8,6 +8,7 @@ import sys
 
 import pytest
 
+from tests.conftest import skip_unless_ci
 from vnav_cli.batch import memory
 
 
@@ -18,7 +19,10 @@ def _glibc() -> bool:
         return False
 
 
-glibc = pytest.mark.skipif(not _glibc(), reason="glibc's malloc only")
+def _needs_glibc() -> None:
+    if not _glibc():
+        skip_unless_ci("glibc's malloc only")
+
 
 # Arrays of 0.16-24 MB made and dropped as a chunk makes them; the minor page faults they cost.
 WORKLOAD = """
@@ -53,15 +57,15 @@ def _faults(how: str, **env: str) -> int:
     return int(out.stdout)
 
 
-@glibc
 def test_freed_arrays_are_reused_without_new_page_faults() -> None:
+    _needs_glibc()
     as_was, kept = _faults("as glibc does"), _faults("kept")
     # (some 196,000 against 5,000 on this project's machines)
     assert kept * 10 < as_was, (kept, as_was)
 
 
-@glibc
 def test_a_users_own_malloc_settings_are_left_alone(monkeypatch: pytest.MonkeyPatch) -> None:
+    _needs_glibc()
     monkeypatch.setattr(memory, "_done", False)
     monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "65536")
     assert memory.keep_freed_memory() is False
