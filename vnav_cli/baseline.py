@@ -345,6 +345,8 @@ def _entries(doc: Any, path: Path, lines: Mapping[str, int] | None) -> dict[str,
     unknown = sorted(map(str, set(doc) - {"format", "plans"}))
     if unknown:
         raise fail(f"{unknown}", "unknown keys", at=unknown[0])
+    if "plans" not in doc:
+        raise fail("plans", "missing: expected a mapping of plan file names to figures", at="")
     plans = doc["plans"]
     if not isinstance(plans, dict):
         raise fail("plans", "expected a mapping of plan file names to figures")

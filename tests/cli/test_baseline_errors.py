@@ -80,6 +80,8 @@ def test_the_valid_document_is_read(tmp_path: Path, suffix: str) -> None:
         ([VALID], "(top)", "expected a mapping with format: vnav-baseline/1 and plans:"),
         (edited(lambda d: _drop(d, "format")), "format", "expected vnav-baseline/1"),
         (edited(lambda d: _set(d, "extra", 1)), "['extra']", "unknown keys"),
+        (edited(lambda d: _drop(d, "plans")), "plans",
+         "missing: expected a mapping of plan file names to figures"),
         (edited(lambda d: _set(d, P, 3)), "plans.p.yaml",
          "expected aircraft:, totals: and phases:"),
         (edited(lambda d: _drop(d, f"{P}/phases")), "plans.p.yaml",
@@ -123,6 +125,7 @@ YAML_LINES = {
     "(top)": 1,
     "format": 1,  # missing: the document's first line
     "['extra']": 1,
+    "plans": 1,  # missing: the document's first line
     "plans.p.yaml": 3,
     "plans.p.yaml.aircraft": 4,
     "plans.p.yaml.totals": 11,
