@@ -219,3 +219,29 @@ def test_below_the_oew_in_the_descent_is_the_oew_error_where_it_happens() -> Non
     assert at and 1890 < int(at.group(1)) <= 1994, str(caught.value)
     fine = cost_plan_text(plan.format(w=35400), "light.yaml")  # 100 kg more lands above it
     assert E190_OEW_KG < fine.totals.landing_weight_kg < E190_OEW_KG + 100.0
+
+
+# --- a flight cruised lower than planned: its step climbs are warned about as flown ---------
+
+
+@pytest.mark.parametrize(
+    ("at_nm", "why"),
+    [
+        (150, "it is before the top of climb (150.1 nm)"),  # and before 37,000 ft's, at 157.7
+        (152, "it would not end before the top of descent"),  # after 32,000 ft's TOC, 150.1
+    ],
+)
+def test_a_lowered_flight_warns_of_each_step_climb_once_as_it_flew(at_nm: int, why: str) -> None:
+    """A 274.5 nm route too short for FL370 is cruised at 32,000 ft: a step climb is warned
+    about as the flight flown skipped it, once, not also as the climb to 37,000 ft tried first
+    would have (found by a hostile-input review: two warnings naming two tops of climb, or two
+    reasons for one step)."""
+    plan = (
+        "aircraft: E190\norigin: CYUL\ndestination: CYYZ\nweight_kg: 47000\n"
+        f"cruise_altitude_ft: 37000\nstep_climbs: [{{at_nm: {at_nm}, altitude_ft: 39000}}]\n"
+    )
+    result = cost_plan_text(plan, "lowered.yaml")
+    assert result.cruise_altitude_ft == 32000.0
+    steps = [w for w in result.warnings if w.startswith("step climb")]
+    assert steps == [f"step climb at {at_nm} nm skipped: {why}"]
+    assert f"{result.totals.toc_nm:.1f}" == "150.1"

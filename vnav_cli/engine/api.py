@@ -239,8 +239,10 @@ class _Search:
         return _candidates(alt)
 
     def warnings(self, length_nm: float) -> list[str]:
-        """The warnings of the altitudes tried from the planned one down to the chosen one (the
-        slow climb bands of each once: the climbs to two altitudes share their lower bands)."""
+        """The warnings of the altitudes tried from the planned one down to the chosen one: the
+        slow climb bands of each once (the climbs to two altitudes share their lower bands),
+        the en-route part's of the chosen one alone (a step climb skipped before the top of
+        climb of an altitude not flown was not skipped, or not there, in the flight flown)."""
         chosen = self.chosen_ft
         if len(self.tried) == 1 and chosen == self.planned_ft:  # (most flights: as below)
             tried = self.tried[chosen]
@@ -260,7 +262,8 @@ class _Search:
                         f"altitude {self.planned_ft:.0f} ft: the flight climbs only to {alt:.0f} ft"
                     ],
                 )
-            out = _merge(out, tried.enroute_warnings)
+            if alt == chosen:
+                out = _merge(out, tried.enroute_warnings)
         return slow_climb_warnings(out)
 
 
