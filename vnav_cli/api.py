@@ -41,7 +41,7 @@ from vnav_cli.errors import FlightPlanError, VnavError
 from vnav_cli.plan import PLAN_YAML, FlightPlan, plan_from_mapping
 from vnav_cli.plan import read_plan_text as _read_plan_text
 from vnav_cli.planning.limits import cost_index_problem
-from vnav_cli.planning.optimize import Optimization, SearchGrid
+from vnav_cli.planning.optimize import Optimization, SearchGrid, unflyable_advice
 from vnav_cli.route import Route
 
 __all__ = ["Flight", "Optimization", "SearchGrid", "cost", "cost_many", "flight", "optimize"]
@@ -143,7 +143,8 @@ def optimize(
     except VnavError as exc:
         raise named(exc, f.plan.source) from None
     if (unflyable := run.unflyable()) is not None:
-        raise VnavError(f"{f.plan.source}: {unflyable}; widen the grid's altitudes or Mach numbers")
+        advice = unflyable_advice(run, "widen the grid's altitudes or Mach numbers")
+        raise VnavError(f"{f.plan.source}: {unflyable}; {advice}")
     return run
 
 

@@ -290,3 +290,27 @@ def test_a_grid_no_cell_of_which_is_flown_gives_the_plan_as_given_and_says_so() 
     assert code == 0, err
     assert "best FL350 M0.78, no step climbs (the plan as given)" in out
     assert "11 left out: 11 less than 300 ft/min of climb at the top of climb" in out
+
+
+def test_a_plan_no_profile_can_fly_says_why_not_to_widen_the_grid(tmp_path: Path) -> None:
+    """An E190 at 28.5 t from CYUL to CYVR runs out of fuel whatever its altitude or Mach: the
+    error gives the engine's reason, and says the plan as given fails too, rather than advise
+    a wider grid (found by a hostile-input review: '122 the PDB cannot fly it; ...; widen
+    --altitudes or --mach', where `vnav cost` names the OEW). In a batch, the row's error says
+    the same."""
+    plan = tmp_path / "light.yaml"
+    plan.write_text(
+        "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 28500\n", encoding="utf-8"
+    )
+    code, out, err = run("optimize", plan, *QUICK)
+    assert code == 2 and out == ""
+    line = error_line(err)
+    assert "the PDB cannot fly it: the weight falls to " in line, line
+    assert "below the aircraft's OEW 27753 kg" in line and "kg of fuel short" in line, line
+    assert line.endswith("; nor can the plan as given") and "widen" not in line, line
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,28500\n", "utf-8")
+    code, out, err = run("batch", routes, "--optimize", *QUICK, "--jobs", "1")
+    (row,) = list(csv.DictReader(io.StringIO(out)))
+    assert code == 1 and row["status"] == "error", err
+    assert "OEW 27753 kg" in row["error"] and row["error"].endswith("nor can the plan as given")

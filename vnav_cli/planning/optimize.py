@@ -450,18 +450,29 @@ class Optimization:
     def unflyable(self, pdb: Any = None) -> str | None:
         """`no candidate profile can be flown at CI ... kg/h (why)` for the first cost index
         at which none can (None: each has its optimum); with the plan's PDB, each reason that
-        is one of the aircraft's limits gives the limit."""
+        is one of the aircraft's limits gives the limit, and the PDB's failures give one
+        engine message (`122 the PDB cannot fly it: the weight falls to ...`)."""
+        op = self.unflown()
+        if op is None:
+            return None
+        reasons = "; ".join(_reason_text(why, n, op, pdb) for why, n in op.left_out.items())
+        return f"no candidate profile can be flown at CI {op.cost_index_kg_h:g} kg/h ({reasons})"
+
+    def unflown(self) -> Optimum | None:
+        """The first cost index's optimum that has none (None: each has its optimum)."""
         for op in self.optima:
             if op.best is None or op.best_result is None:
-                reasons = "; ".join(
-                    f"{n} {why}" + ("" if (lim := _limit(why, pdb)) is None else f" ({lim})")
-                    for why, n in op.left_out.items()
-                )
-                return (
-                    f"no candidate profile can be flown at CI {op.cost_index_kg_h:g} kg/h "
-                    f"({reasons})"
-                )
+                return op
         return None
+
+
+def _reason_text(why: str, n: int, op: Optimum, pdb: Any) -> str:
+    """`11 Mach above VMO at this altitude (VMO 320 kt)`, `122 the PDB cannot fly it: ...`."""
+    if (limit := _limit(why, pdb)) is not None:
+        return f"{n} {why} ({limit})"
+    if why == REASON_PDB and op.examples.get(why):
+        return f"{n} {why}: {op.examples[why]}"
+    return f"{n} {why}"
 
 
 def option_text(what: str, grid: SearchGrid) -> str:
@@ -492,7 +503,16 @@ def unflyable_message(run: Optimization, pdb: Any = None) -> str | None:
     if unflyable is None:
         return None
     options = f"{option_text('altitudes', run.grid)} {option_text('machs', run.grid)}"
-    return f"{options}: {unflyable}; widen --altitudes or --mach"
+    return f"{options}: {unflyable}; {unflyable_advice(run)}"
+
+
+def unflyable_advice(run: Optimization, widen: str = "widen --altitudes or --mach") -> str:
+    """What to do when no candidate can be flown: widen the grid, unless the plan as given
+    cannot be flown either (its weight, its route: no altitude or Mach would help as a rule)."""
+    op = run.unflown()
+    if op is not None and isinstance(op.given, VnavError):
+        return "nor can the plan as given"
+    return widen
 
 
 def _limit(reason: str, pdb: Any) -> str | None:
