@@ -106,21 +106,33 @@ CORRUPT_GRIB = b"GRIB" + bytes(range(256)) * 4
 def test_a_corrupt_grib_field_in_a_batch_says_only_vnavs_line(tmp_path: Path, jobs: str) -> None:
     """`vnav batch routes.csv --weather bad.grib2` printed cfgrib's 'skipping corrupted Message'
     and its traceback (Python's last-resort log handler) before vnav's error rows' summary, from
-    the process that read the field (a pool worker with -j 2)."""
+    the process that read the field (a pool worker with -j 2). A route's own `weather` cell
+    naming it gives that route an error row; --weather naming it, for every route, stops the
+    run first (exit status 2, no results)."""
     bad = tmp_path / "bad.grib2"
     bad.write_bytes(CORRUPT_GRIB)
     routes = tmp_path / "departures.csv"
     routes.write_text(
-        "origin,destination,aircraft,weight_kg,departure_time\n"
-        "CYUL,CYYZ,E190,45000,2026-12-15T10:00:00Z\n"
+        "origin,destination,aircraft,weight_kg,departure_time,weather\n"
+        f"CYUL,CYYZ,E190,45000,2026-12-15T10:00:00Z,{bad}\n"
     )
-    proc = vnav("batch", routes, "--weather", bad, "-j", jobs, "-q", "-o", tmp_path / "out.csv")
+    proc = vnav("batch", routes, "-j", jobs, "-q", "-o", tmp_path / "out.csv")
     err = proc.stderr.decode()
     assert proc.returncode == 1, err
     assert "Traceback" not in err and "skipping" not in err, err
     summary, reason = err.splitlines()  # vnav's summary and its error row's reason, no more
     assert summary.startswith("1 route: 0 ok, 1 error"), err
     assert reason.startswith(f"  row 1: {routes}:2: weather: {bad}: cannot read it as cfgrib"), err
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,departure_time\n"
+        "CYUL,CYYZ,E190,45000,2026-12-15T10:00:00Z\n"
+    )
+    out = tmp_path / "for-all.csv"
+    proc = vnav("batch", routes, "--weather", bad, "-j", jobs, "-q", "-o", out)
+    err = proc.stderr.decode()
+    assert proc.returncode == 2 and not out.exists(), err
+    (line,) = err.splitlines()
+    assert line.startswith(f"Error: --weather: {bad}: cannot read it as cfgrib"), err
 
 
 @pytest.mark.needs_extra("weather")

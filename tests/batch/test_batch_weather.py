@@ -85,6 +85,38 @@ def test_a_missing_weather_file_is_a_usage_error(tmp_path: Path) -> None:
     assert code == 2 and "Traceback" not in err and "none.nc" in err
 
 
+@pytest.mark.parametrize("content", [b"", b"CDF\x01 not a field", bytes(range(256)) * 20])
+@pytest.mark.parametrize("how", ["--weather", "--template"])
+def test_a_weather_file_for_the_whole_run_that_cannot_be_read_is_bad_input(
+    tmp_path: Path, content: bytes, how: str
+) -> None:
+    """A field named for every route (--weather, or the template's weather) that is no field
+    stops the run before any route, exit status 2, no results file: not an error row for every
+    route and exit status 1 (found by a hostile-input review)."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,departure_time\n"
+        "CYUL,CYYZ,E190,42000,2026-12-15T10:00:00Z\n"
+    )
+    bad = tmp_path / "bad.nc"
+    bad.write_bytes(content)
+    out = tmp_path / "out.csv"
+    args = ["--weather", str(bad)]
+    if how == "--template":
+        template = tmp_path / "template.yaml"
+        template.write_text("cruise_mach: 0.78\nweather: bad.nc\n")
+        args = ["--template", str(template)]
+    code, rows, err = _batch(str(routes), *args, "-o", str(out))
+    assert code == 2 and rows == [] and not out.exists(), err
+    (line,) = err.splitlines()
+    place = "--weather: " if how == "--weather" else f"Error: {template}:2: weather: "
+    assert line.startswith("Error: " + place if how == "--weather" else place), line
+    assert "bad.nc" in line and "Traceback" not in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        ["routes.csv", "bad.nc", *(["template.yaml"] if how == "--template" else [])]
+    )
+
+
 def test_the_field_replaces_the_templates_wind_and_isa(tmp_path: Path, field: Path) -> None:
     """--weather on a template that gives a wind and an ISA deviation: the field's are flown,
     as the route alone with the field (not an error row for giving both)."""

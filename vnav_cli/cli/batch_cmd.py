@@ -197,6 +197,7 @@ def _batch(
         others = {k: v for k, v in template.values.items() if k not in ("wind", "isa_dev_c")}
         values = {**others, "weather": os.path.abspath(weather_path)}
         template = dataclasses.replace(template, values=values, fixed=frozenset({"weather"}))
+    _check_run_field(template, weather_path is not None)
     # A pipe (`vnav batch <(gen)`) is read once, into a copy removed when the command ends.
     local = click.get_current_context().with_resource(readable(routes))
     source = "<stdin>" if str(routes) == "-" else str(routes)
@@ -330,3 +331,24 @@ def _summary(
     more = tally.errors - len(tally.first_errors)
     if more > 0:
         click.echo(f"  ... and {more} more (see the error column)", err=True)
+
+
+def _check_run_field(template: Any, given: bool) -> None:
+    """The weather field every route flies (--weather, `given`, or the template's), read now:
+    a file named for the whole run that cannot be read (not NetCDF or GRIB2, damaged, no
+    weather extra) is bad input, exit status 2 and no results, not an error row for every
+    route. Read in this process, it is kept for a pool's workers, which it forks after."""
+    path = template.values.get("weather")
+    if not isinstance(path, str):
+        return
+    from vnav_cli.errors import VnavError
+    from vnav_cli.weather.read import read_field
+
+    try:
+        read_field(Path(path))
+    except VnavError as exc:
+        if given:
+            raise VnavError(f"--weather: {exc}") from None
+        line = template.lines.get("weather")
+        place = template.source if line is None else f"{template.source}:{line}"
+        raise VnavError(f"{place}: weather: {exc}") from None
