@@ -9,11 +9,10 @@ from __future__ import annotations
 import json
 import math
 import re
+import unicodedata
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
-
-from vnav_cli.errors import one_line
 
 FORMATS = ("csv", "json")
 PARTIAL_SUFFIX = ".partial"
@@ -48,11 +47,40 @@ def header(
     ]  # fmt: skip
 
 
+def record_text(text: str) -> str:
+    """Text as a CSV record holds it: as given, but for what would end the record (a line
+    break: every record is one line, which --resume reads), reach a terminal as a command (a
+    control character) or not be UTF-8 (a lone surrogate), each escaped as Python writes it
+    (\\n, \\x1b, \\u2028). A tab, a no-break space or any other character stays as it is; JSON
+    Lines keeps a line break too, as json.dumps escapes it."""
+    if text.isprintable():
+        return text
+    return "".join(repr(c)[1:-1] if _unsafe(c) else c for c in text)
+
+
+def _unsafe(c: str) -> bool:
+    """A control character other than a tab, a line or paragraph separator, or a lone
+    surrogate (a byte a file's text could not decode: UTF-8 cannot hold it)."""
+    if c in "\u2028\u2029":
+        return True
+    return c != "\t" and unicodedata.category(c) in ("Cc", "Cs")
+
+
+def _json_line(record: dict[str, Any]) -> str:
+    """One JSON record, on one line: json.dumps escapes the control characters below U+0020;
+    those it leaves as they are (U+007F-U+009F) and the line and paragraph separators, which
+    some readers take for line ends, are written as \\u escapes too."""
+    text = json.dumps(record, ensure_ascii=False)
+    if text.isprintable():
+        return text
+    return "".join(f"\\u{ord(c):04x}" if _unsafe(c) else c for c in text)
+
+
 def _csv_cell(value: Any) -> Any:
     if value is None:
         return ""
     if isinstance(value, str):
-        return one_line(value)
+        return record_text(value)
     if isinstance(value, bool | list | dict):
         return json.dumps(value, ensure_ascii=False, separators=(",", ":"))
     return value
@@ -70,7 +98,7 @@ class CsvNumberCell(str):
 def _json_value(value: Any) -> Any:
     """A JSON record's value: a CSV route file's cell of a number key that is a plain decimal
     number (as the plan read it: "45000") is that number, not a string; other text (a YAML
-    route file's "45000" too) is one line of text."""
+    route file's "45000" too) is that text, as given (_json_line keeps the record one line)."""
     if not isinstance(value, str):
         return value
     if type(value) is CsvNumberCell:
@@ -79,15 +107,14 @@ def _json_value(value: Any) -> Any:
         number = decimal(value)
         if number is not None and math.isfinite(number):
             return int(number) if number.is_integer() and abs(number) < 2**53 else number
-    return one_line(value)
+    return value
 
 
 def format_rows(rows: Iterable[dict[str, Any]], fmt: str) -> str:
     """The text of output rows: one CSV line, or one JSON object, per row."""
     if fmt == "json":
         return "".join(
-            json.dumps({k: _json_value(v) for k, v in row.items()}, ensure_ascii=False) + "\n"
-            for row in rows
+            _json_line({k: _json_value(v) for k, v in row.items()}) + "\n" for row in rows
         )
     # The text csv.writer (minimal quoting, "\n" ends a line) writes, made here: it looks at
     # every character of every cell, numbers included, which took a fifth of a batch's output
