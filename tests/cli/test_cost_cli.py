@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 import json
 import re
 from pathlib import Path
@@ -160,6 +161,48 @@ def test_segments_geojson_stdin_and_output_file(tmp_path: Path) -> None:
     code, out, _ = run("cost", "-", "--format", "json", "-o", str(target), stdin=text)
     assert code == 0 and out == ""
     assert json.loads(target.read_text())[0]["totals"]["fuel_kg"] > 0
+
+
+@pytest.mark.parametrize(("origin", "destination"), [("RJAA", "PHNL"), ("PHNL", "RJAA")])
+def test_geojson_of_a_flight_across_the_antimeridian_is_cut_there(
+    origin: str, destination: str
+) -> None:
+    """RFC 7946 section 3.1.9: a line that crosses the antimeridian is cut in two, each part
+    ending at longitude 180 or -180 (one LineString jumped from 179.9 to -179.6, which map
+    tools draw across the whole globe; found by a hostile-input review)."""
+    args = ["--aircraft", "B789", "--weight-kg", "230000", "--format", "geojson"]
+    code, out, err = run("cost", origin, destination, *args)
+    assert code == 0, err
+    (feature,) = json.loads(out)["features"]
+    geometry = feature["geometry"]
+    assert geometry["type"] == "MultiLineString"
+    first, second = geometry["coordinates"]
+    for part in (first, second):
+        assert all(abs(b[0] - a[0]) < 5.0 for a, b in itertools.pairwise(part))  # no jump
+    east = origin == "RJAA"
+    assert first[-1][0] == (180.0 if east else -180.0) and second[0][0] == -first[-1][0]
+    assert first[-1][1:] == second[0][1:]  # the same crossing point, seen from each side
+    assert 30.0 < first[-1][1] < 31.0  # (the great circle's latitude at 180 degrees)
+    code, out, _ = run("cost", origin, destination, *args[:-1], "json", "--segments")
+    (flight,) = json.loads(out)
+    # every point of the flight once (its start, each segment's end), and the crossing twice
+    assert len(first) + len(second) == 1 + len(flight["segments"]) + 2
+
+
+def test_antimeridian_cut_by_hand() -> None:
+    from vnav_cli.report.writers import antimeridian_cut
+
+    line = [[170.0, 0.0, 0.0], [179.0, 0.0, 0.0], [-179.0, 2.0, 100.0], [-170.0, 2.0, 100.0]]
+    assert antimeridian_cut(line) == [
+        [[170.0, 0.0, 0.0], [179.0, 0.0, 0.0], [180.0, 1.0, 50.0]],
+        [[-180.0, 1.0, 50.0], [-179.0, 2.0, 100.0], [-170.0, 2.0, 100.0]],
+    ]
+    back = [[-179.0, 0.0, 0.0], [179.0, 2.0, 100.0]]
+    assert antimeridian_cut(back) == [[[-179.0, 0.0, 0.0], [-180.0, 1.0, 50.0]],
+                                      [[180.0, 1.0, 50.0], [179.0, 2.0, 100.0]]]  # fmt: skip
+    assert antimeridian_cut([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) == [
+        [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]
+    ]
 
 
 @pytest.mark.parametrize(

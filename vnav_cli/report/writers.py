@@ -6,6 +6,7 @@ Every number is rounded here, once, so that the same result always prints the sa
 from __future__ import annotations
 
 import io
+import itertools
 import math
 from collections.abc import Sequence
 from typing import Any
@@ -338,8 +339,27 @@ def _fmt(value: Any, quantity: str) -> str:
     return shown(value, quantity)
 
 
+def antimeridian_cut(coords: list[list[float]]) -> list[list[list[float]]]:
+    """A line of [lon, lat, altitude] points cut where it crosses the antimeridian (RFC 7946
+    section 3.1.9): each part ends at longitude 180 (or -180) and the next begins at the other,
+    at the latitude and altitude of the crossing (linear between the two points around it,
+    which lie a waypoint apart). One part when the line does not cross it."""
+    parts = [[coords[0]]]
+    for a, b in itertools.pairwise(coords):
+        step = b[0] - a[0]
+        if abs(step) > 180.0:  # the short way round crosses 180 degrees
+            edge = 180.0 if step < 0.0 else -180.0  # eastward: a's side is +180
+            t = (edge - a[0]) / (b[0] + (360.0 if step < 0.0 else -360.0) - a[0])
+            lat, alt = (_round(a[k] + t * (b[k] - a[k]), d) for k, d in ((1, 6), (2, 1)))
+            parts[-1].append([edge, lat, alt])
+            parts.append([[-edge, lat, alt]])
+        parts[-1].append(b)
+    return parts
+
+
 def to_geojson(results: Sequence[FlightResult]) -> str:
-    """A FeatureCollection: one LineString [lon, lat, altitude_m] per flight (RFC 7946)."""
+    """A FeatureCollection: one LineString [lon, lat, altitude_m] per flight, a MultiLineString
+    of its parts for one that crosses the antimeridian (RFC 7946)."""
     features = []
     for r in results:
         segs = r.segments
@@ -354,10 +374,16 @@ def to_geojson(results: Sequence[FlightResult]) -> str:
             [_round(s.end_lon, 6), _round(s.end_lat, 6), _round(s.end_altitude_ft * FT_M, 1)]
             for s in segs
         ]
+        parts = antimeridian_cut(coords)
+        geometry = (
+            {"type": "LineString", "coordinates": coords}
+            if len(parts) == 1
+            else {"type": "MultiLineString", "coordinates": parts}
+        )
         features.append(
             {
                 "type": "Feature",
-                "geometry": {"type": "LineString", "coordinates": coords},
+                "geometry": geometry,
                 "properties": {
                     "name": r.name,
                     "aircraft": r.aircraft,
