@@ -26,7 +26,7 @@ from vnav_cli.outputs import reason, show
 #: Keys that name a route rather than override the template; always shown in the results.
 ROUTE_KEYS = ("name", "origin", "destination")
 #: Plan keys that a CSV cell cannot hold (lists or mappings): a YAML route file can.
-NOT_IN_CSV = ("step_climbs", "wind")
+NOT_IN_CSV = ("step_climbs", "wind", "reserves")
 #: CSV columns that give the simple form of a plan key a cell cannot hold: column -> (key, part)
 CSV_ONLY = {"wind_component_kt": ("wind", "component_kt")}
 #: A YAML route file is read whole; beyond this size, or this many values (about 20,000
