@@ -206,3 +206,44 @@ def test_a_partial_file_re_saved_with_windows_line_ends_says_so(
     why = "cannot resume: the line ends in \\r\\n, which vnav does not write"
     assert code == 2 and err.startswith(f"Error: {partial}:1: {why}"), err
     assert len(err.splitlines()) == 1 and not target.exists()
+
+
+@pytest.mark.parametrize(
+    ("suffix", "content"),
+    [
+        (".partial", "my notes, not results\n"),
+        (".partial", "name,origin\nx,CYUL\n"),
+        (".partial.inputs", "not JSON\n"),
+        (".partial.inputs", '{"mine": 1}\n'),
+    ],
+)
+def test_a_file_of_the_users_named_as_the_partial_results_is_left_alone(
+    tmp_path: Path, suffix: str, content: str
+) -> None:
+    """vnav batch -o results.csv kept its partial results in results.csv.partial (and its
+    inputs record beside it) whatever was there: a file of the user's of that name was
+    overwritten, then removed (found by a hostile-input review). Now only one vnav wrote (or an
+    empty one) is; another is refused, unchanged, and no file is made."""
+    routes = _many_routes(tmp_path)
+    target = tmp_path / "results.csv"
+    theirs = tmp_path / f"results.csv{suffix}"
+    theirs.write_text(content, encoding="utf-8")
+    before = sorted(p.name for p in tmp_path.iterdir())
+    code, out, err = run("batch", routes, "-o", target, *OPTIONS)
+    assert code == 2 and out == "", err
+    assert err == (
+        f"Error: {theirs}: not a file vnav batch wrote, and vnav batch -o {target} keeps its "
+        "partial results there: move it, or give another -o\n"
+    )
+    assert theirs.read_text(encoding="utf-8") == content
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+def test_the_partial_results_of_an_interrupted_run_are_replaced_by_a_new_run(
+    interrupted: tuple[Path, Path, Path],
+) -> None:
+    routes, template, target = interrupted
+    code, _, err = run("batch", routes, "-t", template, "-o", target, *OPTIONS)
+    assert code == 1 and f"results in {target}" in err, err  # (the routes' error rows: 1)
+    assert target.exists() and not Path(f"{target}.partial").exists()
+    assert not Path(f"{target}.partial.inputs").exists()

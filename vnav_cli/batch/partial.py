@@ -71,6 +71,8 @@ class PartialFile:
         self.partial = target.with_name(target.name + PARTIAL_SUFFIX)
         self.inputs = target.with_name(self.partial.name + INPUTS_SUFFIX)
         existed = os.path.lexists(self.partial)
+        if not resume:  # (before the partial file is made: a refused run leaves none)
+            self._refuse_unless_ours_inputs()
         fd = self._open_locked()
         try:
             self.resumed = resume and existed
@@ -78,6 +80,8 @@ class PartialFile:
                 self._check_fingerprint(fingerprint)
                 self._continue(fd, expected)
             else:
+                if existed:  # a file of the user's that only shares the name is not ours
+                    self._refuse_unless_ours(fd)
                 os.ftruncate(fd, 0)
                 self._record(fingerprint)
             os.lseek(fd, 0, os.SEEK_END)
@@ -124,6 +128,37 @@ class PartialFile:
                 "it to finish, or give another -o"
             ) from None
         return fd
+
+    def _refuse_unless_ours(self, fd: int) -> None:
+        """Refuse to write over a partial file that a vnav batch did not write (a file of the
+        user's that happens to be named TARGET.partial): it is empty, or starts as vnav writes
+        it (a header, or a record starting with its row). Its inputs record is a JSON object
+        with the fingerprint's keys (_refuse_unless_ours_inputs)."""
+        with open(os.dup(fd), "rb") as stream:
+            stream.seek(0)
+            first = stream.readline(1 << 16)
+        if first and not first.startswith((b"row,", b'{"row": ')):
+            self._not_ours(self.partial)
+
+    def _refuse_unless_ours_inputs(self) -> None:
+        """_refuse_unless_ours for the inputs record."""
+        assert self.inputs is not None
+        if not os.path.lexists(self.inputs):
+            return
+        try:
+            with self.inputs.open("rb") as stream:
+                text = stream.read(1 << 20)
+            record = json.loads(text) if text.strip() else {}
+        except (OSError, ValueError):
+            self._not_ours(self.inputs)
+        if not isinstance(record, dict) or (record and not {"vnav", "route_file"} <= set(record)):
+            self._not_ours(self.inputs)
+
+    def _not_ours(self, path: Path) -> NoReturn:
+        raise BatchError(
+            f"{show(path)}: not a file vnav batch wrote, and vnav batch -o {show(self.target)} "
+            "keeps its partial results there: move it, or give another -o"
+        )
 
     # --- the fingerprint -----------------------------------------------------------------------
 
