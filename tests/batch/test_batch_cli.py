@@ -159,8 +159,12 @@ def test_bad_values_in_cells(tmp_path: Path) -> None:
         ("origin,destination,cruise_altitude", "E190", "did you mean 'cruise_altitude_ft'?"),
         ("origin,destination,step_climbs", "E190", "step_climbs: a list"),
         # (every filled cell was an error row: 'expected a mapping ..., got text')
-        ("origin,destination,zfw_kg,reserves", "E190", "reserves: a list or mapping, which a "
-         "CSV cell cannot hold; give reserves in the template, or use a YAML route file"),
+        (
+            "origin,destination,zfw_kg,reserves",
+            "E190",
+            "reserves: a list or mapping, which a "
+            "CSV cell cannot hold; give reserves in the template, or use a YAML route file",
+        ),
         ("origin,destination,origin", "E190", "origin: the column appears twice"),
     ],
 )
