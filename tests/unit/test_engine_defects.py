@@ -39,15 +39,24 @@ def test_a_step_climb_just_before_the_tod_is_dropped_not_a_failure(at_nm: float)
     assert CYUL_CYVR.length_nm - E190.tolerance_nm <= r.totals.distance_nm <= CYUL_CYVR.length_nm
 
 
-def test_back_to_back_step_climbs_are_both_flown_without_a_warning() -> None:
+def test_back_to_back_step_climbs_are_both_flown_the_second_where_the_first_ends() -> None:
+    """Both are flown, and no warning says the second was skipped; it begins where the first
+    ends, 0.6 nm after its point, and a warning says so (the two ran into one another with no
+    word: found by a hostile-input review)."""
     steps = (StepClimb(153.0, 35000.0, 1), StepClimb(168.0, 37000.0, 2))
     r = e190(cruise_altitude_ft=33000.0, step_climbs=steps)
     names = [p.phase for p in r.phases]
     assert names.count("step_climb") == 1  # the two run into one another
     step = r.phases[names.index("step_climb")]
     assert (step.start_altitude_ft, step.end_altitude_ft) == (33000.0, 37000.0)
-    assert {s.end_altitude_ft for s in r.segments if s.phase == "step_climb"} >= {35000.0, 37000.0}
-    assert r.warnings == ()
+    climbs = [s for s in r.segments if s.phase == "step_climb"]
+    assert {s.end_altitude_ft for s in climbs} >= {35000.0, 37000.0}
+    (second,) = [s for s in climbs if s.start_altitude_ft == 35000.0]  # the second's first band
+    assert second.start_nm > 168.05
+    assert r.warnings == (
+        f"step climb at 168 nm begins at {second.start_nm:.1f} nm, where the step climb before "
+        "it ends",
+    )
 
 
 def test_a_landing_weight_above_the_mlw_is_warned_about() -> None:
@@ -216,3 +225,21 @@ def test_waypoints_after_a_dropped_step_are_never_farther_apart_than_the_spacing
     r = e190(waypoint_spacing_nm=7.0, step_climbs=steps)
     legs = [s for s in r.segments if s.phase == "cruise"][:-1]  # the last is cut at the TOD
     assert max(s.distance_nm for s in legs) <= 7.0 + 1e-9
+
+
+def test_a_step_climb_planned_within_the_one_before_is_warned_about_where_it_began() -> None:
+    """A step at 510 nm, 10 nm after one at 500 nm whose climb takes some 16 nm: it begins
+    where that one ends, and says so; a step on its own point says nothing."""
+    steps = (StepClimb(500.0, 37000.0, 1), StepClimb(510.0, 39000.0, 2))
+    r = e190(cruise_altitude_ft=35000.0, step_climbs=steps)
+    (late,) = r.warnings
+    began = float(late.split(" begins at ")[1].split(" nm")[0])
+    assert (
+        late
+        == f"step climb at 510 nm begins at {began:.1f} nm, where the step climb before it ends"
+    )
+    climbs = [s for s in r.segments if s.phase == "step_climb"]
+    first_ends = max(s.end_nm for s in climbs if s.end_altitude_ft == 37000.0)
+    assert began == round(first_ends, 1) and began > 512.0
+    apart = (StepClimb(500.0, 37000.0, 1), StepClimb(900.0, 39000.0, 2))
+    assert e190(cruise_altitude_ft=35000.0, step_climbs=apart).warnings == ()

@@ -166,8 +166,15 @@ def warn_slow_climbs(rows: Rows, status: Status) -> None:
             status.warn(i, text)
 
 
+#: A step climb that begins this much (nm) after its planned point began late (the warning
+#: shows a tenth of a nm).
+_LATE_STEP_NM = 0.05
+
+
 def warn_skipped_steps(rows: Rows, inputs: Any, status: Status) -> None:
-    """Warn about planned step climbs after the TOC that a closed flight did not fly."""
+    """Warn about planned step climbs after the TOC that a closed flight did not fly, and about
+    those it flew later than planned: a step whose point lies within the step climb before it
+    begins where that one ends."""
     if not np.isfinite(inputs.step_at_nm).any():  # (no flight plans a step climb)
         return
     c = rows.cols
@@ -176,15 +183,24 @@ def warn_skipped_steps(rows: Rows, inputs: Any, status: Status) -> None:
     flown = np.zeros(at_nm.shape, dtype=bool)
     in_step = step >= 0
     flown[f[in_step], step[in_step]] = True
+    began_nm = np.full(at_nm.shape, np.inf)
+    np.minimum.at(began_nm, (f[in_step], step[in_step]), c["start_nm"][in_step])
     is_climb = _CLIMB_PHASES[phase]
     toc_nm = np.zeros(inputs.m)
     np.maximum.at(toc_nm, f[is_climb], c["end_nm"][is_climb])
-    # (in flight order, then step order, as the warnings of a flight alone are)
     skipped = np.isfinite(at_nm) & (at_nm > toc_nm[:, None]) & ~flown
-    for k, at in zip(*(a.tolist() for a in (np.nonzero(skipped)[0], at_nm[skipped])), strict=True):
-        status.warn(
-            k, f"step climb at {at:g} nm skipped: it would not end before the top of descent"
-        )
+    late = flown & (began_nm > at_nm + _LATE_STEP_NM)
+    # (in flight order, then step order, as the warnings of a flight alone are)
+    for k, j in zip(*np.nonzero(skipped | late), strict=True):
+        at = float(at_nm[k, j])
+        if skipped[k, j]:
+            text = f"step climb at {at:g} nm skipped: it would not end before the top of descent"
+        else:
+            text = (
+                f"step climb at {at:g} nm begins at {began_nm[k, j]:.1f} nm, where the step "
+                "climb before it ends"
+            )
+        status.warn(int(k), text)
 
 
 def warn_ias_cruise(rows: Rows, inputs: Any, vmo_kt: float, status: Status) -> None:
