@@ -200,6 +200,12 @@ def test_antimeridian_cut_by_hand() -> None:
     back = [[-179.0, 0.0, 0.0], [179.0, 2.0, 100.0]]
     assert antimeridian_cut(back) == [[[-179.0, 0.0, 0.0], [-180.0, 1.0, 50.0]],
                                       [[180.0, 1.0, 50.0], [179.0, 2.0, 100.0]]]  # fmt: skip
+    # two points on the one meridian, either side of it (a ZeroDivisionError; found by a review)
+    on = [[180.0, 0.0, 0.0], [-180.0, 1.0, 1.0]]
+    assert antimeridian_cut(on) == [[[180.0, 0.0, 0.0], [180.0, 0.0, 0.0]],
+                                    [[-180.0, 0.0, 0.0], [-180.0, 1.0, 1.0]]]  # fmt: skip
+    twice = [[179.0, 0.0, 0.0], [-179.0, 0.0, 0.0], [179.0, 0.0, 0.0]]
+    assert [len(p) for p in antimeridian_cut(twice)] == [2, 3, 2]  # 179, -179 and 179 between
     assert antimeridian_cut([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) == [
         [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]
     ]

@@ -343,13 +343,15 @@ def antimeridian_cut(coords: list[list[float]]) -> list[list[list[float]]]:
     """A line of [lon, lat, altitude] points cut where it crosses the antimeridian (RFC 7946
     section 3.1.9): each part ends at longitude 180 (or -180) and the next begins at the other,
     at the latitude and altitude of the crossing (linear between the two points around it,
-    which lie a waypoint apart). One part when the line does not cross it."""
+    which lie a waypoint apart). One part when the line does not cross it, one more for each
+    crossing."""
     parts = [[coords[0]]]
     for a, b in itertools.pairwise(coords):
         step = b[0] - a[0]
         if abs(step) > 180.0:  # the short way round crosses 180 degrees
             edge = 180.0 if step < 0.0 else -180.0  # eastward: a's side is +180
-            t = (edge - a[0]) / (b[0] + (360.0 if step < 0.0 else -360.0) - a[0])
+            span = b[0] + (360.0 if step < 0.0 else -360.0) - a[0]
+            t = (edge - a[0]) / span if span else 0.0  # (a on 180, b on -180: cut at a)
             lat, alt = (_round(a[k] + t * (b[k] - a[k]), d) for k, d in ((1, 6), (2, 1)))
             parts[-1].append([edge, lat, alt])
             parts.append([[-edge, lat, alt]])
