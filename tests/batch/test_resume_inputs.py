@@ -239,6 +239,35 @@ def test_a_file_of_the_users_named_as_the_partial_results_is_left_alone(
     assert sorted(p.name for p in tmp_path.iterdir()) == before
 
 
+def test_resume_without_partial_results_leaves_a_users_inputs_record_alone(
+    tmp_path: Path,
+) -> None:
+    """--resume with no partial file starts afresh: it wrote its inputs record over a file
+    of the user's of that name, then removed it (found by a review)."""
+    routes = _many_routes(tmp_path)
+    target = tmp_path / "results.csv"
+    theirs = tmp_path / "results.csv.partial.inputs"
+    theirs.write_text("mine\n", encoding="utf-8")
+    code, _, err = run("batch", routes, "-o", target, "--resume", *OPTIONS)
+    assert code == 2 and "results.csv.partial.inputs: not a file vnav batch wrote" in err, err
+    assert theirs.read_text(encoding="utf-8") == "mine\n" and not target.exists()
+    assert not Path(f"{target}.partial").exists()
+
+
+@pytest.mark.parametrize("first", [b"ro", b"row,na", b'{"ro', b'{"row": 1'])
+def test_a_partial_file_vnav_cut_short_in_its_first_line_is_started_afresh(
+    tmp_path: Path, first: bytes
+) -> None:
+    """A write cut short (a full disk) can leave only the first bytes of the header or of the
+    first record: such a file is vnav's, and a new run starts it afresh."""
+    routes = _many_routes(tmp_path)
+    target = tmp_path / "results.csv"
+    Path(f"{target}.partial").write_bytes(first)
+    code, _, err = run("batch", routes, "-o", target, *OPTIONS)
+    assert code == 1 and f"results in {target}" in err, err  # (the routes' error rows: 1)
+    assert target.exists() and not Path(f"{target}.partial").exists()
+
+
 def test_the_partial_results_of_an_interrupted_run_are_replaced_by_a_new_run(
     interrupted: tuple[Path, Path, Path],
 ) -> None:

@@ -71,7 +71,8 @@ class PartialFile:
         self.partial = target.with_name(target.name + PARTIAL_SUFFIX)
         self.inputs = target.with_name(self.partial.name + INPUTS_SUFFIX)
         existed = os.path.lexists(self.partial)
-        if not resume:  # (before the partial file is made: a refused run leaves none)
+        if not (resume and existed):  # its record is written anew (before the partial file
+            # is made: a refused run leaves none)
             self._refuse_unless_ours_inputs()
         fd = self._open_locked()
         try:
@@ -132,12 +133,15 @@ class PartialFile:
     def _refuse_unless_ours(self, fd: int) -> None:
         """Refuse to write over a partial file that a vnav batch did not write (a file of the
         user's that happens to be named TARGET.partial): it is empty, or starts as vnav writes
-        it (a header, or a record starting with its row). Its inputs record is a JSON object
-        with the fingerprint's keys (_refuse_unless_ours_inputs)."""
+        it (a header, or a record starting with its row, or the first bytes of one: a write
+        cut short). Its inputs record is a JSON object with the fingerprint's keys
+        (_refuse_unless_ours_inputs)."""
         with open(os.dup(fd), "rb") as stream:
             stream.seek(0)
             first = stream.readline(1 << 16)
-        if first and not first.startswith((b"row,", b'{"row": ')):
+        starts = (b"row,", b'{"row": ')
+        cut = not first.endswith(b"\n") and any(s.startswith(first) for s in starts)
+        if first and not first.startswith(starts) and not cut:  # (cut: a write cut short)
             self._not_ours(self.partial)
 
     def _refuse_unless_ours_inputs(self) -> None:
