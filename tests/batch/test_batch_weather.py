@@ -117,6 +117,26 @@ def test_a_weather_file_for_the_whole_run_that_cannot_be_read_is_bad_input(
     )
 
 
+def test_a_bad_run_field_that_routes_may_replace_is_their_rows_matter(
+    tmp_path: Path, field: Path
+) -> None:
+    """With a weather column, a route's own field replaces --weather's: the run goes on, and
+    only a route that flies the bad field is an error row (found by a review: 6b9e54e refused
+    the run, though this one never flew it)."""
+    routes = tmp_path / "routes.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,departure_time,weather\n"
+        f"CYUL,CYYZ,E190,42000,2026-12-15T10:00:00Z,{field}\n"
+        "CYUL,CYYZ,E190,42000,2026-12-15T10:00:00Z,\n"
+    )
+    bad = tmp_path / "bad.nc"
+    bad.write_bytes(b"")
+    code, rows, err = _batch(str(routes), "--weather", str(bad))
+    assert code == 1, err
+    assert [r["status"] for r in rows] == ["ok", "error"]
+    assert "bad.nc: cannot read it as" in rows[1]["error"]
+
+
 def test_the_field_replaces_the_templates_wind_and_isa(tmp_path: Path, field: Path) -> None:
     """--weather on a template that gives a wind and an ISA deviation: the field's are flown,
     as the route alone with the field (not an error row for giving both)."""

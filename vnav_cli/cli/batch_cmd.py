@@ -197,7 +197,6 @@ def _batch(
         others = {k: v for k, v in template.values.items() if k not in ("wind", "isa_dev_c")}
         values = {**others, "weather": os.path.abspath(weather_path)}
         template = dataclasses.replace(template, values=values, fixed=frozenset({"weather"}))
-    _check_run_field(template, weather_path is not None)
     # A pipe (`vnav batch <(gen)`) is read once, into a copy removed when the command ends.
     local = click.get_current_context().with_resource(readable(routes))
     source = "<stdin>" if str(routes) == "-" else str(routes)
@@ -208,6 +207,8 @@ def _batch(
         inputs.extend(weather_paths(route_file, template).values())
         refuse_inputs(output, inputs, "the output (-o)")
         refuse_inputs(partial, inputs, "the partial results file")
+    if scheduler is None and "weather" not in route_file.columns:
+        _check_run_field(template, weather_path is not None)
     fuel_planning = "zfw_kg" in route_file.columns or "zfw_kg" in template.values
     job = BatchJob(
         source,
@@ -334,12 +335,14 @@ def _summary(
 
 
 def _check_run_field(template: Any, given: bool) -> None:
-    """The weather field every route flies (--weather, `given`, or the template's), read now:
-    a file named for the whole run that cannot be read (not NetCDF or GRIB2, damaged, no
-    weather extra) is bad input, exit status 2 and no results, not an error row for every
-    route. Read in this process, it is kept for a pool's workers, which it forks after."""
+    """The weather field of the whole run (--weather, `given`, or the template's), read now
+    when every route flies it (the caller's part: no route names its own field, in a weather
+    column, and no Dask cluster, whose workers read it, not this process): a file that cannot
+    be read (not NetCDF or GRIB2, damaged, no weather extra) is bad input, exit status 2 and
+    no results, not an error row for every route. Read here, it is kept for a pool's workers,
+    which this process forks after. A blank value is the plan check's to refuse, in each row."""
     path = template.values.get("weather")
-    if not isinstance(path, str):
+    if not isinstance(path, str) or not path.strip():
         return
     from vnav_cli.errors import VnavError
     from vnav_cli.weather.read import read_field
