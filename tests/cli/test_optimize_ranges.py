@@ -314,3 +314,25 @@ def test_a_plan_no_profile_can_fly_says_why_not_to_widen_the_grid(tmp_path: Path
     (row,) = list(csv.DictReader(io.StringIO(out)))
     assert code == 1 and row["status"] == "error", err
     assert "OEW 27753 kg" in row["error"] and row["error"].endswith("nor can the plan as given")
+
+
+def test_a_plan_as_given_that_fails_keeps_the_advice_when_the_grid_left_out_the_rest(
+    tmp_path: Path,
+) -> None:
+    """The plan as given (M0.5 into a 300 kt wind: no ground speed) cannot be flown, but the
+    grid's every pair was left out above VMO before costing: a wider grid may well fly, so the
+    advice stays (found by a review: 1588dd1 dropped it whenever the plan as given failed)."""
+    plan = tmp_path / "jet.yaml"
+    plan.write_text(
+        "aircraft: E190\norigin: CYUL\ndestination: CYVR\nweight_kg: 47000\n"
+        "cruise_altitude_ft: 35000\ncruise_mach: 0.5\nwind:\n"
+        "  - {altitude_ft: 20000, speed_kt: 0, from_deg: 270}\n"
+        "  - {altitude_ft: 35000, speed_kt: 300, from_deg: 270}\n",
+        encoding="utf-8",
+    )
+    code, out, err = run("optimize", plan, "--altitudes", "FL100-FL200", "--mach", "0.82",
+                         "--steps", "none")  # fmt: skip
+    assert code == 2 and out == ""
+    line = error_line(err)
+    assert "11 Mach above VMO at this altitude (VMO 320 kt)" in line, line
+    assert line.endswith("; widen --altitudes or --mach"), line

@@ -506,11 +506,21 @@ def unflyable_message(run: Optimization, pdb: Any = None) -> str | None:
     return f"{options}: {unflyable}; {unflyable_advice(run)}"
 
 
+#: The reasons a candidate is left out before it is costed: the grid's own limits.
+_BEFORE_COSTING = frozenset({REASON_MMO, REASON_VMO, REASON_MAX_ALTITUDE, REASON_LEVEL, REASON_IAS})
+
+
 def unflyable_advice(run: Optimization, widen: str = "widen --altitudes or --mach") -> str:
     """What to do when no candidate can be flown: widen the grid, unless the plan as given
-    cannot be flown either (its weight, its route: no altitude or Mach would help as a rule)."""
+    cannot be flown either and every candidate costed (more than the plan's own profile) was
+    one the engine could not fly (a weight that cannot carry the route's fuel: no altitude or
+    Mach would help, as a rule). Candidates the grid's limits left out before costing (above
+    VMO, say) leave the advice."""
     op = run.unflown()
-    if op is not None and isinstance(op.given, VnavError):
+    if op is None or not isinstance(op.given, VnavError):
+        return widen
+    costed = {why: n for why, n in op.left_out.items() if why not in _BEFORE_COSTING}
+    if set(costed) == {REASON_PDB} and costed[REASON_PDB] > 1:
         return "nor can the plan as given"
     return widen
 
