@@ -66,3 +66,23 @@ def test_csv_keeps_each_name_as_given_but_what_would_end_the_record(tmp_path: Pa
     assert text.count("\n") == len(NAMES) + 1 and "\r" not in text
     rows = list(csv.DictReader(io.StringIO(text, newline="")))
     assert [r["name"] for r in rows] == [written or name for name, written in NAMES]
+
+
+def test_a_yaml_routes_list_in_a_csv_cell_is_one_line_too(tmp_path: Path) -> None:
+    """A list or mapping of a YAML route file is written in its CSV cell as JSON text: the
+    characters json.dumps leaves raw that some readers take for a line end, or a terminal for a
+    command, are \\u escapes there too (found by a review: U+2028 and U+0085 reached the file)."""
+    routes = tmp_path / "routes.yaml"
+    routes.write_text(
+        '- {origin: ["CY\\u2028UL", "a\\u0085b\\u009b"], destination: CYYZ, aircraft: E190, '
+        "weight_kg: 42000}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "out.csv"
+    result = CliRunner().invoke(cli, ["batch", str(routes), "-o", str(out), "-q", "-j", "1"])
+    assert result.exit_code == 1, result.stderr  # (a list is no origin: an error row)
+    text = out.read_text(encoding="utf-8")
+    assert len(text.splitlines()) == 2 and text.count("\n") == 2
+    assert not {unicodedata.category(c) for c in text if c != "\n"} & {"Cc", "Zl", "Zp"}
+    (row,) = csv.DictReader(io.StringIO(text, newline=""))
+    assert json.loads(row["origin"]) == ["CY\u2028UL", "a\u0085b\u009b"]

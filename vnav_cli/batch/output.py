@@ -70,7 +70,12 @@ def _json_line(record: dict[str, Any]) -> str:
     """One JSON record, on one line: json.dumps escapes the control characters below U+0020;
     those it leaves as they are (U+007F-U+009F) and the line and paragraph separators, which
     some readers take for line ends, are written as \\u escapes too."""
-    text = json.dumps(record, ensure_ascii=False)
+    return _json_escaped(json.dumps(record, ensure_ascii=False))
+
+
+def _json_escaped(text: str) -> str:
+    """JSON text with the characters of _unsafe, which json.dumps leaves raw above U+001F, as
+    \\u escapes (the same JSON: only a string can hold them)."""
     if text.isprintable():
         return text
     return "".join(f"\\u{ord(c):04x}" if _unsafe(c) else c for c in text)
@@ -81,8 +86,8 @@ def _csv_cell(value: Any) -> Any:
         return ""
     if isinstance(value, str):
         return record_text(value)
-    if isinstance(value, bool | list | dict):
-        return json.dumps(value, ensure_ascii=False, separators=(",", ":"))
+    if isinstance(value, bool | list | dict):  # (a YAML route file's list or mapping)
+        return _json_escaped(json.dumps(value, ensure_ascii=False, separators=(",", ":")))
     return value
 
 
