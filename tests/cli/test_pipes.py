@@ -1,5 +1,6 @@
 """Pipes: `-o -` is standard output, `vnav batch -` reads standard input, and a pipe whose reader
-has gone (`vnav pdb list | head -1`) ends the command quietly with status 0."""
+has gone (`vnav pdb list | head -1`) ends the command quietly, with status 0 unless it had found
+a failure to report."""
 
 from __future__ import annotations
 
@@ -159,3 +160,35 @@ def test_check_refuses_piped_plans(tmp_path: Path) -> None:
         "name; save the plan to a file"
     )
     assert not baseline.exists()
+
+
+def test_a_closed_pipe_keeps_the_failure_a_command_had_found(tmp_path: Path) -> None:
+    """A failing command whose pipe's reader has gone ended with status 0, as a successful
+    one does: a CI step such as `vnav pdb check X 2>&1 | head` passed a broken PDB (found by a
+    hostile-input review). Standard error is the closed pipe too here, as with 2>&1."""
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("aircraft: E190\norigin: XXXX\ndestination: CYVR\nweight_kg: 45000\n")
+
+    def closed_both(*args: str) -> int:
+        read_end, write_end = os.pipe()
+        os.close(read_end)
+        try:
+            return subprocess.run(
+                [sys.executable, "-m", "vnav_cli", *args],
+                env={**os.environ, "PYTHONPATH": str(ROOT)},
+                stdout=write_end,
+                stderr=write_end,
+                check=False,
+                timeout=120,
+            ).returncode
+        finally:
+            os.close(write_end)
+
+    assert closed_both("pdb", "check", str(empty)) == 2
+    assert closed_both("airports", "zzzzzq") == 1
+    assert closed_both("cost", str(bad), str(PLAN), "--format", "csv", "--totals") == 2
+    assert closed_both("pdb", "list") == 0  # and a command that found nothing wrong: 0
+    proc = _with_closed_reader("cost", str(bad), str(PLAN), "--format", "csv", "--totals")
+    assert proc.returncode == 2, proc.stderr.decode()

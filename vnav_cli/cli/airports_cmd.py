@@ -36,6 +36,9 @@ def airports(query: tuple[str, ...], limit: int, fmt: str) -> None:
 
     found = search_airports(" ".join(query), limit)
     if not found:
+        from vnav_cli.cli.stdout import failing
+
+        failing(1)
         click.echo(f"no airport matches {' '.join(query)!r}", err=True)
         raise SystemExit(1)
     headers = ["icao", "iata", "name", "city", "country", "lat (deg)", "lon (deg)", "elev (ft)"]

@@ -158,7 +158,7 @@ def _batch(
         readable,
     )
     from vnav_cli.batch.runner import Plan, dask_connection, run
-    from vnav_cli.cli.stdout import emit
+    from vnav_cli.cli.stdout import emit, failing
     from vnav_cli.outputs import refuse_inputs, through_links
 
     if resume and output is None:
@@ -244,7 +244,14 @@ def _batch(
         skip, tally = sink.done, sink.tally
     else:
         emit(header_text(names, fmt))
-    write = sink.write if sink is not None else emit
+
+    def write(text: str) -> None:
+        if sink is not None:
+            sink.write(text)
+            return
+        if tally.errors:  # (a pipe whose reader goes: exit status 1 all the same)
+            failing(1)
+        emit(text)
 
     bar = None
     if not quiet and stderr_is_terminal():

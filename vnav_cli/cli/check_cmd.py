@@ -139,6 +139,10 @@ def check(
         return
     differences = compare(read_baseline(baseline_path), current, rtol)
     failures = [d for d in differences if d.fails]
+    if failures:
+        from vnav_cli.cli.stdout import failing
+
+        failing(1)
     if fmt != "table":
         from vnav_cli.cli.stdout import emit
         from vnav_cli.outputs import write_text

@@ -76,7 +76,7 @@ def cost(
       vnav cost plan.yaml --set isa_dev_c=10 --format geojson > flight.geojson
     """
     from vnav_cli.cli.plan_options import plan_source, plan_specs
-    from vnav_cli.cli.stdout import emit
+    from vnav_cli.cli.stdout import emit, failing
     from vnav_cli.costing import cost_plan_text
     from vnav_cli.errors import VnavError, one_line
     from vnav_cli.outputs import refuse_inputs, write_text
@@ -98,6 +98,7 @@ def cost(
         except VnavError as exc:
             if fail_fast or len(specs) == 1:
                 raise
+            failing(exc.exit_code)
             click.echo(f"Error: {one_line(str(exc))}", err=True)
             failed.append(exc)
     out = render(results, fmt, segments, totals) if results or fmt != "table" else ""

@@ -180,7 +180,7 @@ def main() -> None:
     """Entry point of the console script: Ctrl-C at any moment is `interrupted`, exit 130, and
     SIGTERM `terminated (SIGTERM)`, exit 143, each after the same cleanup (cli/signals.py)."""
     from vnav_cli.cli.signals import interruption, stop_status, stopped_by, terminate_as_interrupt
-    from vnav_cli.cli.stdout import ClosedPipe, flush_stdout
+    from vnav_cli.cli.stdout import ClosedPipe, flush_stdout, settled_status
 
     code: int | str | None = 0
     try:
@@ -197,8 +197,8 @@ def main() -> None:
             raise
         click.echo(stopped_by(stop), err=True)
         code = stop_status(stop)
-    except ClosedPipe:  # the reader of a pipe has what it wanted (`vnav pdb list | head -1`)
-        code = 0
+    except ClosedPipe:  # the reader of a pipe has what it wanted (`vnav pdb list | head -1`):
+        code = settled_status()  # 0, unless the command had found a failure to report
     except click.ClickException as exc:
         exc.show()
         code = exc.exit_code

@@ -142,6 +142,9 @@ def check_cmd(path: Path) -> None:
 
     problems = check_pdb(path)
     if problems:
+        from vnav_cli.cli.stdout import failing
+
+        failing(2)
         for problem in problems:
             click.echo(show(problem), err=True)
         click.echo(show(f"{path}: {len(problems)} problem(s)"), err=True)

@@ -23,7 +23,24 @@ DASH = "-"
 
 
 class ClosedPipe(Exception):  # noqa: N818 - not an error: the reader has all it wants
-    """Standard output is a pipe its reader closed: stop quietly, exit status 0."""
+    """Standard output is a pipe its reader closed: stop quietly, with the exit status the
+    command had already settled on (`failing`), else 0."""
+
+
+#: The exit status a command has settled on before it prints what it found (`failing`).
+_settled = [0]
+
+
+def failing(code: int) -> None:
+    """Say that the command will end with this exit status (the highest said wins), before it
+    prints the reasons: if the reader of a pipe goes meanwhile (`vnav pdb check X | head -1`),
+    the command still ends with it, not with 0."""
+    _settled[0] = max(_settled[0], code)
+
+
+def settled_status() -> int:
+    """The exit status the command said it would end with (`failing`), else 0."""
+    return _settled[0]
 
 
 def stdout_if_dash(_ctx: click.Context, param: click.Parameter, value: Path | None) -> Path | None:
