@@ -139,6 +139,26 @@ def _hold_kg(pdb: Any, minutes: float, altitude_ft: float, weight_kg: float, end
     return abs(w - weight_kg)
 
 
+def _hold_minutes(pdb: Any, fuel_kg: float, altitude_ft: float, weight_kg: float) -> float:
+    """The minutes of holding at altitude_ft, starting at weight_kg, that burn fuel_kg: the
+    inverse of _hold_kg (its steps, the weight falling as it burns), by Newton's steps from
+    the fuel over the starting flow (the flow at the end weight is the derivative)."""
+    if fuel_kg <= 0.0:
+        return 0.0
+    minutes = fuel_kg / _holding_flow(pdb, weight_kg, altitude_ft) * 60.0
+    for _ in range(_HOLD_NEWTON_STEPS):
+        burnt = _hold_kg(pdb, minutes, altitude_ft, weight_kg, False)
+        step = (fuel_kg - burnt) / _holding_flow(pdb, weight_kg - burnt, altitude_ft) * 60.0
+        minutes += step
+        if abs(step) < 1e-9 * max(1.0, minutes):
+            break
+    return minutes
+
+
+#: Newton's steps at most for _hold_minutes (two or three reach a nanominute).
+_HOLD_NEWTON_STEPS = 8
+
+
 def _holding_flow(pdb: Any, weight_kg: float, altitude_ft: float) -> float:
     return pdb.holding.lookup("fuel_flow_kg_h", weight_kg, altitude_ft)
 
@@ -329,10 +349,16 @@ def _fuel_plan(
     approach = _lto(pdb, "approach", at_2000_kg)
     trip_kg = takeoff[0] + trip.totals.fuel_kg + approach[0]
     destination_ft = _holding_altitude_ft(plan.destination)
-    hold_flow = _holding_flow(pdb, lw_kg, destination_ft)
     by_pct = reserves.contingency_pct / 100.0 * trip_kg
     by_time = _hold_kg(pdb, reserves.contingency_min_minutes, destination_ft, lw_kg, False)
     contingency_kg = max(by_pct, by_time)
+    # (the minutes it stands for: the minimum itself when that decides, else the holding the
+    # percentage's fuel gives, the weight falling as it burns, as the minimum's is found)
+    contingency_min = (
+        reserves.contingency_min_minutes
+        if by_time >= by_pct
+        else _hold_minutes(pdb, contingency_kg, destination_ft, lw_kg)
+    )
     alternate_kg = alternate_min = 0.0
     if alternate is not None:
         go_around = _lto(pdb, "takeoff", lw_kg)
@@ -350,13 +376,13 @@ def _fuel_plan(
         approach_kg=approach[0],
         approach_min=approach[1],
         contingency_kg=contingency_kg,
-        contingency_min=contingency_kg / hold_flow * 60.0,
+        contingency_min=contingency_min,
         alternate_kg=alternate_kg,
         alternate_min=alternate_min,
         final_reserve_kg=final_kg,
         final_reserve_min=reserves.final_reserve_minutes,
         extra_kg=reserves.extra_kg,
-        extra_min=reserves.extra_kg / hold_flow * 60.0,
+        extra_min=_hold_minutes(pdb, reserves.extra_kg, destination_ft, lw_kg),
         zfw_kg=float(plan.zfw_kg),
         tow_kg=s.tow_kg,
         lw_kg=lw_kg,

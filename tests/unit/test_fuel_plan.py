@@ -80,6 +80,33 @@ def test_the_contingency_minimum_is_holding_at_the_destination() -> None:
     assert fp.contingency_min == pytest.approx(5.0, rel=0.01)
 
 
+@pytest.mark.parametrize("minimum", [5.0, 120.0])
+def test_the_contingency_minimum_shows_its_own_minutes(minimum: float) -> None:
+    """When the minimum decides the contingency, its minutes are the minimum (they were its
+    fuel over the flow at the landing weight: 4.99 min for 5, 115.5 for 120, as the weight
+    falls while it holds; found by a hostile-input review)."""
+    fp = fuel_plan(
+        zfw_kg=50000, reserves={"contingency_pct": 0, "contingency_min_minutes": minimum}
+    ).fuel_plan
+    assert fp.contingency_min == minimum
+
+
+def test_a_percentage_contingency_and_the_extra_fuel_show_the_minutes_they_hold_for() -> None:
+    """Their minutes are those of holding at the destination from the landing weight, the
+    weight falling as it burns, as the minimum's fuel is found: the fuel of that many minutes
+    is their fuel again."""
+    from vnav_cli.fuel_plan import _hold_kg
+
+    fp = fuel_plan(reserves={"contingency_pct": 10, "extra_kg": 900}).fuel_plan
+    pdb = load_pdb("A320")
+    at_ft = 1500.0 + 1998.0  # LEMD 1,998 ft
+    assert fp.contingency_kg == pytest.approx(0.10 * fp.trip_kg, abs=1e-6)
+    for kg, minutes in ((fp.contingency_kg, fp.contingency_min), (900.0, fp.extra_min)):
+        assert _hold_kg(pdb, minutes, at_ft, fp.lw_kg, False) == pytest.approx(kg, rel=1e-9)
+        flow = pdb.holding.lookup("fuel_flow_kg_h", fp.lw_kg, at_ft)
+        assert minutes > kg / flow * 60.0  # (the flow falls with the weight: more minutes)
+
+
 def test_the_final_reserve_is_30_minutes_holding_ending_at_zfw_plus_extra() -> None:
     fp = fuel_plan(reserves={"extra_kg": 0}).fuel_plan
     pdb = load_pdb("A320")
