@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 from pathlib import Path
 
 import pytest
@@ -70,6 +71,26 @@ def test_a_vnav_pdb_path_folder_that_is_not_there_is_an_error_not_skipped(
     assert result.output.startswith("Error: --aircraft A320: aircraft: VNAV_PDB_PATH: ")
     assert f"VNAV_PDB_PATH: {mine}: {what}; " in result.output
     assert "Traceback" not in result.output
+
+
+def test_a_vnav_pdb_path_folder_that_is_a_pdb_itself_is_an_error(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """VNAV_PDB_PATH=mine/E190 (for mine) was searched for mine/E190/E190, found nothing, and
+    the plan flew the shipped E190 without a word (found by a hostile-input review)."""
+    mine = tmp_path / "mine" / "E190"
+    shutil.copytree(shipped_pdb_dir() / "E190", mine)
+    monkeypatch.setenv("VNAV_PDB_PATH", str(mine))
+    with pytest.raises(PdbError) as info:
+        find_pdb("E190")
+    assert str(info.value) == (
+        f"VNAV_PDB_PATH: {mine}: is a PDB folder (it holds aircraft.yaml), not a folder of "
+        f"PDBs; give the folder that holds it ({mine.parent}), or the PDB's path as the aircraft"
+    )
+    result = CliRunner().invoke(cli, ["pdb", "list"])
+    assert result.exit_code == 2 and "is a PDB folder" in result.output, result.output
+    monkeypatch.setenv("VNAV_PDB_PATH", str(mine.parent))
+    assert find_pdb("E190") == mine
 
 
 def test_list_pdbs_in_search_path_order_first_name_wins(

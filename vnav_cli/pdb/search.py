@@ -43,7 +43,8 @@ def search_path() -> list[Path]:
     """The folders searched for PDBs by name, in order: VNAV_PDB_PATH's, then the shipped one.
 
     A folder of VNAV_PDB_PATH that is not there is an error, not skipped: a misspelt folder
-    would otherwise fly the shipped PDB of the same name in place of the user's own.
+    would otherwise fly the shipped PDB of the same name in place of the user's own. So is a
+    PDB folder itself (it holds aircraft.yaml), which would do the same.
     """
     folders = []
     for given in os.environ.get(ENV_VAR, "").split(os.pathsep):
@@ -55,6 +56,14 @@ def search_path() -> list[Path]:
             raise PdbError(
                 f"{ENV_VAR}: {given}: {what}; give the folders that hold your PDBs, separated "
                 f"by {os.pathsep!r} (or unset {ENV_VAR} to fly the shipped PDBs only)"
+            )
+        if (folder / AIRCRAFT_FILE).is_file():  # a PDB, not a folder of PDBs: its name would
+            # find the shipped PDB of that name instead
+            parent = str(folder.parent)
+            raise PdbError(
+                f"{ENV_VAR}: {given}: is a PDB folder (it holds {AIRCRAFT_FILE}), not a folder "
+                f"of PDBs; give the folder that holds it ({parent}), or the PDB's path as the "
+                "aircraft"
             )
         folders.append(folder)
     return [*folders, shipped_pdb_dir()]
