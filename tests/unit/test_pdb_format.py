@@ -221,6 +221,30 @@ def test_aircraft_yaml_wrong_format_names_the_value(tiny: Path) -> None:
     )
 
 
+@pytest.mark.parametrize(
+    ("word", "got"),
+    [
+        ("yes", "true (a yes/no value); write the text in quotes"),
+        ("190", "the number 190; write it in quotes"),
+        ("1e3", "the number 1000.0; write it in quotes"),
+    ],
+)
+def test_aircraft_yaml_name_that_yaml_reads_as_no_text_is_refused(
+    tiny: Path, word: str, got: str
+) -> None:
+    """`name: yes` was shown as the aircraft 'True', `name: 1e3` as '1000.0', and vnav pdb
+    check said the PDB was valid (found by a hostile-input review); a plan refuses such a
+    name. In quotes, it is the text given."""
+    file = tiny / "aircraft.yaml"
+    text = file.read_text()
+    name_line = next(line for line in text.splitlines() if line.startswith("name:"))
+    file.write_text(text.replace(name_line, f"name: {word}"))
+    line = line_of(file, "name:")
+    assert first_problem(tiny) == f"{file}:{line}:7: name: expected text, got {got}"
+    file.write_text(text.replace(name_line, f'name: "{word}"'))
+    assert read_pdb(tiny).aircraft.name == word
+
+
 def test_aircraft_yaml_missing_format(tiny: Path) -> None:
     edit_yaml(tiny, lambda d: d.pop("format"))
     assert first_problem(tiny).startswith(f"{tiny / 'aircraft.yaml'}:1:1: missing key 'format'")

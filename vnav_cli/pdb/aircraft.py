@@ -125,6 +125,11 @@ def _read_aircraft(file: Path, problems: list[str]) -> AircraftInfo | None:
             fail((), "missing key 'name' (the aircraft's name, e.g. name: A320)")
         elif isinstance(value, (dict, list)):
             fail((key,), f"{key}: expected text, got a {type(value).__name__}")
+        elif isinstance(value, bool):  # (YAML's yes, no, on, off, true, false)
+            got = f"{str(value).lower()} (a yes/no value)"
+            fail((key,), f"{key}: expected text, got {got}; write the text in quotes")
+        elif isinstance(value, int | float):
+            fail((key,), f"{key}: expected text, got the number {value!r}; write it in quotes")
         text_values[key] = "" if value is None else str(value)
     limits = _read_limits(doc, fail)
     defaults = _read_section(doc, "defaults", fail, numbers=True, known=DEFAULT_KEYS)
