@@ -52,3 +52,13 @@ def test_table_spacing_and_report(tmp_path: Path) -> None:
 def test_bad_spacing_is_a_usage_error(bad: str) -> None:
     code, _, err = run("validate", PLAN, "--spacing", bad)
     assert code == 2 and "spacing" in err and "Traceback" not in err
+
+
+def test_spacing_with_csv_and_no_report_is_refused_not_dropped(tmp_path: Path) -> None:
+    """`--format csv --spacing 10,50` wrote the comparison rows and dropped the sweep without a
+    word, exit 0 (found by a hostile-input review): the CSV's columns are the comparison's, so
+    the sweep goes in the --report; without one, the run is refused before any flight."""
+    out = tmp_path / "v.csv"
+    code, _, err = run("validate", PLAN, "--format", "csv", "--spacing", "10,50", "-o", str(out))
+    assert code == 2 and "--spacing: the spacing sweep is printed in the table format" in err
+    assert "give --report FILE too" in err and not out.exists()

@@ -49,7 +49,8 @@ def _spacings(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     "--spacing",
     callback=_spacings,
     metavar="NM,NM,...",
-    help="Also cost at these waypoint spacings and print accuracy against engine time.",
+    help="Also cost at these waypoint spacings and print accuracy against engine time (in the "
+    "table and the --report).",
 )
 @click.option(
     "--step",
@@ -122,6 +123,12 @@ def validate(
     from vnav_cli.reference.compare import validate_plan_text
     from vnav_cli.report import validation as writers
 
+    if spacing and fmt == "csv" and report is None:  # (its columns are the comparison's)
+        raise click.UsageError(
+            "--spacing: the spacing sweep is printed in the table format and written in the "
+            "--report; --format csv holds the comparison rows only: give --report FILE too, "
+            "or drop --format csv"
+        )
     for target, what in ((output, "the output (-o)"), (report, "the report (--report)")):
         if target is not None:
             refuse_inputs(target, plans, what)
