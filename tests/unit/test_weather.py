@@ -134,6 +134,30 @@ def test_era5_netcdf_reads_as_written(tmp_path: Path, lon: np.ndarray) -> None:
     assert f.wraps == (lon[0] == 0.0)
 
 
+@pytest.mark.parametrize("lon", [np.arange(-180.0, 180.1, 2.5), np.arange(0.0, 360.1, 2.5)])
+def test_a_global_field_that_gives_a_meridian_twice_reads_it_once(
+    tmp_path: Path, lon: np.ndarray
+) -> None:
+    """-180..180 inclusive (or 0..360): the first and last columns are one meridian, as tools
+    that add a cyclic point write it. It was refused as 'the longitude axis is not strictly
+    monotonic' (found by a hostile-input review); it reads as the field without its last
+    column, and the same meridian with other values is refused, naming it."""
+    grid = _grid(lon=lon)
+    f = read_field(write_era5_netcdf(tmp_path / "cyclic.nc", grid))
+    cut = dataclasses.replace(grid, lon_deg=lon[:-1], u_m_s=grid.u_m_s[..., :-1],
+                              v_m_s=grid.v_m_s[..., :-1], t_k=grid.t_k[..., :-1])  # fmt: skip
+    once = read_field(write_era5_netcdf(tmp_path / "once.nc", cut))
+    assert f.wraps and np.array_equal(f.lon_deg, once.lon_deg)
+    for a, b in ((f.east_kt, once.east_kt), (f.north_kt, once.north_kt)):
+        assert np.array_equal(a, b)
+    assert np.array_equal(f.isa_dev_c, once.isa_dev_c)
+    u = grid.u_m_s.copy()
+    u[..., -1] += 1.0  # the meridian's values differ from its first column's
+    other = dataclasses.replace(grid, u_m_s=u)
+    with pytest.raises(WeatherError, match=r"the longitudes .* are the same meridian, with other"):
+        read_field(write_era5_netcdf(tmp_path / "other.nc", other))
+
+
 def test_gfs_grib2_reads_as_written(tmp_path: Path) -> None:
     grid = _grid(times=2, lon=np.arange(0.0, 360.0, 1.0), isa_dev_c=-8.0)
     f = read_field(write_gfs_grib2(tmp_path / "gfs.t06z.pgrb2.0p25.f000.grib2", grid))

@@ -264,6 +264,7 @@ def _field(ds: Any, source: str) -> WeatherField:
         if not (low <= values.min() and values.max() <= high):
             raise WeatherError(f"{source}: {name} is not within {low:g}..{high:g}; {_READ_AS}")
     isa_dev_c = t - np.asarray(atm.temperature_isa_k(altitude_ft))[None, :, None, None]
+    lon, (u, v, isa_dev_c) = _one_meridian_once(lon, (u, v, isa_dev_c), source)
     # orders: time, altitude, latitude and longitude ascending
     orders = (
         np.argsort(time_s, kind="stable"),
@@ -288,6 +289,29 @@ def _field(ds: Any, source: str) -> WeatherField:
         north_kt=arrays[1],
         isa_dev_c=arrays[2],
     )
+
+
+def _one_meridian_once(
+    lon: np.ndarray, values: tuple[np.ndarray, ...], source: str
+) -> tuple[np.ndarray, tuple[np.ndarray, ...]]:
+    """A global field's longitudes with a meridian given twice (-180 and 180, or 0 and 360: a
+    cyclic column, as some tools write) kept once, when its values are the same both times
+    (arrays of time, level, latitude, longitude); a meridian given twice with other values is
+    refused, naming it."""
+    wrapped = np.mod(lon - lon.min(), 360.0) + lon.min()
+    _, first = np.unique(wrapped, return_index=True)
+    if len(first) == len(lon):
+        return lon, values
+    keep = np.zeros(len(lon), dtype=bool)
+    keep[first] = True
+    for j in np.flatnonzero(~keep):
+        i = int(np.flatnonzero(wrapped == wrapped[j])[0])
+        if not all(np.allclose(a[..., i], a[..., j], rtol=0.0, atol=1e-9) for a in values):
+            raise WeatherError(
+                f"{source}: the longitudes {lon[i]:g} and {lon[j]:g} are the same meridian, "
+                "with other values at each; give each meridian once"
+            )
+    return lon[keep], tuple(a[..., keep] for a in values)
 
 
 #: The times a field may hold (UTC, years): ERA5 begins in 1940; a time beyond these is a
