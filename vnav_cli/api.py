@@ -66,6 +66,8 @@ def flight(plan: Any, source: str | None = None) -> Flight:
     reports it."""
     if isinstance(plan, Flight):
         return plan
+    if source is not None and not isinstance(source, str):
+        raise TypeError(f"source is the name of a plan file (text), not {type(source).__name__}")
     if isinstance(plan, Mapping):
         label = "plan" if source is None else source
         checked, pdb = plan_from_mapping(_plain_mapping(plan, label), label)
@@ -93,6 +95,8 @@ def cost_many(plans: Iterable[Any]) -> list[FlightResult | VnavError]:
     in messages. The flights of each aircraft are costed together, as `vnav batch` costs them."""
     if isinstance(plans, str | bytes | os.PathLike | Mapping | Flight):
         raise TypeError(f"cost_many takes a list of plans, not one plan ({type(plans).__name__})")
+    if not isinstance(plans, Iterable):
+        raise TypeError(f"cost_many takes a list of plans, not {type(plans).__name__}")
     out: list[FlightResult | VnavError | None] = []
     items: list[tuple[FlightPlan, Any, Route]] = []
     where: list[int] = []

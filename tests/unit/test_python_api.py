@@ -223,6 +223,19 @@ def test_a_path_value_is_a_path_and_source_places_a_mappings_paths(tmp_path: Pat
         api.flight(E190, source="other")
 
 
+def test_a_source_or_a_list_of_the_wrong_type_is_a_typeerror_naming_it() -> None:
+    """api.flight(plan, source=5) raised posixpath's 'expected str, bytes or os.PathLike
+    object, not int', and api.cost_many(None) "'NoneType' object is not iterable" (found by a
+    hostile-input review): each names what it takes."""
+    with pytest.raises(TypeError, match=r"^source is the name of a plan file \(text\), not int$"):
+        api.flight(BASE, source=5)  # type: ignore[arg-type]
+    for wrong in (None, 5):
+        with pytest.raises(
+            TypeError, match=r"^cost_many takes a list of plans, not (NoneType|int)$"
+        ):
+            api.cost_many(wrong)  # type: ignore[arg-type]
+
+
 def test_cost_many_takes_a_list_and_not_one_plan() -> None:
     for one in (str(E190), E190, BASE, api.flight(E190)):
         with pytest.raises(TypeError, match="cost_many takes a list of plans"):
