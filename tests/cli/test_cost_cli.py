@@ -202,8 +202,12 @@ def test_antimeridian_cut_by_hand() -> None:
                                       [[180.0, 1.0, 50.0], [179.0, 2.0, 100.0]]]  # fmt: skip
     # two points on the one meridian, either side of it (a ZeroDivisionError; found by a review)
     on = [[180.0, 0.0, 0.0], [-180.0, 1.0, 1.0]]
-    assert antimeridian_cut(on) == [[[180.0, 0.0, 0.0], [180.0, 0.0, 0.0]],
-                                    [[-180.0, 0.0, 0.0], [-180.0, 1.0, 1.0]]]  # fmt: skip
+    assert antimeridian_cut(on) == [[[-180.0, 0.0, 0.0], [-180.0, 1.0, 1.0]]]
+    # a line that starts on the meridian: no part of one point twice (found by a review)
+    start = [[180.0, 0.0, 0.0], [-179.0, 0.0, 0.0], [-178.0, 0.0, 0.0]]
+    assert antimeridian_cut(start) == [[[-180.0, 0.0, 0.0], [-179.0, 0.0, 0.0], [-178.0, 0.0, 0.0]]]
+    end = [[178.0, 0.0, 0.0], [179.0, 0.0, 0.0], [-180.0, 0.0, 0.0]]
+    assert antimeridian_cut(end) == [[[178.0, 0.0, 0.0], [179.0, 0.0, 0.0], [180.0, 0.0, 0.0]]]
     twice = [[179.0, 0.0, 0.0], [-179.0, 0.0, 0.0], [179.0, 0.0, 0.0]]
     assert [len(p) for p in antimeridian_cut(twice)] == [2, 3, 2]  # 179, -179 and 179 between
     assert antimeridian_cut([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]) == [

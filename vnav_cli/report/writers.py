@@ -356,7 +356,9 @@ def antimeridian_cut(coords: list[list[float]]) -> list[list[list[float]]]:
             parts[-1].append([edge, lat, alt])
             parts.append([[-edge, lat, alt]])
         parts[-1].append(b)
-    return parts
+    # (a line that starts or ends on the meridian has there a part of one point twice: none)
+    kept = [p for p in parts if any(q != p[0] for q in p[1:])]
+    return kept or parts[:1]
 
 
 def to_geojson(results: Sequence[FlightResult]) -> str:
@@ -378,7 +380,7 @@ def to_geojson(results: Sequence[FlightResult]) -> str:
         ]
         parts = antimeridian_cut(coords)
         geometry = (
-            {"type": "LineString", "coordinates": coords}
+            {"type": "LineString", "coordinates": parts[0]}
             if len(parts) == 1
             else {"type": "MultiLineString", "coordinates": parts}
         )
