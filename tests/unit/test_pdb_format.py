@@ -313,6 +313,17 @@ def test_empty_table_file(tiny: Path, text: str) -> None:
     assert first_problem(tiny).startswith(f"{tiny / 'climb_mach.csv'}:1: empty file")
 
 
+def test_a_table_with_carriage_returns_alone_for_line_ends_says_so(tiny: Path) -> None:
+    """A table saved with CR line ends (an old Mac format) was 'empty file' (found by a
+    hostile-input review): it is one line of text to vnav's reader, and the message says why."""
+    file = tiny / "climb_mach.csv"
+    file.write_bytes(file.read_bytes().replace(b"\r\n", b"\n").replace(b"\n", b"\r"))
+    assert first_problem(tiny).startswith(
+        f"{file}:1: its lines end in a carriage return alone (\\r, an old Mac text format): "
+        "save it with LF or CRLF line ends"
+    )
+
+
 @pytest.mark.parametrize("after", [[], ["", "  "], ["# no rows yet", ""]])
 def test_header_without_rows(tiny: Path, after: list[str]) -> None:
     file = tiny / "climb_mach.csv"
