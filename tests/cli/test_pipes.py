@@ -70,9 +70,10 @@ def test_batch_errors_from_standard_input_name_it() -> None:
     assert err.startswith("Error: <stdin>:1: weight: unknown key 'weight'")
 
 
-def _with_closed_reader(*args: str) -> subprocess.CompletedProcess[bytes]:
+def _with_closed_reader(*args: str, both: bool = False) -> subprocess.CompletedProcess[bytes]:
     """vnav with standard output a pipe whose reader has already closed it: every write fails
-    with EPIPE, as when `head -1` has read its line and gone."""
+    with EPIPE, as when `head -1` has read its line and gone (`both`: standard error too, as
+    with `2>&1 | head -1`)."""
     read_end, write_end = os.pipe()
     os.close(read_end)
     try:
@@ -80,7 +81,7 @@ def _with_closed_reader(*args: str) -> subprocess.CompletedProcess[bytes]:
             [sys.executable, "-m", "vnav_cli", *args],
             env={**os.environ, "PYTHONPATH": str(ROOT)},
             stdout=write_end,
-            stderr=subprocess.PIPE,
+            stderr=write_end if both else subprocess.PIPE,
             check=False,
             timeout=120,
         )
@@ -172,19 +173,7 @@ def test_a_closed_pipe_keeps_the_failure_a_command_had_found(tmp_path: Path) -> 
     bad.write_text("aircraft: E190\norigin: XXXX\ndestination: CYVR\nweight_kg: 45000\n")
 
     def closed_both(*args: str) -> int:
-        read_end, write_end = os.pipe()
-        os.close(read_end)
-        try:
-            return subprocess.run(
-                [sys.executable, "-m", "vnav_cli", *args],
-                env={**os.environ, "PYTHONPATH": str(ROOT)},
-                stdout=write_end,
-                stderr=write_end,
-                check=False,
-                timeout=120,
-            ).returncode
-        finally:
-            os.close(write_end)
+        return _with_closed_reader(*args, both=True).returncode
 
     assert closed_both("pdb", "check", str(empty)) == 2
     assert closed_both("airports", "zzzzzq") == 1
