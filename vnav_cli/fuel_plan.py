@@ -281,10 +281,15 @@ def _evaluate(
         if s.plan.alternate is not None and not isinstance(trip, VnavError)
     ]
     alternates: dict[int, FlightResult | VnavError] = {}
+    diversions: dict[int, tuple[float, float]] = {}  # (its length, nm; its weight at 2,000 ft)
     if with_alternate:
         alt_plans = [_alternate_plan(pdb, solves[k].plan, lws[k], trips[k]) for k in with_alternate]
         alt_routes = [alternate_routes[index[k]] for k in with_alternate]
         alternates = dict(zip(with_alternate, cost_many(pdb, alt_plans, alt_routes), strict=True))
+        diversions = {
+            k: (float(r.length_nm), float(p.weight_kg))
+            for k, p, r in zip(with_alternate, alt_plans, alt_routes, strict=True)
+        }
     out: list[tuple[FuelPlan, FlightResult] | VnavError] = []
     for k, (s, trip) in enumerate(zip(solves, trips, strict=True)):
         if isinstance(trip, VnavError):
@@ -292,7 +297,18 @@ def _evaluate(
             continue
         alternate = alternates.get(k)
         if isinstance(alternate, VnavError):
-            out.append(s.plan.error("alternate", f"the flight to the alternate: {alternate}"))
+            # (its weight_kg is the diversion's own: the weight at 2,000 ft after the missed
+            # approach, which the plan does not give; said so, with what to change)
+            length_nm, from_kg = diversions[k]
+            reason = str(alternate).removeprefix(f"{s.plan.source}: ")
+            out.append(
+                s.plan.error(
+                    "alternate",
+                    f"the flight to the alternate, {length_nm:.0f} nm from the destination, "
+                    f"from {from_kg:.0f} kg at 2,000 ft after the missed approach, cannot be "
+                    f"flown: {reason}; choose a nearer alternate",
+                )
+            )
             continue
         out.append((_fuel_plan(pdb, s, takeoffs[k], trip, lws[k], alternate), trip))
     return out

@@ -107,6 +107,24 @@ def test_a_percentage_contingency_and_the_extra_fuel_show_the_minutes_they_hold_
         assert minutes > kg / flow * 60.0  # (the flow falls with the weight: more minutes)
 
 
+def test_an_alternate_beyond_the_aircrafts_reach_says_so_and_what_to_change() -> None:
+    """Sydney as the alternate of Paris - Madrid: the diversion runs out of fuel. Its message
+    named 'weight_kg 72938.2', which the plan does not give, and said nothing of what to do
+    (found by a hostile-input review): it now says which flight, from what weight, and to
+    choose a nearer alternate."""
+    with pytest.raises(FlightPlanError) as info:
+        cost_plan_text(plan_text(alternate="YSSY", zfw_kg=43000), "plan.yaml")
+    message = str(info.value)
+    assert message.startswith(
+        "plan.yaml:4: alternate: the flight to the alternate, 9544 nm from the destination, from "
+    ), message
+    assert " kg at 2,000 ft after the missed approach, cannot be flown: the weight falls to " in (
+        message
+    )
+    assert "below the aircraft's OEW" in message and "plan.yaml: the weight" not in message
+    assert message.endswith("; choose a nearer alternate"), message
+
+
 def test_the_final_reserve_is_30_minutes_holding_ending_at_zfw_plus_extra() -> None:
     fp = fuel_plan(reserves={"extra_kg": 0}).fuel_plan
     pdb = load_pdb("A320")
