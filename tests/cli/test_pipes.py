@@ -181,3 +181,12 @@ def test_a_closed_pipe_keeps_the_failure_a_command_had_found(tmp_path: Path) -> 
     assert closed_both("pdb", "list") == 0  # and a command that found nothing wrong: 0
     proc = _with_closed_reader("cost", str(bad), str(PLAN), "--format", "csv", "--totals")
     assert proc.returncode == 2, proc.stderr.decode()
+
+
+def test_each_command_starts_with_nothing_settled() -> None:
+    """What a failing command said it would end with does not carry over to the next command
+    of the same process (tests run many): a closed pipe there would end it with that status."""
+    from vnav_cli.cli import stdout
+
+    assert run("airports", "zzzzzq")[0] == 1 and stdout.settled_status() == 1
+    assert run("airports", "LFPG")[0] == 0 and stdout.settled_status() == 0

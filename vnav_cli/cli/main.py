@@ -102,6 +102,9 @@ class VnavGroup(click.Group):
         return command
 
     def invoke(self, ctx: click.Context) -> Any:
+        from vnav_cli.cli.stdout import unsettled
+
+        unsettled()
         try:
             return super().invoke(ctx)
         except VnavError as exc:

@@ -43,6 +43,12 @@ def settled_status() -> int:
     return _settled[0]
 
 
+def unsettled() -> None:
+    """Forget what an earlier command said (`failing`): each command starts with 0 (a process
+    that runs several, as tests do, must not end one with another's failure)."""
+    _settled[0] = 0
+
+
 def stdout_if_dash(_ctx: click.Context, param: click.Parameter, value: Path | None) -> Path | None:
     """A click callback: `-o -` is standard output (None), not a file named `-`; a file is
     checked as output_file checks it."""
