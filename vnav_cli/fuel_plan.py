@@ -145,13 +145,17 @@ def _hold_minutes(pdb: Any, fuel_kg: float, altitude_ft: float, weight_kg: float
     the fuel over the starting flow (the flow at the end weight is the derivative)."""
     if fuel_kg <= 0.0:
         return 0.0
-    minutes = fuel_kg / _holding_flow(pdb, weight_kg, altitude_ft) * 60.0
-    for _ in range(_HOLD_NEWTON_STEPS):
-        burnt = _hold_kg(pdb, minutes, altitude_ft, weight_kg, False)
-        step = (fuel_kg - burnt) / _holding_flow(pdb, weight_kg - burnt, altitude_ft) * 60.0
-        minutes += step
-        if abs(step) < 1e-9 * max(1.0, minutes):
-            break
+    first = fuel_kg / _holding_flow(pdb, weight_kg, altitude_ft) * 60.0
+    minutes = first
+    try:
+        for _ in range(_HOLD_NEWTON_STEPS):
+            burnt = _hold_kg(pdb, minutes, altitude_ft, weight_kg, False)
+            step = (fuel_kg - burnt) / _holding_flow(pdb, weight_kg - burnt, altitude_ft) * 60.0
+            minutes += step
+            if abs(step) < 1e-9 * max(1.0, minutes):
+                break
+    except PdbRangeError:  # the weight falls below the holding table (a trial of the solve
+        return first  # near the OEW): the fuel over the starting flow, as it was shown before
     return minutes
 
 

@@ -107,6 +107,17 @@ def test_a_percentage_contingency_and_the_extra_fuel_show_the_minutes_they_hold_
         assert minutes > kg / flow * 60.0  # (the flow falls with the weight: more minutes)
 
 
+@pytest.mark.parametrize(
+    "reserves", [{"final_reserve_minutes": 0}, {"final_reserve_minutes": 0, "contingency_pct": 20}]
+)
+def test_a_zfw_at_the_oew_still_has_its_fuel_plan(reserves: dict[str, float]) -> None:
+    """The solve tries landing weights just below the holding table's lowest weight (the
+    OEW): the minutes shown for those trials raised a PdbRangeError where the plan costed
+    before (found by a review of 82891cc)."""
+    fp = fuel_plan(alternate=None, zfw_kg=42600, reserves=reserves).fuel_plan
+    assert fp.contingency_min > 0.0 and fp.block_kg > fp.trip_kg
+
+
 def test_an_alternate_beyond_the_aircrafts_reach_says_so_and_what_to_change() -> None:
     """Sydney as the alternate of Paris - Madrid: the diversion runs out of fuel. Its message
     named 'weight_kg 72938.2', which the plan does not give, and said nothing of what to do
