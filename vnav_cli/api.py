@@ -66,10 +66,12 @@ def flight(plan: Any, source: str | None = None) -> Flight:
     reports it."""
     if isinstance(plan, Flight):
         return plan
-    if source is not None and not isinstance(source, str):
-        raise TypeError(f"source is the name of a plan file (text), not {type(source).__name__}")
     if isinstance(plan, Mapping):
-        label = "plan" if source is None else source
+        if source is not None and not isinstance(source, str | os.PathLike):
+            raise TypeError(
+                f"source is the name of a plan file (text or a path), not {type(source).__name__}"
+            )
+        label = "plan" if source is None else os.fspath(source)
         checked, pdb = plan_from_mapping(_plain_mapping(plan, label), label)
         return Flight(checked, pdb, routed(checked, label, route_of=cached_route))
     if isinstance(plan, str | os.PathLike):

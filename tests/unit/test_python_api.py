@@ -227,8 +227,12 @@ def test_a_source_or_a_list_of_the_wrong_type_is_a_typeerror_naming_it() -> None
     """api.flight(plan, source=5) raised posixpath's 'expected str, bytes or os.PathLike
     object, not int', and api.cost_many(None) "'NoneType' object is not iterable" (found by a
     hostile-input review): each names what it takes."""
-    with pytest.raises(TypeError, match=r"^source is the name of a plan file \(text\), not int$"):
+    with pytest.raises(TypeError, match=r"^source is the name of a plan file \(text or a path\)"):
         api.flight(BASE, source=5)  # type: ignore[arg-type]
+    # a path names it as text does (a review found 57201a7 refused it)
+    assert api.flight(BASE, source=Path("study.yaml")).plan.source == "study.yaml"  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="source names a mapping"):
+        api.flight(E190, source=5)  # type: ignore[arg-type]
     for wrong in (None, 5):
         with pytest.raises(
             TypeError, match=r"^cost_many takes a list of plans, not (NoneType|int)$"
