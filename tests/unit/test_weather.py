@@ -156,6 +156,11 @@ def test_a_global_field_that_gives_a_meridian_twice_reads_it_once(
     other = dataclasses.replace(grid, u_m_s=u)
     with pytest.raises(WeatherError, match=r"the longitudes .* are the same meridian, with other"):
         read_field(write_era5_netcdf(tmp_path / "other.nc", other))
+    # a regional field across 180 degrees that gives it twice is refused as before, not read
+    # as a global one (found by a review)
+    pacific = _grid(lon=np.array([170.0, 175.0, 180.0, -180.0, -175.0, -170.0]))
+    with pytest.raises(WeatherError, match="not strictly monotonic"):
+        read_field(write_era5_netcdf(tmp_path / "pacific.nc", pacific))
 
 
 def test_gfs_grib2_reads_as_written(tmp_path: Path) -> None:

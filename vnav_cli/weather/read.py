@@ -294,24 +294,20 @@ def _field(ds: Any, source: str) -> WeatherField:
 def _one_meridian_once(
     lon: np.ndarray, values: tuple[np.ndarray, ...], source: str
 ) -> tuple[np.ndarray, tuple[np.ndarray, ...]]:
-    """A global field's longitudes with a meridian given twice (-180 and 180, or 0 and 360: a
-    cyclic column, as some tools write) kept once, when its values are the same both times
-    (arrays of time, level, latitude, longitude); a meridian given twice with other values is
-    refused, naming it."""
-    wrapped = np.mod(lon - lon.min(), 360.0) + lon.min()
-    _, first = np.unique(wrapped, return_index=True)
-    if len(first) == len(lon):
+    """A global field's longitudes with a meridian given twice, as the axis's first and last
+    (-180 and 180, or 0 and 360: a cyclic column, as some tools write), kept once when its
+    values are the same both times (arrays of time, level, latitude, longitude); with other
+    values it is refused, naming it."""
+    # (only the axis's two ends, 360 degrees apart: another repeat, or a regional field that
+    # crosses 180 degrees with it twice, is left to the field's own check, which refuses it)
+    if len(lon) < 3 or abs(abs(float(lon[-1]) - float(lon[0])) - 360.0) > 1e-9:
         return lon, values
-    keep = np.zeros(len(lon), dtype=bool)
-    keep[first] = True
-    for j in np.flatnonzero(~keep):
-        i = int(np.flatnonzero(wrapped == wrapped[j])[0])
-        if not all(np.allclose(a[..., i], a[..., j], rtol=0.0, atol=1e-9) for a in values):
-            raise WeatherError(
-                f"{source}: the longitudes {lon[i]:g} and {lon[j]:g} are the same meridian, "
-                "with other values at each; give each meridian once"
-            )
-    return lon[keep], tuple(a[..., keep] for a in values)
+    if not all(np.allclose(a[..., 0], a[..., -1], rtol=0.0, atol=1e-9) for a in values):
+        raise WeatherError(
+            f"{source}: the longitudes {lon[0]:g} and {lon[-1]:g} are the same meridian, with "
+            "other values at each; give each meridian once"
+        )
+    return lon[:-1], tuple(a[..., :-1] for a in values)
 
 
 #: The times a field may hold (UTC, years): ERA5 begins in 1940; a time beyond these is a
