@@ -179,6 +179,9 @@ def test_a_closed_pipe_keeps_the_failure_a_command_had_found(tmp_path: Path) -> 
     assert closed_both("airports", "zzzzzq") == 1
     assert closed_both("cost", str(bad), str(PLAN), "--format", "csv", "--totals") == 2
     assert closed_both("pdb", "list") == 0  # and a command that found nothing wrong: 0
+    routes = tmp_path / "routes.csv"  # (a batch to a file: its summary is the closed pipe)
+    routes.write_text(ROUTES.replace("CYUL,CYVR", "XXXX,CYVR"), encoding="utf-8")
+    assert closed_both("batch", str(routes), "-j", "1", "-o", str(tmp_path / "out.csv")) == 1
     proc = _with_closed_reader("cost", str(bad), str(PLAN), "--format", "csv", "--totals")
     assert proc.returncode == 2, proc.stderr.decode()
 

@@ -295,6 +295,8 @@ def _batch(
     if sink is not None:
         sink.finish()
     elapsed = time.monotonic() - started
+    if tally.errors:  # (before the summary: its reader may be gone, 2>&1 | head)
+        failing(1)
     if tally.errors or not quiet:
         _summary(tally, skip, elapsed, output, "routes" if optimize else "flights")
     if tally.errors:
