@@ -313,12 +313,19 @@ def test_empty_table_file(tiny: Path, text: str) -> None:
     assert first_problem(tiny).startswith(f"{tiny / 'climb_mach.csv'}:1: empty file")
 
 
-def test_a_table_with_carriage_returns_alone_for_line_ends_says_so(tiny: Path) -> None:
+@pytest.mark.parametrize("comment", [True, False])
+def test_a_table_with_carriage_returns_alone_for_line_ends_says_so(
+    tiny: Path, comment: bool
+) -> None:
     """A table saved with CR line ends (an old Mac format) was 'empty file' (found by a
-    hostile-input review): it is one line of text to vnav's reader, and the message says why."""
+    hostile-input review), or without a comment line before its header a problem a column
+    (found by a review): it is one line of text to vnav's reader, and the message says why."""
     file = tiny / "climb_mach.csv"
-    file.write_bytes(file.read_bytes().replace(b"\r\n", b"\n").replace(b"\n", b"\r"))
-    assert first_problem(tiny).startswith(
+    lines = file.read_bytes().replace(b"\r\n", b"\n").split(b"\n")
+    kept = [line for line in lines if comment or not line.startswith(b"#")]
+    file.write_bytes(b"\r".join(kept))
+    (problem,) = check_pdb(tiny)
+    assert problem.startswith(
         f"{file}:1: its lines end in a carriage return alone (\\r, an old Mac text format): "
         "save it with LF or CRLF line ends"
     )

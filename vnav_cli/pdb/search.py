@@ -59,7 +59,7 @@ def search_path() -> list[Path]:
             )
         if (folder / AIRCRAFT_FILE).is_file():  # a PDB, not a folder of PDBs: its name would
             # find the shipped PDB of that name instead
-            parent = str(folder.parent)
+            parent = str(folder.resolve().parent)  # (of `.` too, run inside the PDB)
             raise PdbError(
                 f"{ENV_VAR}: {given}: is a PDB folder (it holds {AIRCRAFT_FILE}), not a folder "
                 f"of PDBs; give the folder that holds it ({parent}), or the PDB's path as the "

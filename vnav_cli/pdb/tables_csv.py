@@ -119,15 +119,15 @@ def _read_table(file: Path, name: str, spec: TableSpec, problems: list[str]) -> 
     text = read(file, MAX_TABLE_BYTES, f"missing table file ({spec.description})", problems)
     if text is None:
         return None
+    columns = ",".join(spec.axes + spec.outputs)
+    if "\r" in text and "\n" not in text:  # (one line, to a reader of LF or CRLF ends)
+        problems.append(
+            f"{file}:1: its lines end in a carriage return alone (\\r, an old Mac text "
+            f"format): save it with LF or CRLF line ends (a header row: {columns})"
+        )
+        return None
     found_header = _find_header(text)
     if found_header is None:
-        columns = ",".join(spec.axes + spec.outputs)
-        if "\r" in text and "\n" not in text:  # (one line, to a reader of LF or CRLF ends)
-            problems.append(
-                f"{file}:1: its lines end in a carriage return alone (\\r, an old Mac text "
-                f"format): save it with LF or CRLF line ends (a header row: {columns})"
-            )
-            return None
         problems.append(f"{file}:1: empty file (expected a header row: {columns})")
         return None
     hline, header_text, body_start = found_header
