@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -304,13 +305,16 @@ def _evaluate(
             # (its weight_kg is the diversion's own: the weight at 2,000 ft after the missed
             # approach, which the plan does not give; said so, with what to change)
             length_nm, from_kg = diversions[k]
-            reason = str(alternate).removeprefix(f"{s.plan.source}: ")
+            reason = re.sub(rf"^{re.escape(s.plan.source)}(:\d+)?: ", "", str(alternate))
+            reason = reason.replace(
+                f"weight_kg {from_kg:g} cannot carry",
+                f"the weight it leaves at, {from_kg:.0f} kg, cannot carry",
+            )
             out.append(
                 s.plan.error(
                     "alternate",
                     f"the flight to the alternate, {length_nm:.0f} nm from the destination, "
-                    f"from {from_kg:.0f} kg at 2,000 ft after the missed approach, cannot be "
-                    f"flown: {reason}; choose a nearer alternate",
+                    f"cannot be flown: {reason}; choose another alternate",
                 )
             )
             continue

@@ -127,13 +127,17 @@ def test_an_alternate_beyond_the_aircrafts_reach_says_so_and_what_to_change() ->
         cost_plan_text(plan_text(alternate="YSSY", zfw_kg=43000), "plan.yaml")
     message = str(info.value)
     assert message.startswith(
-        "plan.yaml:4: alternate: the flight to the alternate, 9544 nm from the destination, from "
+        "plan.yaml:4: alternate: the flight to the alternate, 9544 nm from the destination, "
+        "cannot be flown: the weight falls to "
     ), message
-    assert " kg at 2,000 ft after the missed approach, cannot be flown: the weight falls to " in (
-        message
-    )
     assert "below the aircraft's OEW" in message and "plan.yaml: the weight" not in message
-    assert message.endswith("; choose a nearer alternate"), message
+    assert "weight_kg" not in message and ", cannot carry the fuel this route burns" in message
+    assert message.endswith("; choose another alternate"), message
+    # an alternate too near: the same advice holds (a review found 'choose a nearer' there)
+    with pytest.raises(FlightPlanError) as info:
+        cost_plan_text(plan_text(alternate="LETO"), "plan.yaml")
+    assert "6 nm from the destination, cannot be flown: the route of " in str(info.value)
+    assert str(info.value).endswith("; choose another alternate")
 
 
 def test_the_final_reserve_is_30_minutes_holding_ending_at_zfw_plus_extra() -> None:
