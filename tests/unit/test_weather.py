@@ -163,6 +163,25 @@ def test_a_global_field_that_gives_a_meridian_twice_reads_it_once(
         read_field(write_era5_netcdf(tmp_path / "pacific.nc", pacific))
 
 
+@pytest.mark.parametrize("order", [1, -1])
+def test_a_regional_field_across_180_degrees_is_not_read_as_global(
+    tmp_path: Path, order: int
+) -> None:
+    """170, 175, 180, -175, -170 (a Pacific field as written): it was read as -175..180, a
+    global field whose gap of 340 degrees was interpolated across, so that a flight at 0
+    degrees flew its winds (found by a review). It reads as 170..190, which does not wrap,
+    and a point outside it is outside the field's area."""
+    lon = np.array([170.0, 175.0, 180.0, -175.0, -170.0])[::order]
+    f = read_field(write_era5_netcdf(tmp_path / "pacific.nc", _grid(lon=lon)))
+    assert list(f.lon_deg) == [170.0, 175.0, 180.0, 185.0, 190.0] and not f.wraps
+    at = (np.array([T0]), np.array([30000.0]), np.array([45.0]))
+    message = f.outside(*at, np.array([0.0]))
+    assert message is not None and "the field's area (longitude)" in message
+    assert f.outside(*at, np.array([-178.0])) is None
+    west, east = (f.sample(T0, 30000.0, 45.0, np.array([x]))[0] for x in (-178.0, 182.0))
+    assert np.array_equal(west, east)
+
+
 def test_gfs_grib2_reads_as_written(tmp_path: Path) -> None:
     grid = _grid(times=2, lon=np.arange(0.0, 360.0, 1.0), isa_dev_c=-8.0)
     f = read_field(write_gfs_grib2(tmp_path / "gfs.t06z.pgrb2.0p25.f000.grib2", grid))

@@ -82,11 +82,15 @@ class WeatherField:
 
     @property
     def wraps(self) -> bool:
-        """A global field in longitude: its last column is followed by its first, 360 on."""
+        """A global field in longitude: its last column is followed by its first, 360 on, a
+        step of the grid's one step (a regional field across 180 degrees, 170..190 read as
+        -175, -170, 170, 175, 180, ends a step short of its first too: its gap is no step)."""
         lon = self.lon_deg
         if lon.size < 2:
             return False
         step = lon[1] - lon[0]
+        if not np.allclose(np.diff(lon), step, rtol=1e-4, atol=0.0):
+            return False
         return bool(abs(lon[-1] + step - (lon[0] + 360.0)) < 1e-6 * max(step, 1e-9))
 
     def longitude(self, lon_deg: np.ndarray) -> np.ndarray:

@@ -270,9 +270,9 @@ def _field(ds: Any, source: str) -> WeatherField:
         np.argsort(time_s, kind="stable"),
         np.argsort(altitude_ft, kind="stable"),
         np.argsort(lat, kind="stable"),
-        np.argsort(np.mod(lon - lon.min(), 360.0) + lon.min(), kind="stable"),
+        np.argsort(np.mod(lon - _lon_origin(lon), 360.0) + _lon_origin(lon), kind="stable"),
     )
-    lon = np.mod(lon - lon.min(), 360.0) + lon.min()
+    lon = np.mod(lon - _lon_origin(lon), 360.0) + _lon_origin(lon)
     arrays = []
     for values in (u / KT_M_S, v / KT_M_S, isa_dev_c):
         for axis, order in enumerate(orders):
@@ -289,6 +289,23 @@ def _field(ds: Any, source: str) -> WeatherField:
         north_kt=arrays[1],
         isa_dev_c=arrays[2],
     )
+
+
+def _lon_origin(lon: np.ndarray) -> float:
+    """Where the field's longitude axis begins once wrapped into one turn: its lowest value,
+    unless it crosses 180 degrees (170..180 and -180..-170, as a regional field of the Pacific
+    is written), where it begins after the widest gap between its meridians, so that the axis
+    runs on through 180 (170..190) and has no gap of 340 degrees in it."""
+    low = float(lon.min())
+    turn = np.sort(np.mod(lon - low, 360.0))
+    if turn.size < 2:
+        return low
+    gaps = np.diff(np.append(turn, turn[0] + 360.0))
+    widest = int(np.argmax(gaps))
+    if widest == turn.size - 1 or gaps[widest] <= gaps.min() * (1.0 + 1e-4):
+        return low  # (the gap is at the seam already, or a global grid's every gap is a step)
+    origin = low + float(turn[widest + 1])
+    return origin - 360.0 if origin > 180.0 else origin
 
 
 def _one_meridian_once(
