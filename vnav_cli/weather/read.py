@@ -265,14 +265,15 @@ def _field(ds: Any, source: str) -> WeatherField:
             raise WeatherError(f"{source}: {name} is not within {low:g}..{high:g}; {_READ_AS}")
     isa_dev_c = t - np.asarray(atm.temperature_isa_k(altitude_ft))[None, :, None, None]
     lon, (u, v, isa_dev_c) = _one_meridian_once(lon, (u, v, isa_dev_c), source)
+    origin = _lon_origin(lon)
+    lon = np.mod(lon - origin, 360.0) + origin  # (in one turn from where the axis begins)
     # orders: time, altitude, latitude and longitude ascending
     orders = (
         np.argsort(time_s, kind="stable"),
         np.argsort(altitude_ft, kind="stable"),
         np.argsort(lat, kind="stable"),
-        np.argsort(np.mod(lon - _lon_origin(lon), 360.0) + _lon_origin(lon), kind="stable"),
+        np.argsort(lon, kind="stable"),
     )
-    lon = np.mod(lon - _lon_origin(lon), 360.0) + _lon_origin(lon)
     arrays = []
     for values in (u / KT_M_S, v / KT_M_S, isa_dev_c):
         for axis, order in enumerate(orders):
