@@ -149,3 +149,36 @@ def test_a_flight_alone_costs_the_same_on_floats_as_on_arrays_of_one(
     monkeypatch.setattr(engine_run, "ALONE_IN_FLOATS", False)
     for want, item in zip(floats, items, strict=True):
         assert_same(alone(item), want)
+
+
+@settings(max_examples=6, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(2, 48))
+def test_a_flights_figures_alone_are_its_results_to_the_last_bit(seed: int, n: int) -> None:
+    """cost_many(figures_only=True), which the optimizer costs its candidates with, gives each
+    flight's totals, first cruise altitude and warnings (those of its MLW and tank capacity
+    too) as its FlightResult holds them, and the same errors, in the same batches."""
+    from vnav_cli.engine.api import cost_many
+    from vnav_cli.engine.result import FlightFigures
+
+    rng = random.Random(seed)
+    item = odd_flight(rng)
+    pdb = item[1]
+    items = [item, *(odd_flight(rng, item[0].source.rsplit("/", 1)[-1]) for _ in range(n - 1))]
+    plans, routes = [p for p, _, _ in items], [r for _, _, r in items]
+    full = cost_many(pdb, plans, routes)
+    lean = cost_many(pdb, plans, routes, figures_only=True)
+    for got, want in zip(lean, full, strict=True):
+        if isinstance(want, VnavError):
+            assert_same(got, want)
+            continue
+        assert isinstance(got, FlightFigures)
+        t = want.totals
+        assert (got.fuel_kg, got.time_min, got.toc_nm, got.tod_nm) == (
+            t.fuel_kg,
+            t.time_min,
+            t.toc_nm,
+            t.tod_nm,
+        )
+        assert got.totals is got and got.name == want.name
+        assert got.cruise_altitude_ft == want.cruise_altitude_ft
+        assert got.warnings == want.warnings

@@ -10,12 +10,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from functools import partial
-from typing import Any, NamedTuple, TypeVar
+from typing import Any, Literal, NamedTuple, TypeVar, overload
 
 import numpy as np
 
 from vnav_cli.engine.assemble import (
     SlowBand,
+    figures,
     results,
     slow_bands,
     slow_climb_warnings,
@@ -27,7 +28,7 @@ from vnav_cli.engine.assemble import (
 from vnav_cli.engine.closing import fly
 from vnav_cli.engine.inputs import flight_inputs
 from vnav_cli.engine.log import PHASE, Kept, Rows, gather_kept
-from vnav_cli.engine.result import FlightResult
+from vnav_cli.engine.result import FlightFigures, FlightResult
 from vnav_cli.engine.run import BAND_FT, Run
 from vnav_cli.engine.state import Status
 from vnav_cli.errors import FlightPlanError, VnavError
@@ -55,22 +56,44 @@ def cost_flight(pdb: Any, plan: Any, route: Any) -> FlightResult:
     return result
 
 
+@overload
 def cost_many(
-    pdb: Any, plans: Sequence[Any], routes: Sequence[Any]
-) -> list[FlightResult | VnavError]:
+    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], *, figures_only: Literal[False] = ...
+) -> list[FlightResult | VnavError]: ...
+
+
+@overload
+def cost_many(
+    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], *, figures_only: Literal[True]
+) -> list[FlightFigures | VnavError]: ...
+
+
+@overload
+def cost_many(
+    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], *, figures_only: bool
+) -> list[Any]: ...
+
+
+def cost_many(
+    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], *, figures_only: bool = False
+) -> list[FlightResult | VnavError] | list[FlightFigures | VnavError]:
     """Cost many plans of one PDB; an error is returned in its flight's place, not raised.
     Plans through a weather field are checked against its area, levels and times
-    (vnav_cli/weather/along.py); the field is read once per process."""
+    (vnav_cli/weather/along.py); the field is read once per process. `figures_only`: each
+    flight's FlightFigures (its totals and warnings alone), not its FlightResult."""
     if any(_zfw_only(p) for p in plans):  # their weight_kg is their ZFW: not a flight's weight
         rest = [i for i, p in enumerate(plans) if not _zfw_only(p)]
-        out: list[FlightResult | VnavError] = [_unsolved(p) for p in plans]
-        costed = cost_many(pdb, [plans[i] for i in rest], [routes[i] for i in rest])
+        out: list[Any] = [_unsolved(p) for p in plans]
+        costed = cost_many(
+            pdb, [plans[i] for i in rest], [routes[i] for i in rest], figures_only=figures_only
+        )
         for i, result in zip(rest, costed, strict=True):
             out[i] = result
         return out
+    cost = partial(_cost_many, pdb, figures_only=figures_only)
     if any(getattr(p, "weather", None) is not None for p in plans):
-        return cost_through_fields(partial(_cost_many, pdb), plans, routes)
-    return _cost_many(pdb, plans, routes)
+        return cost_through_fields(cost, plans, routes)
+    return cost(plans, routes)
 
 
 def _unsolved(plan: Any) -> FlightPlanError:
@@ -90,15 +113,13 @@ def _zfw_only(plan: Any) -> bool:
 
 
 def _cost_many(
-    pdb: Any,
-    plans: Sequence[Any],
-    routes: Sequence[Any],
-) -> list[FlightResult | VnavError]:
+    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], figures_only: bool = False
+) -> list[Any]:
     inputs = flight_inputs(plans, routes)
     m = inputs.m
     lengths = inputs.length_nm.tolist()
     search = [_Search(float(a)) for a in inputs.cruise_altitude_ft.tolist()]
-    outcome: list[FlightResult | VnavError | None] = [None] * m
+    outcome: list[Any] = [None] * m  # FlightResult (or FlightFigures) or VnavError
     parts: list[tuple[int, Kept]] = []  # each attempt's rows, and its first candidate number
     tries = {i: [s.planned_ft] for i, s in enumerate(search)}
     n_tried = 0
@@ -158,11 +179,12 @@ def _cost_many(
             warn_slow_climbs(rows.select(stepped), status)
         warn_skipped_steps(rows, final, status)
         warn_ias_cruise(rows, final, float(pdb.aircraft.vmo_kt), status)
-        for i, result in zip(
-            done,
-            results(rows, final, [routes[i] for i in done], pdb.aircraft, status.warnings),
-            strict=True,
-        ):
+        made = (
+            figures(rows, final, pdb.aircraft, status.warnings)
+            if figures_only
+            else results(rows, final, [routes[i] for i in done], pdb.aircraft, status.warnings)
+        )
+        for i, result in zip(done, made, strict=True):
             outcome[i] = result
     return [r for r in outcome if r is not None]
 

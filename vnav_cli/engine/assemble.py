@@ -16,7 +16,14 @@ import numpy as np
 
 from vnav_cli.engine.bands import band_time_s
 from vnav_cli.engine.log import BAND, PHASE, SPEED_CHANGE, Rows
-from vnav_cli.engine.result import PHASE_NAMES, FlightResult, Phase, Segment, Totals
+from vnav_cli.engine.result import (
+    PHASE_NAMES,
+    FlightFigures,
+    FlightResult,
+    Phase,
+    Segment,
+    Totals,
+)
 from vnav_cli.engine.run import BAND_FT
 from vnav_cli.engine.schedule import Schedule, tas_kt
 from vnav_cli.engine.state import Status
@@ -231,6 +238,66 @@ def warn_ias_cruise(rows: Rows, inputs: Any, vmo_kt: float, status: Status) -> N
         )
 
 
+class _Reduced(NamedTuple):
+    """Per flight of a closed batch's rows (grouped by flight): its first and last row, and the
+    figures its totals are made of (np.add.reduceat over its rows, as lists of floats)."""
+
+    first: np.ndarray
+    last: np.ndarray
+    fuel_kg: list[float]
+    time_s: list[float]
+    landing_kg: list[float]
+    toc_nm: list[float]
+    tod_nm: list[float]
+
+
+def _reduced(rows: Rows, m: int) -> _Reduced:
+    c = rows.cols
+    f, phase = c["flight"], c["phase"]
+    flights = np.arange(m)
+    first = np.searchsorted(f, flights, side="left")
+    last = np.searchsorted(f, flights, side="right") - 1
+    end_w = c["start_w"][last] - c["fuel"][last]
+    # (every flight has rows: a reduction of each flight's; the TOC is 0 without a climb, the
+    # TOD the end without a descent)
+    climb_end_nm = np.where(_CLIMB_PHASES[phase], c["end_nm"], -np.inf)
+    toc_nm = np.maximum(np.maximum.reduceat(climb_end_nm, first), 0.0)
+    descent_start_nm = np.where(_DESCENTS[phase], c["start_nm"], np.inf)
+    tod_nm = np.minimum(np.minimum.reduceat(descent_start_nm, first), c["end_nm"][last])
+    return _Reduced(
+        first,
+        last,
+        np.add.reduceat(c["fuel"], first).tolist(),
+        np.add.reduceat(c["time"], first).tolist(),
+        end_w.tolist(),
+        toc_nm.tolist(),
+        tod_nm.tolist(),
+    )
+
+
+class _Limits:
+    """The aircraft's MLW and tank capacity (when its PDB gives them), and the warnings of a
+    flight that lands above the one or burns more than the other."""
+
+    def __init__(self, aircraft: Any) -> None:
+        self.mlw_kg = getattr(aircraft, "mlw_kg", None)
+        self.capacity_kg = getattr(aircraft, "fuel_capacity_kg", None)
+
+    def notes(self, warnings: Sequence[str], landing_kg: float, fuel_kg: float) -> tuple[str, ...]:
+        notes = tuple(warnings)
+        if self.mlw_kg is not None and landing_kg > self.mlw_kg:
+            notes += (
+                f"the landing weight {landing_kg:.0f} kg (at 2,000 ft) is above "
+                f"the aircraft's MLW {self.mlw_kg:.0f} kg",
+            )
+        if self.capacity_kg is not None and fuel_kg > self.capacity_kg:
+            notes += (
+                f"the trip fuel {fuel_kg:.0f} kg is above the aircraft's tank capacity "
+                f"{self.capacity_kg:.0f} kg: the flight cannot be flown without a fuel stop",
+            )
+        return notes
+
+
 def results(
     rows: Rows,
     inputs: Any,
@@ -247,69 +314,65 @@ def results(
     """
     c = rows.cols
     m = inputs.m
-    f, phase = c["flight"], c["phase"]
-    flights = np.arange(m)
-    first = np.searchsorted(f, flights, side="left")
-    last = np.searchsorted(f, flights, side="right") - 1
-    end_w = c["start_w"] - c["fuel"]
-    fuel = np.add.reduceat(c["fuel"], first)
-    time_s = np.add.reduceat(c["time"], first)
-    air_l = np.add.reduceat(c["dist"], first).tolist()
-    wind_l = _mean_wind_kt(c, first, time_s).tolist()
-    # (every flight has rows: a reduction of each flight's; the TOC is 0 without a climb, the
-    # TOD the end without a descent)
-    climb_end_nm = np.where(_CLIMB_PHASES[phase], c["end_nm"], -np.inf)
-    toc_nm = np.maximum(np.maximum.reduceat(climb_end_nm, first), 0.0)
-    descent_start_nm = np.where(_DESCENTS[phase], c["start_nm"], np.inf)
-    tod_nm = np.minimum(np.minimum.reduceat(descent_start_nm, first), c["end_nm"][last])
-    table = _PhaseTable(rows, inputs.length_nm, routes, first)
-    mlw_kg = getattr(aircraft, "mlw_kg", None)
-    capacity_kg = getattr(aircraft, "fuel_capacity_kg", None)
+    r = _reduced(rows, m)
+    air_l = np.add.reduceat(c["dist"], r.first).tolist()
+    wind_l = _mean_wind_kt(c, r.first, np.array(r.time_s)).tolist()
+    table = _PhaseTable(rows, inputs.length_nm, routes, r.first)
+    limits = _Limits(aircraft)
     name = str(aircraft.name)
     ci_all = inputs.cost_index_kg_h.tolist()
-    fuel_l, time_l = fuel.tolist(), time_s.tolist()
-    dist_l = (c["end_nm"][last] - c["start_nm"][first]).tolist()
-    land_l, toc_l, tod_l = end_w[last].tolist(), toc_nm.tolist(), tod_nm.tolist()
-    first_l, last_l = first.tolist(), last.tolist()
+    dist_l = (c["end_nm"][r.last] - c["start_nm"][r.first]).tolist()
+    first_l, last_l = r.first.tolist(), r.last.tolist()
     length_l = inputs.length_nm.tolist()
+    altitude_l = inputs.cruise_altitude_ft.tolist()
     out = []
     for i in range(m):
-        ci = ci_all[i]
+        ci, fuel_kg, time_s = ci_all[i], r.fuel_kg[i], r.time_s[i]
         totals = Totals(
-            fuel_kg=fuel_l[i],
-            time_min=time_l[i] / 60.0,
-            cost_kg=fuel_l[i] + ci * time_l[i] / 3600.0,
+            fuel_kg=fuel_kg,
+            time_min=time_s / 60.0,
+            cost_kg=fuel_kg + ci * time_s / 3600.0,
             distance_nm=dist_l[i],
-            landing_weight_kg=land_l[i],
-            toc_nm=toc_l[i],
-            tod_nm=tod_l[i],
+            landing_weight_kg=r.landing_kg[i],
+            toc_nm=r.toc_nm[i],
+            tod_nm=r.tod_nm[i],
             air_distance_nm=air_l[i],
             mean_wind_kt=wind_l[i],
         )
-        notes = tuple(warnings[i])
-        if mlw_kg is not None and totals.landing_weight_kg > mlw_kg:
-            notes += (
-                f"the landing weight {totals.landing_weight_kg:.0f} kg (at 2,000 ft) is above "
-                f"the aircraft's MLW {mlw_kg:.0f} kg",
-            )
-        if capacity_kg is not None and totals.fuel_kg > capacity_kg:
-            notes += (
-                f"the trip fuel {totals.fuel_kg:.0f} kg is above the aircraft's tank capacity "
-                f"{capacity_kg:.0f} kg: the flight cannot be flown without a fuel stop",
-            )
         out.append(
             FlightResult(
                 name=inputs.plans[i].name,
                 aircraft=name,
-                cruise_altitude_ft=float(inputs.cruise_altitude_ft[i]),
+                cruise_altitude_ft=altitude_l[i],
                 cost_index_kg_h=ci,
                 segments=SegmentView(rows, first_l[i], last_l[i] + 1, routes[i], length_l[i]),
                 phases=PhaseView(table, i),
                 totals=totals,
-                warnings=notes,
+                warnings=limits.notes(warnings[i], r.landing_kg[i], fuel_kg),
             )
         )
     return out
+
+
+def figures(
+    rows: Rows, inputs: Any, aircraft: Any, warnings: Sequence[Sequence[str]]
+) -> list[FlightFigures]:
+    """results()'s figures alone, one FlightFigures per flight: each its FlightResult's."""
+    r = _reduced(rows, inputs.m)
+    limits = _Limits(aircraft)
+    return [
+        FlightFigures(plan.name, altitude_ft, fuel_kg, time_s / 60.0, toc, tod, notes)
+        for plan, altitude_ft, fuel_kg, time_s, toc, tod, notes in zip(
+            inputs.plans,
+            inputs.cruise_altitude_ft.tolist(),
+            r.fuel_kg,
+            r.time_s,
+            r.toc_nm,
+            r.tod_nm,
+            map(limits.notes, warnings, r.landing_kg, r.fuel_kg),
+            strict=True,
+        )
+    ]
 
 
 def _mean_wind_kt(c: dict[str, np.ndarray], starts: np.ndarray, time_s: np.ndarray) -> np.ndarray:

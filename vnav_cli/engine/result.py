@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 #: The phase names, in the order they can occur (cruise and step_climb alternate as flown).
 PHASE_NAMES = (
@@ -118,3 +118,23 @@ class FlightResult:
     totals: Totals
     warnings: tuple[str, ...]
     fuel_plan: Any = None  # a vnav_cli.fuel_plan.FuelPlan when the plan gave zfw_kg
+
+
+class FlightFigures(NamedTuple):
+    """A flight's figures without its segments and phases: what `cost_many(..., figures_only=
+    True)` gives, at a fraction of a FlightResult's cost, for a search that costs a thousand
+    candidate flights and reads a few figures of each. Each figure is its FlightResult's to the
+    last bit (the same rows, the same reductions); `totals` is the record itself, so that
+    `result.totals.fuel_kg` reads either."""
+
+    name: str
+    cruise_altitude_ft: float  # the first cruise altitude actually flown
+    fuel_kg: float
+    time_min: float
+    toc_nm: float
+    tod_nm: float
+    warnings: tuple[str, ...]
+
+    @property
+    def totals(self) -> FlightFigures:
+        return self

@@ -46,7 +46,7 @@ from typing import Any
 from vnav_cli import atmosphere as atm
 from vnav_cli.engine.api import cost_many
 from vnav_cli.engine.assemble import MIN_USEFUL_ROC_FPM
-from vnav_cli.engine.result import FlightResult
+from vnav_cli.engine.result import FlightFigures, FlightResult
 from vnav_cli.errors import VnavError
 from vnav_cli.plan import FlightPlan, StepClimb, replaced_plan
 from vnav_cli.planning import limits
@@ -274,7 +274,9 @@ def _cell_reason(
     return None
 
 
-def judge(result: FlightResult | VnavError, profile: Profile, plan: FlightPlan) -> Outcome:
+def judge(
+    result: FlightResult | FlightFigures | VnavError, profile: Profile, plan: FlightPlan
+) -> Outcome:
     """The outcome of a costed profile: its figures, and whether it keeps to the constraints.
 
     The engine is the judge of what was flown: it warns about every climb band slower than
@@ -355,37 +357,38 @@ _Reply = tuple[list[Outcome], list[FlightResult | VnavError]]
 
 
 def _answer(asks: Sequence[_Ask]) -> list[_Reply]:
-    """The replies to every search's ask, all the flights of one PDB costed in one batch."""
-    groups: dict[int, tuple[Any, list[FlightPlan], list[Any], list[tuple[int, Any]]]] = {}
+    """The replies to every search's ask: the candidates of one PDB costed in one batch, for
+    their figures alone (FlightFigures), and the plans asked as given in another, in full."""
+    # Per PDB: the candidates' plans (costed for their figures alone) with (coster, profile)
+    # of each, and the plans asked as given (costed in full) with (ask, index) of each.
+    groups: dict[int, tuple[Any, list[FlightPlan], list[Any], list[Any], list[Any]]] = {}
     queued: set[tuple[int, Profile]] = set()
     flights: list[list[Any]] = [[None] * len(a.plans) for a in asks]
     for i, ask in enumerate(asks):
         c = ask.coster
-        pdb, plans, routes, where = groups.setdefault(id(c.pdb), (c.pdb, [], [], []))
+        group = groups.setdefault(id(c.pdb), (c.pdb, [], [], [], []))
         for profile in ask.profiles:
             if profile not in c.cache and (id(c), profile) not in queued:
                 queued.add((id(c), profile))
-                plans.append(profile.plan(c.plan))
-                routes.append(c.route)
-                where.append((-1, (c, profile)))
-        for k, plan in enumerate(ask.plans):
-            plans.append(plan)
-            routes.append(c.route)
-            where.append((i, k))
-    for pdb, plans, routes, where in groups.values():
-        if not plans:
-            continue
-        counted: set[int] = set()
-        for (i, key), result in zip(where, cost_many(pdb, plans, routes), strict=True):
-            if i >= 0:
-                flights[i][key] = result
-                continue
-            c, profile = key
-            c.cache[profile] = judge(result, profile, c.plan)
-            c.n_flights += 1
-            if id(c) not in counted:
-                counted.add(id(c))
-                c.n_batches += 1
+                group[1].append(profile.plan(c.plan))
+                group[2].append((c, profile))
+        group[3].extend(ask.plans)
+        group[4].extend((i, k) for k in range(len(ask.plans)))
+    for pdb, plans, whose, given, where in groups.values():
+        if plans:
+            counted: set[int] = set()
+            routes = [c.route for c, _ in whose]
+            figures = cost_many(pdb, plans, routes, figures_only=True)
+            for (c, profile), result in zip(whose, figures, strict=True):
+                c.cache[profile] = judge(result, profile, c.plan)
+                c.n_flights += 1
+                if id(c) not in counted:
+                    counted.add(id(c))
+                    c.n_batches += 1
+        if given:
+            routes = [asks[i].coster.route for i, _ in where]
+            for (i, k), flight in zip(where, cost_many(pdb, given, routes), strict=True):
+                flights[i][k] = flight
     return [([a.coster.cache[p] for p in a.profiles], flights[i]) for i, a in enumerate(asks)]
 
 
