@@ -17,6 +17,7 @@ from vnav_cli.engine.api import cost_many
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.overrides import Override
 from vnav_cli.planning.optimize import (
+    CLEAR_RISE_WINDOWS,
     REASON_IAS,
     REASON_LEVEL,
     REASON_MAX_ALTITUDE,
@@ -336,6 +337,45 @@ def test_stopping_a_state_once_its_steps_cost_more_changes_nothing() -> None:
         assert {k: v and v.profile for k, v in a.econ.items()} == {
             k: v and v.profile for k, v in b.econ.items()
         }
+
+
+@pytest.mark.parametrize(
+    ("name", "ci"), [("e190-cyul-cyvr-headwind.yaml", 3000.0), ("b738-kjfk-kmia-steps.yaml", 0.0)]
+)
+def test_a_state_stops_at_the_first_clear_rise_and_finds_what_every_point_finds(
+    name: str, ci: float
+) -> None:
+    """A state takes no step after one whose cost rose clearly (more than CLEAR_RISE_WINDOWS
+    closing windows): each step point is a stage of its own, so the rise is known before the
+    next point. A smaller rise needs a second; the E190 in a headwind at CI 3000 has rises of
+    0.13 kg followed by a lower cost, which must not stop it. The optimum and the ECON table
+    are what trying every point gives."""
+    plan, pdb, route = flight(PLANS / name)
+    grid = SearchGrid(machs=(0.73, 0.76, 0.79))
+    pruned = optimize(plan, pdb, route, grid, [ci])
+    every = optimize(plan, pdb, route, dataclasses.replace(grid, prune=False), [ci])
+    (a,), (b,) = pruned.optima, every.optima
+    assert a.best is not None and b.best is not None and a.best.profile == b.best.profile
+    assert {k: v and v.profile for k, v in a.econ.items()} == {
+        k: v and v.profile for k, v in b.econ.items()
+    }
+    window_per_nm = plan.tolerance_nm / route.length_nm
+    scans: dict[Any, list[Outcome]] = {}
+    for o in pruned.outcomes:
+        if o.profile.steps:
+            scans.setdefault((o.profile.cell, o.profile.steps[:-1]), []).append(o)
+    stopped = 0
+    for outcomes in scans.values():
+        flown = sorted(
+            (o for o in outcomes if o.reason is None), key=lambda o: o.profile.steps[-1][0]
+        )
+        costs = [o.cost_kg(ci) for o in flown]
+        for k in range(1, len(costs)):
+            if costs[k] - costs[k - 1] > CLEAR_RISE_WINDOWS * window_per_nm * costs[k]:
+                assert k == len(costs) - 1, "a step was tried after a clear rise"
+                stopped += 1
+    assert stopped > 20
+    assert pruned.n_flights < 0.8 * every.n_flights
 
 
 def test_a_fuel_plan_is_optimised_at_its_weight_at_2000_ft_not_its_zfw() -> None:

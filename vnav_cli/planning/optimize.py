@@ -12,9 +12,10 @@ programming over the step points of the cruise (method.md section 7):
   merged, keeping the profile that costs least when flown on without further steps (the
   weight along it, and what that weight costs later, is in that whole-flight cost). At each
   point every ready state is extended by one step climb of `step_ft`, and every such candidate
-  of the stage, of all cells, is costed together as one batch; points closer together than
-  `min_step_nm` do not depend on each other and make one stage. A state stops stepping once
-  its step's cost has risen two points in a row (_Trend).
+  of the stage, of all cells, is costed together as one batch. A state stops stepping once
+  its step's cost has risen clearly, or two points in a row (_Trend); so that it stops as soon
+  as it can, each point is a stage of its own (without that pruning, the points closer
+  together than `min_step_nm`, which do not depend on each other, make one stage).
 - The best profile of a cell is the cheapest one costed for it (the ECON table); the optimum
   is the cheapest cell, or the plan's own profile when that is cheaper. A grid whose every
   cell is left out before costing (beyond the aircraft's limits) has no optimum.
@@ -697,12 +698,18 @@ def _search(
     }
     pending: dict[tuple[float, float], list[tuple[float, Outcome]]] = {c: [] for c in ready}
     step_ft = grid.step_ft or 0.0
+    # (the TOD closing's tolerance window over the route's length: _Trend.update)
+    window_per_nm = plan.tolerance_nm / max(float(route.length_nm), 1.0)
     # Per ready state (cell, altitude): the prefix its steps start from, the cost of its last
     # step flown, how many times in a row that cost rose, and whether it stopped stepping.
     trend: dict[tuple[tuple[float, float], float], _Trend] = {}
     # A step at a point makes a state ready only min_step_nm later: the points closer together
-    # than that do not depend on each other and are costed as one batch.
-    group = max(1, math.ceil(grid.min_step_nm / grid.step_every_nm - 1e-9)) if points else 1
+    # than that do not depend on each other and could be costed as one batch; with pruning each
+    # point is a batch of its own, so that a state whose step's cost rose at one point takes no
+    # step at the next (a quarter fewer flights, for twice the batches).
+    group = 1
+    if points and not grid.prune:
+        group = max(1, math.ceil(grid.min_step_nm / grid.step_every_nm - 1e-9))
     for k in range(0, len(points), group):
         candidates: list[Profile] = []
         origins: list[tuple[float, _Trend]] = []
@@ -757,7 +764,7 @@ def _search(
                 if o.reason is None:
                     pending[o.profile.cell].append((at_nm, o))
                 if grid.prune:
-                    t.update(o, cost)
+                    t.update(o, cost, window_per_nm)
         if progress is not None:
             progress(ci, min(k + group, len(points)), len(points))
     note([own])
@@ -814,8 +821,18 @@ def _plan_of(outcome: Outcome | None, plan: FlightPlan, ci: float) -> list[Fligh
     return [] if outcome is None else [outcome.profile.plan(plan, ci)]
 
 
-#: A state stops stepping after its step's cost rose this many step points in a row.
+#: A state stops stepping after its step's cost rose this many step points in a row, or at the
+#: first rise that is clear of the closing's noise (CLEAR_RISE_WINDOWS).
 RISES_TO_STOP = 2
+#: A rise of a step's cost is clear when it is more than this many times what the TOD closing's
+#: tolerance window (tolerance_nm, where the descent may end short of the destination) costs at
+#: the flight's mean cost per nm: the figures of two candidates may differ by up to about one
+#: window's cost for where their closing passes happened to end, not for their steps. Over every
+#: sample plan at CI 0, its own and 3,000 kg/h, with every step point tried (prune=False), a
+#: cost that rose once never fell below the lower points' again, but for two rises of 0.13 kg
+#: followed by a cost 0.01-0.02 kg lower (E190 CYUL-CYVR in a headwind, CI 3,000: a window
+#: there costs some 1.1 kg).
+CLEAR_RISE_WINDOWS = 2.0
 
 
 class _Trend:
@@ -827,18 +844,24 @@ class _Trend:
         self.rises = 0
         self.stopped = False
 
-    def update(self, outcome: Outcome, cost: Callable[[Outcome], float]) -> None:
+    def update(
+        self, outcome: Outcome, cost: Callable[[Outcome], float], window_per_nm: float
+    ) -> None:
         """A step later than one in the descent is in the descent too; once the step's cost
-        has risen RISES_TO_STOP points in a row, a later step costs more still (the cost of a
-        step is U-shaped along the route: too heavy early, too little cruise left late) and
-        its profile would lose to the earlier one, which also may step again sooner."""
+        has risen clearly (more than CLEAR_RISE_WINDOWS closing windows: window_per_nm is the
+        tolerance over the route's length, times a flight's cost the window's) or
+        RISES_TO_STOP points in a row, a later step costs more still (the cost of a step is
+        U-shaped along the route: too heavy early, too little cruise left late) and its
+        profile would lose to the earlier one, which also may step again sooner."""
         if outcome.reason == REASON_DESCENT:
             self.stopped = True
         elif outcome.reason is None:
             kg = cost(outcome)
-            self.rises = self.rises + 1 if kg > self.last_kg else 0
+            rise_kg = kg - self.last_kg
+            self.rises = self.rises + 1 if rise_kg > 0.0 else 0
             self.last_kg = kg
-            self.stopped = self.rises >= RISES_TO_STOP
+            clear = rise_kg > CLEAR_RISE_WINDOWS * window_per_nm * kg
+            self.stopped = self.rises >= RISES_TO_STOP or (self.rises > 0 and clear)
 
 
 def given_profile(plan: FlightPlan) -> Profile:
