@@ -69,10 +69,17 @@ PLAN_KEYS = MappingProxyType(
         "climb_ias_kt": _limited(
             "Climb IAS above 10,000 ft; default: the aircraft's.", "ias", "kt", MIN_IAS_KT
         ),
-        "climb_mach": _limited("Climb Mach; default: cruise_mach.", "mach", "", MIN_MACH),
-        "descent_mach": _limited("Descent Mach; default: cruise_mach.", "mach", "", MIN_MACH),
+        "climb_mach": _limited(
+            "Climb Mach; default: the aircraft's, else cruise_mach.", "mach", "", MIN_MACH
+        ),
+        "descent_mach": _limited(
+            "Descent Mach; default: the aircraft's, else cruise_mach.", "mach", "", MIN_MACH
+        ),
         "descent_ias_kt": _limited(
-            "Descent IAS above 10,000 ft; default: climb_ias_kt.", "ias", "kt", MIN_IAS_KT
+            "Descent IAS above 10,000 ft; default: the aircraft's, else climb_ias_kt.",
+            "ias",
+            "kt",
+            MIN_IAS_KT,
         ),
         "low_ias_kt": _limited("IAS below 10,000 ft; default: 250.", "ias", "kt", MIN_IAS_KT),
         "isa_dev_c": Key(

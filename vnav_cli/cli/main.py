@@ -168,7 +168,8 @@ def cli() -> None:
     Exit status, the same for every command:
       0    all good
       1    the work ran but its result is wrong: rows that failed in `batch`, figures
-           that moved in `check`, an output that could not be written
+           that moved in `check`, no airport found by `airports`, a type that failed
+           in `pdb build --all`, an output that could not be written
       2    bad usage or bad input: a missing file, an invalid plan, route file,
            baseline or PDB
       130  interrupted (Ctrl-C)

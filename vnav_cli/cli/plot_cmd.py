@@ -30,7 +30,10 @@ FORMATS = ("png", "svg")
     "--format",
     "fmt",
     type=click.Choice(FORMATS),
-    help="Image format  [default: from the file name (.png, .svg), else png]",
+    help=(
+        "Image format  [default: from the -o file name, .png or .svg (another name is "
+        "refused); png on standard output]"
+    ),
 )
 @plan_value_options
 def plot(

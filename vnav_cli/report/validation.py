@@ -6,6 +6,7 @@ import csv
 import io
 import itertools
 import platform
+import textwrap
 from collections.abc import Sequence
 from datetime import date
 from typing import Any
@@ -404,11 +405,13 @@ def lto_comparison_markdown() -> str:
     from vnav_cli.pdb.search import load_pdb
 
     rows = []
+    figures: dict[str, dict[float, tuple[float, float, float, float]]] = {}
     for aircraft, seats in ICAO_COMPARISON:
         taxi_kg = load_pdb(aircraft).aircraft.defaults.get("taxi_kg") or 0.0
         for distance_nm in ICAO_DISTANCES_NM:
             trip, takeoff, approach = lto_trip_fuel_kg(aircraft, seats, distance_nm)
             icao = icao_fuel_kg(aircraft, distance_nm)
+            figures.setdefault(aircraft, {})[distance_nm] = (trip, takeoff, approach, icao)
             rows.append(
                 [aircraft, f"{distance_nm:.0f}", f"{trip:.0f}", f"{takeoff:.0f}",
                  f"{approach:.0f}", f"{icao:.0f}", f"{trip / icao:.3f}",
@@ -424,7 +427,49 @@ def lto_comparison_markdown() -> str:
         tablefmt="github",
         disable_numparse=True,
     )  # fmt: skip
-    return LTO_COMPARISON_TEXT + f"\n{table}\n\n" + LTO_COMPARISON_DISCUSSION
+    return (
+        LTO_COMPARISON_TEXT
+        + f"\n{table}\n\n"
+        + _lto_discussion(figures)
+        + LTO_COMPARISON_DISCUSSION
+    )
+
+
+def _percent_range(values: Sequence[float]) -> str:
+    """`73-79 %` (or `84 %` when they round alike) of fractions."""
+    low, high = (f"{100.0 * v:.0f}" for v in (min(values), max(values)))
+    return f"{low} %" if low == high else f"{low}-{high} %"
+
+
+def _lto_discussion(figures: dict[str, dict[float, tuple[float, float, float, float]]]) -> str:
+    """The discussion's figures, from the table's own (trip, take-off, approach, ICAO) per
+    aircraft and distance: the ratios at each distance, the marginal fuel from 1,000 to 2,000
+    nm and what it leaves at zero distance."""
+    at = {d: [f[d][0] / f[d][3] for f in figures.values()] for d in ICAO_DISTANCES_NM}
+    ratios = (
+        ", ".join(f"{_percent_range(at[d])} at {d:,.0f} nm" for d in ICAO_DISTANCES_NM[:-1])
+        + f" and {_percent_range(at[ICAO_DISTANCES_NM[-1]])} at {ICAO_DISTANCES_NM[-1]:,.0f} nm"
+    )
+    slopes, fixed = [], []
+    for aircraft, f in figures.items():
+        vnav = (f[2000.0][0] - f[1000.0][0]) / 1000.0
+        icao = (f[2000.0][3] - f[1000.0][3]) / 1000.0
+        slopes.append(
+            f"{100.0 * (vnav / icao - 1.0):.0f} % above for the {aircraft} ({vnav:.2f} against "
+            f"{icao:.2f} kg/nm)"
+        )
+        fixed.append((aircraft, f[1000.0][3] - 1000.0 * icao, f[1000.0][0] - 1000.0 * vnav))
+    lto = [v[1] + v[2] for f in figures.values() for v in f.values()]
+    icao_fixed = " and ".join(f"{10 * round(k / 10):,.0f} kg ({a})" for a, k, _ in fixed)
+    vnav_fixed = " and ".join(f"{10 * round(v / 10):,.0f}" for _, _, v in fixed)
+    text = (
+        f"vnav's trip fuel is, of ICAO's, {ratios}. The marginal fuel from 1,000 to 2,000 nm, "
+        f"where the cruise dominates, is {' and '.join(slopes)}: the gap at short distances is "
+        f"a fixed part. Extended to zero distance, ICAO's 1,000-2,000 nm slope leaves about "
+        f"{icao_fixed} that do not grow with distance, vnav's about {vnav_fixed} kg (of the "
+        f"order of its take-off and approach fuel together, {min(lto):.0f}-{max(lto):.0f} kg)."
+    )
+    return textwrap.fill(text, width=96, break_on_hyphens=False) + "\n"
 
 
 LTO_COMPARISON_TEXT = """\
@@ -455,12 +500,6 @@ taxi and ground idle, and vnav's trip counts none.
 """
 
 LTO_COMPARISON_DISCUSSION = """\
-vnav's trip fuel is 73-79 % of ICAO's at 500 nm, 84 % at 1,000 nm and 94-96 % at 2,000 nm.
-The marginal fuel from 1,000 to 2,000 nm, where the cruise dominates, is 6 % above ICAO's for
-the A320 (6.23 against 5.88 kg/nm) and 13 % above for the E190 (4.69 against 4.14 kg/nm): the
-gap at short distances is a fixed part. Extended to zero distance, ICAO's 1,000-2,000 nm slope
-leaves about 1,900 kg (A320) and 1,640 kg (E190) that do not grow with distance, vnav's about
-320 and 150 kg (of the order of its take-off and approach figures, 300-350 and 225-260 kg).
 ICAO's table is a fleet average built on CORINAIR's fuel figures (the EMEP/CORINAIR guidebook's
 air traffic chapter, whose LTO cycle is the part below 1,000 m,
 https://docslib.org/doc/3996266/b851-1-air-traffic-activities-080501-080504-om080501-to-the-unece1;
