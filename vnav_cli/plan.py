@@ -478,16 +478,26 @@ def _plan_of_root(
     info = pdb.aircraft
     defaults: Mapping[str, Any] = info.defaults or {}
 
+    fallbacks: dict[str, str] = {}  # key -> the name of the value it fell back to
+
+    def note(key: str) -> str:
+        """How a value not in the plan was found, as messages mark it (empty: the plan's)."""
+        if key in given:
+            return ""
+        if key in AIRCRAFT_DEFAULT_KEYS and defaults.get(key) is not None:
+            return " (the aircraft's default)"
+        return f" (from {fallbacks[key]})" if key in fallbacks else ""
+
     def value(key: str, allowed: _Range, fallback: tuple[float, str] | None = None) -> float:
         """The plan's value, else the aircraft's default, else the fallback (value, its name)."""
         if key in given:
             return check.number(given[key], key, allowed)
         if key in AIRCRAFT_DEFAULT_KEYS and defaults.get(key) is not None:
             default = _Node(defaults[key], aircraft_line)
-            return check.number(default, key, allowed, " (the aircraft's default)")
+            return check.number(default, key, allowed, note(key))
         if fallback is not None:
-            note = f" (from {fallback[1]})"
-            return check.number(_Node(fallback[0], aircraft_line), key, allowed, note)
+            fallbacks[key] = fallback[1]
+            return check.number(_Node(fallback[0], aircraft_line), key, allowed, note(key))
         check.fail(
             aircraft_line,
             key,
@@ -531,7 +541,8 @@ def _plan_of_root(
         if ias_kt < low_ias_kt:
             line = given[key].line if key in given else aircraft_line
             message = (
-                f"{_fmt(ias_kt)} is below low_ias_kt {_fmt(low_ias_kt)}; {phase} to it at 10,000 ft"
+                f"{_fmt(ias_kt)}{note(key)} is below low_ias_kt {_fmt(low_ias_kt)}"
+                f"{note('low_ias_kt')}; {phase} to it at 10,000 ft"
             )
             check.fail(line, key, message)
     isa_dev_c, isa_profile = _isa(check, given)

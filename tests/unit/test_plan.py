@@ -332,6 +332,25 @@ def test_an_aircraft_default_outside_the_limits_is_reported_at_the_aircraft_line
     )
 
 
+def test_a_speed_below_low_ias_says_where_each_value_not_given_came_from() -> None:
+    """`climb_ias_kt: 290 is below low_ias_kt 300` named a value the plan never gave without
+    saying it was the aircraft's default (as the limit checks do); the descent IAS, with no
+    aircraft default here, comes from the climb IAS, and the low IAS may be vnav's own."""
+    message = error_of(BASE + "low_ias_kt: 300\n", loader=FakeLoader(FakeAircraft()))
+    assert message == (
+        f"{SOURCE}:1: climb_ias_kt: 290 (the aircraft's default) is below low_ias_kt 300; the "
+        "climb accelerates to it at 10,000 ft"
+    )
+    message = error_of(BASE + "climb_ias_kt: 240\n", loader=FakeLoader(FakeAircraft()))
+    assert message == (
+        f"{SOURCE}:5: climb_ias_kt: 240 is below low_ias_kt 250 (from the default); the climb "
+        "accelerates to it at 10,000 ft"
+    )
+    aircraft = FakeAircraft(defaults={**E190_DEFAULTS, "climb_ias_kt": 260.0})
+    message = error_of(BASE + "low_ias_kt: 270\n", loader=FakeLoader(aircraft))
+    assert "climb_ias_kt: 260 (the aircraft's default) is below low_ias_kt 270;" in message
+
+
 def test_a_value_with_no_default_must_be_given() -> None:
     message = error_of(BASE, loader=FakeLoader(FakeAircraft(defaults={})))
     assert message.startswith(f"{SOURCE}:1: cruise_altitude_ft: not given, and aircraft E190 ")
