@@ -489,6 +489,20 @@ def _above_mtow(pdb: Any, s: _Solve) -> VnavError:
         slope = min(max((h - h0) / (x1 - x0) + 1.0, 0.0), 0.9)
     needed = mtow + h / (1.0 - slope)
     zfw = float(s.plan.zfw_kg)
+    # At that lower ZFW the flight leaves at MTOW: its block fuel is MTOW less the ZFW, and the
+    # taxi. Above the tank capacity, cutting the payload alone does not make the plan flyable.
+    capacity = pdb.aircraft.fuel_capacity_kg
+    block_kg = mtow - (zfw - h) + (s.plan.taxi_kg or 0.0)
+    if capacity is not None and block_kg > capacity + CONVERGED_KG:
+        return s.plan.error(
+            "zfw_kg",
+            f"the take-off weight would be {needed:.0f} kg, above the aircraft's MTOW "
+            f"{mtow:.0f} kg by {needed - mtow:.0f} kg, and the fuel it needs is above the "
+            f"tank capacity {capacity:.0f} kg: at a ZFW of {zfw - h:.0f} kg, which meets the "
+            f"MTOW, the block fuel would still be about {block_kg:.0f} kg, "
+            f"{block_kg - capacity:.0f} kg over it: cut the fuel needed (less extra fuel, a "
+            "nearer alternate, a shorter leg), or the payload further",
+        )
     return s.plan.error(
         "zfw_kg",
         f"the take-off weight would be {needed:.0f} kg, above the aircraft's MTOW {mtow:.0f} kg "

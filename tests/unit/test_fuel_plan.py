@@ -161,6 +161,29 @@ def test_an_mtow_limited_plan_fails_with_the_payload_to_cut() -> None:
     assert 78000 - 60 < fits.tow_kg <= 78000
 
 
+def test_an_mtow_limited_plan_whose_fuel_at_the_mtows_zfw_is_above_the_tanks_says_so() -> None:
+    """A320 KJFK-KLAX, alternate KSFO, at a ZFW of 60,000 kg: above the MTOW, and the ZFW that
+    meets the MTOW (58,936 kg) still needs more fuel than the tanks hold. The message once told
+    the user to cut the payload to that ZFW, which was then refused for the tank capacity."""
+    text = plan_text(origin="KJFK", destination="KLAX", alternate="KSFO", zfw_kg=60000)
+    with pytest.raises(FlightPlanError) as info:
+        cost_plan_text(text, "plan.yaml")
+    message = str(info.value)
+    assert "above the aircraft's MTOW 78000 kg" in message
+    assert "and the fuel it needs is above the tank capacity 19005 kg" in message
+    assert "cut the payload by" not in message and "cut the fuel needed (" in message
+    assert message.endswith("or the payload further")
+    zfw = float(message.split("at a ZFW of ")[1].split(" kg")[0])
+    block = float(message.split("the block fuel would still be about ")[1].split(" kg")[0])
+    with pytest.raises(FlightPlanError) as info:  # as the message says: that ZFW fails too
+        cost_plan_text(plan_text(origin="KJFK", destination="KLAX", alternate="KSFO",
+                                 zfw_kg=zfw), "plan.yaml")  # fmt: skip
+    said = str(info.value)
+    assert "above the aircraft's tank capacity 19005 kg" in said
+    got = float(said.split("the block fuel ")[1].split(" kg")[0])
+    assert abs(got - block) < 50.0
+
+
 def test_the_alternate_fuel_is_vnav_cost_of_that_leg_at_that_weight(tmp_path: Path) -> None:
     result = fuel_plan()
     fp = result.fuel_plan
