@@ -182,3 +182,57 @@ def test_a_flights_figures_alone_are_its_results_to_the_last_bit(seed: int, n: i
         assert got.totals is got and got.name == want.name
         assert got.cruise_altitude_ft == want.cruise_altitude_ft
         assert got.warnings == want.warnings
+
+
+@settings(max_examples=5, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(2, 40))
+def test_figures_asked_for_some_flights_of_a_batch_leave_the_others_whole(
+    seed: int, n: int
+) -> None:
+    """figures_only given a flag a plan (the optimizer's candidates with the plans it reports,
+    in one batch): FlightFigures where asked, and elsewhere each FlightResult as a batch of
+    FlightResults gives it, every phase and segment to the last bit."""
+    from vnav_cli.engine.api import cost_many
+    from vnav_cli.engine.result import FlightFigures
+
+    rng = random.Random(seed)
+    item = odd_flight(rng)
+    pdb = item[1]
+    items = [item, *(odd_flight(rng, item[0].source.rsplit("/", 1)[-1]) for _ in range(n - 1))]
+    plans, routes = [p for p, _, _ in items], [r for _, _, r in items]
+    lean = [rng.random() < 0.5 for _ in plans]
+    mixed = cost_many(pdb, plans, routes, figures_only=lean)
+    full = cost_many(pdb, plans, routes)
+    figures = cost_many(pdb, plans, routes, figures_only=True)
+    for got, flag, want, fig in zip(mixed, lean, full, figures, strict=True):
+        if isinstance(want, VnavError):
+            assert_same(got, want)
+        elif flag:
+            assert isinstance(got, FlightFigures) and got == fig
+        else:
+            assert_same(got, want)
+
+
+def test_figures_asked_for_some_flights_through_a_field_or_a_fuel_plan() -> None:
+    """A batch with a flight through a weather field, or a plan that gives zfw_kg, costs each
+    kind as asked too (cost_many costs those apart)."""
+    from vnav_cli.engine.api import cost_many
+    from vnav_cli.engine.result import FlightFigures
+
+    field_plan, pdb = read_plan(ROOT / "flightplans" / "e190-cyul-cyvr-field.yaml")
+    plain, _ = read_plan(ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml")
+    route = build_route(plain.places())
+    field_route = build_route(field_plan.places())
+    zfw = dataclasses.replace(plain, zfw_kg=plain.weight_kg)
+    plans = [field_plan, plain, field_plan, plain, zfw]
+    routes = [field_route, route, field_route, route, route]
+    lean = [True, True, False, False, True]
+    got = cost_many(pdb, plans, routes, figures_only=lean)
+    full = cost_many(pdb, plans, routes)
+    assert isinstance(got[0], FlightFigures) and isinstance(got[1], FlightFigures)
+    assert got[0].fuel_kg == full[0].totals.fuel_kg and got[1].fuel_kg == full[1].totals.fuel_kg
+    assert_same(got[2], full[2])
+    assert_same(got[3], full[3])
+    assert_same(got[4], full[4])  # the zfw_kg plan's error, as a full batch gives it
+    with pytest.raises(ValueError, match="2 figures_only flags for 5 plans"):
+        cost_many(pdb, plans, routes, figures_only=[True, False])

@@ -70,20 +70,43 @@ def cost_many(
 
 @overload
 def cost_many(
-    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], *, figures_only: bool
+    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], *, figures_only: bool | Sequence[bool]
 ) -> list[Any]: ...
 
 
 def cost_many(
-    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], *, figures_only: bool = False
-) -> list[FlightResult | VnavError] | list[FlightFigures | VnavError]:
+    pdb: Any,
+    plans: Sequence[Any],
+    routes: Sequence[Any],
+    *,
+    figures_only: bool | Sequence[bool] = False,
+) -> list[FlightResult | VnavError] | list[FlightFigures | VnavError] | list[Any]:
     """Cost many plans of one PDB; an error is returned in its flight's place, not raised.
     Plans through a weather field are checked against its area, levels and times
     (vnav_cli/weather/along.py); the field is read once per process. `figures_only`: each
-    flight's FlightFigures (its totals and warnings alone), not its FlightResult."""
+    flight's FlightFigures (its totals and warnings alone), not its FlightResult; or one flag
+    per plan (a search's candidates and the plans it reports, in one batch)."""
+    if not isinstance(figures_only, bool):
+        lean = [bool(flag) for flag in figures_only]
+        if len(lean) != len(plans):
+            raise ValueError(f"cost_many: {len(lean)} figures_only flags for {len(plans)} plans")
+        if all(lean) or not any(lean):
+            return cost_many(pdb, plans, routes, figures_only=bool(lean and lean[0]))
+        if any(_zfw_only(p) or getattr(p, "weather", None) is not None for p in plans):
+            # (these paths cost a part of the plans: each kind costed on its own, as asked)
+            out: list[Any] = [None] * len(plans)
+            for flag in (True, False):
+                at = [i for i, f in enumerate(lean) if f is flag]
+                got = cost_many(
+                    pdb, [plans[i] for i in at], [routes[i] for i in at], figures_only=flag
+                )
+                for i, result in zip(at, got, strict=True):
+                    out[i] = result
+            return out
+        return _cost_many(pdb, plans, routes, lean)
     if any(_zfw_only(p) for p in plans):  # their weight_kg is their ZFW: not a flight's weight
         rest = [i for i, p in enumerate(plans) if not _zfw_only(p)]
-        out: list[Any] = [_unsolved(p) for p in plans]
+        out = [_unsolved(p) for p in plans]
         costed = cost_many(
             pdb, [plans[i] for i in rest], [routes[i] for i in rest], figures_only=figures_only
         )
@@ -113,7 +136,10 @@ def _zfw_only(plan: Any) -> bool:
 
 
 def _cost_many(
-    pdb: Any, plans: Sequence[Any], routes: Sequence[Any], figures_only: bool = False
+    pdb: Any,
+    plans: Sequence[Any],
+    routes: Sequence[Any],
+    figures_only: bool | Sequence[bool] = False,
 ) -> list[Any]:
     inputs = flight_inputs(plans, routes)
     m = inputs.m
@@ -179,14 +205,51 @@ def _cost_many(
             warn_slow_climbs(rows.select(stepped), status)
         warn_skipped_steps(rows, final, status)
         warn_ias_cruise(rows, final, float(pdb.aircraft.vmo_kt), status)
-        made = (
-            figures(rows, final, pdb.aircraft, status.warnings)
-            if figures_only
-            else results(rows, final, [routes[i] for i in done], pdb.aircraft, status.warnings)
+        lean = (
+            figures_only
+            if isinstance(figures_only, bool)
+            else [bool(figures_only[i]) for i in done]
         )
+        made = _assembled(rows, final, [routes[i] for i in done], pdb.aircraft, status, lean)
         for i, result in zip(done, made, strict=True):
             outcome[i] = result
     return [r for r in outcome if r is not None]
+
+
+def _assembled(
+    rows: Rows,
+    inputs: Any,
+    routes: Sequence[Any],
+    aircraft: Any,
+    status: Status,
+    lean: bool | Sequence[bool],
+) -> list[Any]:
+    """The closed flights' FlightResults, or FlightFigures where `lean` says (all, or by
+    flight); the FlightResults of some made from their own rows alone (the same figures)."""
+    warnings = status.warnings
+    if not isinstance(lean, bool) and (all(lean) or not any(lean)):
+        lean = all(lean)
+    if lean is True:
+        return list(figures(rows, inputs, aircraft, warnings))
+    if lean is False:
+        return list(results(rows, inputs, routes, aircraft, warnings))
+    out: list[Any] = list(figures(rows, inputs, aircraft, warnings))
+    full = np.flatnonzero(~np.asarray(lean, dtype=bool))
+    number = np.full(inputs.m, -1)
+    number[full] = np.arange(len(full))
+    # (rows grouped by flight stay grouped: the flights kept are renumbered in their order)
+    mine = rows.select(number[rows["flight"]] >= 0)
+    mine = Rows({**mine.cols, "flight": number[mine["flight"]]})
+    made = results(
+        mine,
+        inputs.take(full),
+        [routes[k] for k in full.tolist()],
+        aircraft,
+        [warnings[k] for k in full.tolist()],
+    )
+    for k, result in zip(full.tolist(), made, strict=True):
+        out[k] = result
+    return out
 
 
 class _ByFlight:

@@ -358,8 +358,8 @@ _Reply = tuple[list[Outcome], list[FlightResult | VnavError]]
 
 
 def _answer(asks: Sequence[_Ask]) -> list[_Reply]:
-    """The replies to every search's ask: the candidates of one PDB costed in one batch, for
-    their figures alone (FlightFigures), and the plans asked as given in another, in full."""
+    """The replies to every search's ask, all the flights of one PDB costed in one batch: the
+    candidates for their figures alone (FlightFigures), the plans asked as given in full."""
     # Per PDB: the candidates' plans (costed for their figures alone) with (coster, profile)
     # of each, and the plans asked as given (costed in full) with (ask, index) of each.
     groups: dict[int, tuple[Any, list[FlightPlan], list[Any], list[Any], list[Any]]] = {}
@@ -376,20 +376,20 @@ def _answer(asks: Sequence[_Ask]) -> list[_Reply]:
         group[3].extend(ask.plans)
         group[4].extend((i, k) for k in range(len(ask.plans)))
     for pdb, plans, whose, given, where in groups.values():
-        if plans:
-            counted: set[int] = set()
-            routes = [c.route for c, _ in whose]
-            figures = cost_many(pdb, plans, routes, figures_only=True)
-            for (c, profile), result in zip(whose, figures, strict=True):
-                c.cache[profile] = judge(result, profile, c.plan)
-                c.n_flights += 1
-                if id(c) not in counted:
-                    counted.add(id(c))
-                    c.n_batches += 1
-        if given:
-            routes = [asks[i].coster.route for i, _ in where]
-            for (i, k), flight in zip(where, cost_many(pdb, given, routes), strict=True):
-                flights[i][k] = flight
+        if not plans and not given:
+            continue
+        routes = [c.route for c, _ in whose] + [asks[i].coster.route for i, _ in where]
+        lean = [True] * len(plans) + [False] * len(given)
+        costed = cost_many(pdb, [*plans, *given], routes, figures_only=lean)
+        counted: set[int] = set()
+        for (c, profile), result in zip(whose, costed[: len(plans)], strict=True):
+            c.cache[profile] = judge(result, profile, c.plan)
+            c.n_flights += 1
+            if id(c) not in counted:
+                counted.add(id(c))
+                c.n_batches += 1
+        for (i, k), flight in zip(where, costed[len(plans) :], strict=True):
+            flights[i][k] = flight
     return [([a.coster.cache[p] for p in a.profiles], flights[i]) for i, a in enumerate(asks)]
 
 
