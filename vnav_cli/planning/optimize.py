@@ -40,7 +40,7 @@ import itertools
 import math
 import re
 from collections import Counter
-from collections.abc import Callable, Generator, Sequence
+from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -295,10 +295,11 @@ def judge(
         reason = REASON_SHORT
     else:
         for warning in result.warnings:
-            slow = _SLOW_CLIMB.match(warning)
+            # (a substring first: most warnings, the MLW's say, are neither)
+            slow = _SLOW_CLIMB.match(warning) if ": the climb through " in warning else None
             if slow is not None:
                 reason = REASON_STEP if slow["phase"] == "step_climb" else REASON_TOC
-            elif _SKIPPED_STEP.match(warning):
+            elif " skipped: " in warning and _SKIPPED_STEP.match(warning):
                 reason = REASON_DESCENT
             if reason is not None:
                 detail = warning
@@ -710,11 +711,16 @@ def _search(
     group = 1
     if points and not grid.prune:
         group = max(1, math.ceil(grid.min_step_nm / grid.step_every_nm - 1e-9))
+    # The cells that may still step: a cell none of whose states will ever step again (each
+    # stopped, or at the top of its levels, or past its top of descent) with none waiting to
+    # be ready is done with, and not walked again.
+    live = dict(ready)
     for k in range(0, len(points), group):
         candidates: list[Profile] = []
         origins: list[tuple[float, _Trend]] = []
         for at_nm in points[k : k + group]:
-            for cell, states in ready.items():
+            done: list[tuple[float, float]] = []
+            for cell, states in live.items():
                 waiting = []
                 for last_nm, o in pending[cell]:
                     if last_nm <= at_nm - grid.min_step_nm + _EPS_NM:
@@ -724,31 +730,39 @@ def _search(
                     else:
                         waiting.append((last_nm, o))
                 pending[cell] = waiting
+                goes_on = bool(waiting)  # whether the cell may step at a later point
                 for a, o in states.items():
                     t = trend.get((cell, a))
                     if t is None or (t.prefix is not o.profile and t.prefix != o.profile):
                         t = trend[(cell, a)] = _Trend(o.profile)
-                    if t.stopped or not may_step(o, at_nm, a + step_ft, step_levels):
+                    if t.stopped or a + step_ft not in step_levels:
                         continue
+                    if not may_step(o, at_nm, a + step_ft, step_levels):
+                        goes_on = goes_on or at_nm < o.tod_nm - _EPS_NM  # (before its TOC)
+                        continue
+                    goes_on = True
                     candidates.append(o.profile.with_step(at_nm, a + step_ft))
                     origins.append((at_nm, t))
+                if not goes_on:
+                    done.append(cell)
+            for cell in done:
+                del live[cell]
         if candidates:
             later = points[k + group : k + group + 1]
 
-            def tods() -> list[float]:
-                out = [
+            def tods() -> Iterator[float]:
+                yield from (
                     o.tod_nm
                     for cell, states in ready.items()
                     for a, o in states.items()
                     if a + step_ft in step_levels and not _stopped(trend.get((cell, a)), o)
-                ]
-                out.extend(
+                )
+                yield from (
                     o.tod_nm
                     for waiting in pending.values()
                     for _, o in waiting
                     if o.profile.final_altitude_ft + step_ft in step_levels
                 )
-                return out
 
             last = _likely_last(len(candidates), later[0] if later else None, tods)
             ahead = None
@@ -799,14 +813,15 @@ FEW_CANDIDATES = 16
 
 
 def _likely_last(
-    n_candidates: int, next_nm: float | None, tods_nm: Callable[[], Sequence[float]]
+    n_candidates: int, next_nm: float | None, tods_nm: Callable[[], Iterable[float]]
 ) -> bool:
     """Whether a stage is likely a search's last to ask: few candidates are left, or no later
     point (next_nm the next) lies before the top of descent of a profile flown so far that
-    may step again (tods_nm gives them; one more step climb moves it no later, as a rule)."""
+    may step again (tods_nm gives them, read only until one lies beyond the next point; one
+    more step climb moves it no later, as a rule)."""
     if n_candidates <= FEW_CANDIDATES or next_nm is None:
         return True
-    return next_nm >= max(tods_nm(), default=-math.inf) - _EPS_NM
+    return not any(tod - _EPS_NM > next_nm for tod in tods_nm())
 
 
 def _stopped(trend: _Trend | None, outcome: Outcome) -> bool:
