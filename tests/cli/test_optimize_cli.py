@@ -35,6 +35,23 @@ def test_the_report_shows_the_optimum_the_plan_as_given_the_saving_and_the_econ_
     assert "left out" in out
 
 
+def test_every_step_point_tries_more_flights_for_the_same_optimum_here() -> None:
+    """--every-step-point turns the search's stopping rule off (SearchGrid.prune): more
+    flights, and on this plan the same optimum."""
+    code, out, err = run("optimize", A320, *SMALL, "-f", "json")
+    assert code == 0, err
+    code, every_out, err = run("optimize", A320, *SMALL, "-f", "json", "--every-step-point")
+    assert code == 0, err
+    pruned, every = json.loads(out), json.loads(every_out)
+    (pruned,), (every,) = pruned, every
+    assert every["search"]["every_step_point"] is True
+    assert pruned["search"]["every_step_point"] is False
+    assert every["search"]["flights_costed"] > pruned["search"]["flights_costed"]
+    assert every["optima"][0]["best"] == pruned["optima"][0]["best"]
+    code, out, err = run("optimize", A320, *SMALL, "--every-step-point")
+    assert code == 0 and "at points every 100 nm, every point tried; " in out
+
+
 def test_best_plan_written_with_o_costs_the_same_in_vnav_cost(tmp_path: Path) -> None:
     best = tmp_path / "best.yaml"
     code, _, err = run("optimize", A320, *SMALL, "--ci", "1800", "-f", "json", "-o", best)

@@ -340,12 +340,13 @@ def test_stopping_a_state_once_its_steps_cost_more_changes_nothing() -> None:
 
 
 @pytest.mark.parametrize(
-    ("name", "ci"), [("e190-cyul-cyvr-headwind.yaml", 3000.0), ("b738-kjfk-kmia-steps.yaml", 0.0)]
+    ("name", "ci"), [("e190-cyul-cyvr-headwind.yaml", 3000.0), ("e190-klax-kmsp-2.yaml", 0.0)]
 )
 def test_a_state_stops_at_the_first_clear_rise_and_finds_what_every_point_finds(
     name: str, ci: float
 ) -> None:
-    """A state takes no step after one whose cost rose clearly (more than CLEAR_RISE_WINDOWS
+    """In air the same all along the route (still air or a wind component, one ISA deviation)
+    a state takes no step after one whose cost rose clearly (more than CLEAR_RISE_WINDOWS
     closing windows): each step point is a stage of its own, so the rise is known before the
     next point. A smaller rise needs a second; the E190 in a headwind at CI 3000 has rises of
     0.13 kg followed by a lower cost, which must not stop it. The optimum and the ECON table
@@ -376,6 +377,52 @@ def test_a_state_stops_at_the_first_clear_rise_and_finds_what_every_point_finds(
                 stopped += 1
     assert stopped > 20
     assert pruned.n_flights < 0.8 * every.n_flights
+
+
+DOGLEG = """\
+name: dogleg
+aircraft: E190
+origin: {lat: 10.0, lon: 0.0}
+destination: {lat: 11.0, lon: 14.0}
+via: [{lat: 10.0, lon: 9.0}, {lat: 10.5, lon: -3.0}]
+weight_kg: 45000
+cruise_altitude_ft: 33000
+cruise_mach: 0.78
+wind:
+  - {altitude_ft: 30000, speed_kt: 0, from_deg: 270}
+  - {altitude_ft: 41000, speed_kt: 200, from_deg: 270}
+"""
+
+
+def test_a_wind_that_changes_along_the_route_stops_a_state_only_after_two_rises() -> None:
+    """East, west, then east again under a westerly that grows with altitude (found by a
+    review): the higher level's gain changes sign with the track, and a step's cost rises for
+    a point, then falls for many. Stopped at its first clear rise, the search chose a profile
+    of 9,451 kg where one of 9,298 kg exists; where the wind or temperature changes along the
+    route only two rises in a row stop a state, as before (9,331 kg: that heuristic is not exact
+    either), and --every-step-point (prune=False) finds the best."""
+    from vnav_cli.planning.optimize import uniform_along
+
+    plan, pdb, route = load_flight(DOGLEG, "dogleg.yaml", [])
+    assert not uniform_along(plan)
+    grid = SearchGrid(machs=(0.78,))
+    (pruned,) = optimize(plan, pdb, route, grid, [0.0]).optima
+    (every,) = optimize(plan, pdb, route, dataclasses.replace(grid, prune=False), [0.0]).optima
+    assert pruned.best is not None and every.best is not None
+    assert pruned.best.cost_kg(0.0) < 9340.0
+    assert every.best.cost_kg(0.0) == pytest.approx(9297.7, abs=0.1)
+    assert every.best.cost_kg(0.0) <= pruned.best.cost_kg(0.0)
+
+
+def test_the_air_is_the_same_all_along_only_in_still_air_or_a_component_and_one_deviation() -> None:
+    from vnav_cli.planning.optimize import uniform_along
+
+    plan, _, _ = flight(PLANS / "e190-cyul-cyvr-4.yaml")
+    assert uniform_along(plan)
+    assert uniform_along(flight(PLANS / "e190-cyul-cyvr-headwind.yaml")[0])  # a component
+    assert not uniform_along(flight(PLANS / "a333-klax-kmsp-jetstream.yaml")[0])  # levels
+    assert not uniform_along(flight(PLANS / "e190-cyul-cyvr-field.yaml")[0])
+    assert not uniform_along(dataclasses.replace(plan, isa_profile=((0.0, 5.0), (900.0, -5.0))))
 
 
 def test_a_fuel_plan_is_optimised_at_its_weight_at_2000_ft_not_its_zfw() -> None:

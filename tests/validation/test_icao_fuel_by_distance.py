@@ -72,8 +72,8 @@ def test_the_discussions_figures_are_the_tables() -> None:
     # 3400/4585 = 0.742, 2600/3567 = 0.729; 12800/13648 = 0.938, 9600/9913 = 0.968
     assert "73-74 % at 500 nm, 84 % at 1,000 nm and 94-97 % at 2,000 nm" in text
     # A320: 6,300 kg over 1,000 nm against ICAO's 5,876: 7 % above; fixed parts 200 and 100 kg
-    assert "7 % above for the A320 (6.30 against 5.88 kg/nm)" in text
-    assert "15 % above for the E190 (4.75 against 4.13 kg/nm)" in text
+    assert "7 % above for the A320 (6.300 against 5.876 kg/nm)" in text
+    assert "15 % above for the E190 (4.750 against 4.135 kg/nm)" in text
     assert (
         "about 1,900 kg (A320) and 1,640 kg (E190)" in text
         and "vnav's about 200 and 100 kg" in text

@@ -31,8 +31,8 @@ FORMATS = ("png", "svg")
     "fmt",
     type=click.Choice(FORMATS),
     help=(
-        "Image format  [default: from the -o file name, .png or .svg (another name is "
-        "refused); png on standard output]"
+        "Image format  [default: the -o file name's extension, .png or .svg (another one "
+        "needs --format); png for a name without one, and on standard output]"
     ),
 )
 @plan_value_options

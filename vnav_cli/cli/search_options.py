@@ -142,7 +142,7 @@ def _one_cost_index(
 
 def search_options(command: Callable[..., Any]) -> Callable[..., Any]:
     """--altitudes, --mach, --mach-step, --steps, --min-step-nm, --step-every-nm,
-    --flight-levels."""
+    --flight-levels, --every-step-point."""
     for decorator in reversed(_SEARCH_OPTIONS):
         command = decorator(command)
     return command
@@ -207,6 +207,15 @@ _SEARCH_OPTIONS = (
         help="any: every 1,000 ft; semicircular: odd flight levels eastbound (initial track "
         "000-179), even westbound (RVSM: FL290, 310 ... 410 east, FL300 ... 400 west).",
     ),
+    click.option(
+        "--every-step-point",
+        is_flag=True,
+        help="Try a step climb at every step point from every profile (2 to 7 times the "
+        "flights): by default a profile stops stepping once its step's cost rises (clearly, or "
+        "twice in a row where the wind or temperature changes along the route), which can miss "
+        "the optimum where the wind's gain between levels changes sign along the route "
+        "(docs/optimize.md).",
+    ),
 )
 
 
@@ -218,6 +227,7 @@ def search_grid(
     min_step_nm: float,
     step_every_nm: float,
     flight_levels: str,
+    every_step_point: bool = False,
 ) -> Any:
     """The SearchGrid of the search options; UsageError for a combination that cannot be."""
     from vnav_cli.planning.limits import SEMICIRCULAR_STEP, cells_problem
@@ -246,6 +256,7 @@ def search_grid(
         min_step_nm=min_step_nm,
         step_every_nm=step_every_nm,
         flight_levels=flight_levels,
+        prune=not every_step_point,
     )
     problem = grid.problem()  # (the options above say it first, of themselves)
     if problem is not None:

@@ -699,17 +699,22 @@ def _search(
     }
     pending: dict[tuple[float, float], list[tuple[float, Outcome]]] = {c: [] for c in ready}
     step_ft = grid.step_ft or 0.0
-    # (the TOD closing's tolerance window over the route's length: _Trend.update)
+    # A clear rise stops a state only where the step's cost is U-shaped along the route: the
+    # wind and the temperature the same all along it (_Trend.update, uniform_along); else the
+    # TOD closing's window is taken as unbounded, and two rises in a row stop it.
+    clear_rises = grid.prune and uniform_along(plan)
     window_per_nm = plan.tolerance_nm / max(float(route.length_nm), 1.0)
+    if not clear_rises:
+        window_per_nm = math.inf
     # Per ready state (cell, altitude): the prefix its steps start from, the cost of its last
     # step flown, how many times in a row that cost rose, and whether it stopped stepping.
     trend: dict[tuple[tuple[float, float], float], _Trend] = {}
     # A step at a point makes a state ready only min_step_nm later: the points closer together
-    # than that do not depend on each other and could be costed as one batch; with pruning each
-    # point is a batch of its own, so that a state whose step's cost rose at one point takes no
-    # step at the next (a quarter fewer flights, for twice the batches).
+    # than that do not depend on each other and make one stage; where a clear rise stops a
+    # state, each point is a stage of its own, so that a state whose step's cost rose at one
+    # point takes no step at the next (a quarter fewer flights, for twice the batches).
     group = 1
-    if points and not grid.prune:
+    if points and not clear_rises:
         group = max(1, math.ceil(grid.min_step_nm / grid.step_every_nm - 1e-9))
     # The cells that may still step: a cell none of whose states will ever step again (each
     # stopped, or at the top of its levels, or past its top of descent) with none waiting to
@@ -836,18 +841,31 @@ def _plan_of(outcome: Outcome | None, plan: FlightPlan, ci: float) -> list[Fligh
     return [] if outcome is None else [outcome.profile.plan(plan, ci)]
 
 
-#: A state stops stepping after its step's cost rose this many step points in a row, or at the
-#: first rise that is clear of the closing's noise (CLEAR_RISE_WINDOWS).
+#: A state stops stepping after its step's cost rose this many step points in a row, or, where
+#: the wind and temperature are the same all along the route, at the first rise that is clear
+#: of the closing's noise (CLEAR_RISE_WINDOWS).
 RISES_TO_STOP = 2
 #: A rise of a step's cost is clear when it is more than this many times what the TOD closing's
 #: tolerance window (tolerance_nm, where the descent may end short of the destination) costs at
 #: the flight's mean cost per nm: the figures of two candidates may differ by up to about one
-#: window's cost for where their closing passes happened to end, not for their steps. Over every
-#: sample plan at CI 0, its own and 3,000 kg/h, with every step point tried (prune=False), a
-#: cost that rose once never fell below the lower points' again, but for two rises of 0.13 kg
-#: followed by a cost 0.01-0.02 kg lower (E190 CYUL-CYVR in a headwind, CI 3,000: a window
-#: there costs some 1.1 kg).
+#: window's cost for where their closing passes happened to end, not for their steps. In air
+#: the same all along the route the step's cost is U-shaped (the weight only falls, and the
+#: higher level gains as it falls; the cruise left to gain in only shrinks): over every sample
+#: plan at CI 0, its own and 3,000 kg/h, with every step point tried (prune=False), a cost that
+#: rose once never fell below the lower points' again, but for two rises of 0.13 kg followed by
+#: a cost 0.01-0.02 kg lower (E190 CYUL-CYVR in a headwind, CI 3,000: a window there costs some
+#: 1.1 kg). A wind whose along-track part changes along the route need not leave it U-shaped:
+#: on a route that turns back east-west-east under a westerly that grows with altitude the
+#: higher level's gain changes sign with the track, and a step's cost rises for a point, then
+#: falls for many (found by a review; uniform_along).
 CLEAR_RISE_WINDOWS = 2.0
+
+
+def uniform_along(plan: FlightPlan) -> bool:
+    """Whether a plan's wind and temperature are the same all along its route: still air or
+    an along-track component, one ISA deviation, no weather field (a wind vector's along-track
+    part changes with the track)."""
+    return not plan.wind.levels and not plan.isa_profile and plan.weather is None
 
 
 class _Trend:

@@ -41,7 +41,7 @@ def _search_text(o: Optimization) -> str:
         "no step climbs"
         if not g.step_ft
         else f"steps of {g.step_ft:,.0f} ft at least {g.min_step_nm:g} nm apart, at points "
-        f"every {g.step_every_nm:g} nm"
+        f"every {g.step_every_nm:g} nm" + ("" if g.prune else ", every point tried")
     )
     return (
         f"search: {_fl(g.low_ft)}-{_fl(g.high_ft)} on {rule}, {mach}, {steps}; "
@@ -336,6 +336,7 @@ def render_json(runs: Sequence[Optimization]) -> str:
                     "min_step_nm": g.min_step_nm,
                     "step_every_nm": g.step_every_nm,
                     "flight_levels": g.flight_levels,
+                    "every_step_point": not g.prune,
                     "flights_costed": o.n_flights,
                     "batches": o.n_batches,
                 },

@@ -455,8 +455,8 @@ def _lto_discussion(figures: dict[str, dict[float, tuple[float, float, float, fl
         vnav = (f[2000.0][0] - f[1000.0][0]) / 1000.0
         icao = (f[2000.0][3] - f[1000.0][3]) / 1000.0
         slopes.append(
-            f"{100.0 * (vnav / icao - 1.0):.0f} % above for the {aircraft} ({vnav:.2f} against "
-            f"{icao:.2f} kg/nm)"
+            f"{100.0 * (vnav / icao - 1.0):.0f} % above for the {aircraft} ({vnav:.3f} against "
+            f"{icao:.3f} kg/nm)"
         )
         fixed.append((aircraft, f[1000.0][3] - 1000.0 * icao, f[1000.0][0] - 1000.0 * vnav))
     lto = [v[1] + v[2] for f in figures.values() for v in f.values()]
