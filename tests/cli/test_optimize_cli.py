@@ -174,3 +174,14 @@ def test_a_plan_as_given_that_breaks_a_constraint_says_so() -> None:
     )  # fmt: skip
     assert code == 0, err
     assert "(left out: less than 300 ft/min of climb at the top of climb)" in out
+
+
+def test_one_batch_is_said_in_the_singular() -> None:
+    """`134 flights costed in 1 batches` read as a slip; one batch, or one flight, is singular."""
+    from vnav_cli.report.optimize import costed_text
+
+    assert costed_text(134, 1) == "134 flights costed in 1 batch"
+    assert costed_text(1, 1) == "1 flight costed in 1 batch"
+    assert costed_text(1048, 8) == "1,048 flights costed in 8 batches"
+    code, out, err = run("optimize", A320, *SMALL, "--steps", "none")
+    assert code == 0 and "flights costed in 1 batch\n" in out and "in 1 batch, " in err

@@ -73,7 +73,7 @@ def optimize(
     from vnav_cli.outputs import refuse_inputs, show, write_text
     from vnav_cli.planning.optimize import beyond_message, unflyable_message
     from vnav_cli.planning.optimize import optimize as run_search
-    from vnav_cli.report.optimize import render_csv, render_json, render_table
+    from vnav_cli.report.optimize import costed_text, render_csv, render_json, render_table
 
     if econ and fmt != "csv":
         raise click.UsageError("--econ is a csv output (--format csv)")
@@ -104,7 +104,7 @@ def optimize(
         _clear_progress()
         click.echo(
             show(
-                f"{plan.name}: {run.n_flights:,} flights costed in {run.n_batches} batches, "
+                f"{plan.name}: {costed_text(run.n_flights, run.n_batches)}, "
                 f"{time.perf_counter() - started:.2f} s"
             ),
             err=True,

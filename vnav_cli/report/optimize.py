@@ -32,6 +32,13 @@ def _left_text(op: Optimum) -> str:
     return f"{op.n_candidates:,} candidates, {n:,} left out: {parts}"
 
 
+def costed_text(n_flights: int, n_batches: int) -> str:
+    """`1,048 flights costed in 8 batches` (`1 flight`, `1 batch` in the singular)."""
+    flights = "flight" if n_flights == 1 else "flights"
+    batches = "batch" if n_batches == 1 else "batches"
+    return f"{n_flights:,} {flights} costed in {n_batches} {batches}"
+
+
 def _search_text(o: Optimization) -> str:
     g = o.grid
     rule = "semicircular levels" if g.flight_levels == "semicircular" else "every 1,000 ft"
@@ -45,7 +52,7 @@ def _search_text(o: Optimization) -> str:
     )
     return (
         f"search: {_fl(g.low_ft)}-{_fl(g.high_ft)} on {rule}, {mach}, {steps}; "
-        f"{o.n_flights:,} flights costed in {o.n_batches} batches"
+        f"{costed_text(o.n_flights, o.n_batches)}"
     )
 
 
