@@ -4,9 +4,11 @@ Every output named by a user goes through here (`cost -o`, the baseline of `chec
 results of `batch -o`), so that one rule holds for all: a regular file (or a missing one) is
 written to a temporary file beside it and renamed over it, keeping the old file's mode (or the
 umask's for a new file), so that a full disk or an interruption leaves the previous content; a
-device, FIFO or terminal (/dev/null, /dev/stdout) is written directly, never replaced; a
-symbolic link is written through (the file it leads to is replaced, the link stays); and an
-output that is one of the command's inputs is refused before anything is written.
+device, FIFO or terminal (/dev/null) is written directly, never replaced, and a name of one of
+the process's own descriptors (/dev/stdout, /dev/fd/N) through that descriptor, as the shell
+opened it (appending to a file, a pipe); a symbolic link is written through (the file it leads
+to is replaced, the link stays); and an output that is one of the command's inputs is refused
+before anything is written.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import os
 import stat
 from collections.abc import Iterable
 from pathlib import Path
+from typing import IO, Any
 
 from vnav_cli.errors import EXIT_RESULT, VnavError, one_line
 
@@ -59,12 +62,51 @@ def reason(exc: BaseException) -> str:
 
 
 def is_special(path: Path) -> bool:
-    """True when path exists and is not a regular file (a device, FIFO, socket or terminal)."""
+    """True when path exists and is not a regular file (a device, FIFO, socket or terminal),
+    or names one of this process's open descriptors (descriptor_of: /dev/stdout)."""
+    if descriptor_of(path) is not None:
+        return True
     try:
         mode = path.stat().st_mode
     except (OSError, ValueError):
         return False
     return not stat.S_ISREG(mode) and not stat.S_ISDIR(mode)
+
+
+#: The names of this process's own descriptors: /dev/fd/N and /proc/self/fd/N.
+_DESCRIPTORS = ("/dev/fd/", "/proc/self/fd/")
+_NAMED_DESCRIPTORS = {"/dev/stdin": 0, "/dev/stdout": 1, "/dev/stderr": 2}
+
+
+def descriptor_of(path: Path | str) -> int | None:
+    """The descriptor of this process that a path names (/dev/stdout: 1, /dev/fd/3: 3, or a link
+    to one of them), else None. Such an output is the stream the shell opened for the command
+    (a file it appends to, a pipe, a terminal): it is written through that descriptor, never
+    opened again (which would truncate a file appended to) nor replaced (open_direct)."""
+    name = os.path.abspath(str(path))
+    for _ in range(8):  # (a link to a link to /dev/stdout; /dev/stdout is itself one)
+        if name in _NAMED_DESCRIPTORS:
+            return _NAMED_DESCRIPTORS[name]
+        for prefix in (*_DESCRIPTORS, f"/proc/{os.getpid()}/fd/"):
+            if name.startswith(prefix) and name[len(prefix) :].isdigit():
+                return int(name[len(prefix) :])
+        if not os.path.islink(name):
+            return None
+        try:
+            target = os.readlink(name)
+        except OSError:
+            return None
+        name = os.path.abspath(os.path.join(os.path.dirname(name), target))
+    return None
+
+
+def open_direct(path: Path, mode: str, **options: Any) -> IO[Any]:
+    """A special output (is_special) opened to be written: a descriptor's name through that
+    descriptor, as the shell opened it (appending, or a pipe), else the path itself."""
+    fd = descriptor_of(path)
+    if fd is not None:
+        return os.fdopen(os.dup(fd), mode, **options)
+    return path.open(mode, **options)
 
 
 def same_file(a: Path | str, b: Path | str) -> bool:
@@ -101,7 +143,10 @@ def refuse_inputs(output: Path, inputs: Iterable[Path | str], what: str = "the o
 
 
 def through_links(path: Path) -> Path:
-    """The file a symbolic link leads to, which is written (the link stays a link), else path."""
+    """The file a symbolic link leads to, which is written (the link stays a link), else path;
+    a name of one of this process's descriptors (/dev/stdout) stays as it is (open_direct)."""
+    if descriptor_of(path) is not None:
+        return path
     return Path(os.path.realpath(path)) if os.path.islink(path) else path
 
 
@@ -153,7 +198,7 @@ def write_bytes(
     shown, path = path, through_links(path)
     try:
         if is_special(path):
-            with path.open("wb") as stream:
+            with open_direct(path, "wb") as stream:
                 stream.write(data)
             return
         tmp, fd = temporary_beside(path)

@@ -89,6 +89,54 @@ def test_a_device_output_is_written_through(tmp_path: Path, routes: Path) -> Non
 # --- outputs that are inputs ---------------------------------------------------------------------
 
 
+def _shell(command: str, folder: Path) -> subprocess.CompletedProcess[str]:
+    """A command line run by sh in folder, `vnav` the python running these tests."""
+    vnav = f"'{sys.executable}' -m vnav_cli"
+    return subprocess.run(
+        ["sh", "-c", command.replace("vnav ", vnav + " ")],
+        cwd=folder,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        "vnav cost {plan} --totals -f csv -o /dev/stdout >> log.txt",
+        "vnav batch routes.csv -q -o /dev/stdout >> log.txt",
+        "vnav optimize {plan} --mach 0.78 --altitudes FL370 --steps none -o /dev/stdout >> log.txt",
+        "vnav cost {plan} --totals -f csv -o /dev/fd/1 >> log.txt",
+        "ln -sf /dev/stdout out.csv && vnav cost {plan} --totals -o out.csv >> log.txt",
+    ],
+)
+def test_standard_output_named_as_the_output_is_written_through_its_stream(
+    tmp_path: Path, routes: Path, command: str
+) -> None:
+    """-o /dev/stdout (or /dev/fd/1, or a link to either) with standard output appended to a
+    file: the file the shell opened was replaced by the output, what it held before lost (a
+    hostile-input sweep found it); and into a pipe the command failed after its work
+    (`/dev/stdout: cannot write`, or a partial file named `pipe:[...]`). The stream is
+    written through, as the shell opened it."""
+    (tmp_path / "log.txt").write_text("KEPT LINE\n", encoding="utf-8")
+    done = _shell(command.format(plan=PLAN), tmp_path)
+    assert done.returncode == 0, done.stderr
+    log = (tmp_path / "log.txt").read_text(encoding="utf-8")
+    assert log.startswith("KEPT LINE\n") and len(log.splitlines()) > 2, log
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".")) == []
+    piped = _shell(command.format(plan=PLAN).replace(">> log.txt", "| cat"), tmp_path)
+    assert piped.returncode == 0, piped.stderr
+    assert len(piped.stdout.splitlines()) > 1 and "Error" not in piped.stderr
+
+
+def test_a_descriptor_not_open_is_a_one_line_error(tmp_path: Path) -> None:
+    done = _shell(f"vnav cost {PLAN} -o /dev/fd/9", tmp_path)
+    assert done.returncode == 1 and "Traceback" not in done.stderr
+    assert done.stderr.strip() == "Error: /dev/fd/9: cannot write: Bad file descriptor"
+
+
 def test_an_output_that_is_an_input_is_refused_untouched(tmp_path: Path, routes: Path) -> None:
     plan = tmp_path / "plan.yaml"
     plan.write_bytes(PLAN.read_bytes())

@@ -18,11 +18,11 @@ import os
 import re
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from pathlib import Path
-from typing import Any, NoReturn, TextIO
+from typing import Any, NoReturn, TextIO, cast
 
 from vnav_cli.batch.output import Tally, format_rows, header_text
 from vnav_cli.batch.routes import BatchError, BatchWriteError
-from vnav_cli.outputs import is_special, publish, reason, show
+from vnav_cli.outputs import is_special, open_direct, publish, reason, show
 
 PARTIAL_SUFFIX = ".partial"
 INPUTS_SUFFIX = ".inputs"
@@ -97,7 +97,7 @@ class PartialFile:
 
     def _open_direct(self) -> TextIO:
         try:
-            stream = self.target.open("w", encoding="utf-8", newline="")
+            stream = cast(TextIO, open_direct(self.target, "w", encoding="utf-8", newline=""))
             stream.write(header_text(self.names, self.fmt))
         except OSError as exc:
             raise BatchWriteError(f"{show(self.target)}: cannot write: {reason(exc)}") from None
