@@ -30,7 +30,7 @@ def error_line(err: str) -> str:
     lines = [
         line
         for line in err.splitlines()
-        if line and not line.startswith(("Usage: ", "Try ")) and "flights costed" not in line
+        if line and not line.startswith(("Usage: ", "Try ")) and " costed in " not in line
     ]
     assert len(lines) == 1, err
     assert lines[0].startswith("Error: "), err

@@ -232,9 +232,31 @@ def test_the_optimum_costs_no_more_than_the_sample_plan_as_given(name: str) -> N
     if own.reason is not None:  # the plan as given breaks a constraint (a climb too slow)
         assert own.reason == REASON_TOC, name
         return
+    if op.given_reason is not None:  # or a limit of the grid's cells: the short A333 flights
+        # cruise at FL270-FL300, below the crossover of M0.80, at an IAS
+        assert op.given_reason == REASON_IAS, name
+        assert (op.best is None) == all(v is None for v in op.econ.values())
+        return
     assert op.best is not None and op.best_result is not None
     assert op.saving_kg is not None and op.saving_kg >= -1e-9
     assert op.best_result.totals.cost_kg == pytest.approx(op.best.cost_kg(plan.cost_index_kg_h))
+
+
+def test_the_plan_as_given_is_held_to_the_limits_of_the_grids_cells() -> None:
+    """The plan as given is a candidate only within the limits every cell is held to: a
+    review found `best FL270 M0.8 (the plan as given)` for the short A333 flight, which flies
+    300 kt IAS there (below the crossover), and an E190 plan at FL250 M0.82 (above VMO) chosen
+    over a grid that left every cell out, where one cell more made it an error."""
+    plan, pdb, route = flight(PLANS / "a333-cyul-cyyz-2.yaml")
+    (op,) = optimize(plan, pdb, route, SearchGrid(low_ft=20000.0, high_ft=30000.0), [0.0]).optima
+    assert op.given_reason == REASON_IAS
+    assert op.best is not None and op.best.profile != given_profile(plan)
+    plan, pdb, route = flight(
+        PLANS / "e190-cyul-cyvr-4.yaml", ("cruise_altitude_ft", "25000"), ("cruise_mach", "0.82")
+    )
+    grid = SearchGrid(low_ft=41000.0, high_ft=41000.0, machs=(0.82,), step_ft=None)
+    (op,) = optimize(plan, pdb, route, grid, [0.0]).optima
+    assert op.given_reason == REASON_VMO and op.best is None
 
 
 def test_constraints_on_every_profile_flown() -> None:
