@@ -185,3 +185,23 @@ def test_one_batch_is_said_in_the_singular() -> None:
     assert costed_text(1048, 8) == "1,048 flights costed in 8 batches"
     code, out, err = run("optimize", A320, *SMALL, "--steps", "none")
     assert code == 0 and "flights costed in 1 batch\n" in out and "in 1 batch, " in err
+
+
+def test_of_several_plans_a_bad_one_is_reported_and_the_others_optimised(tmp_path: Path) -> None:
+    """A plan that cannot be optimised (an unknown airport, a route too short for the grid)
+    among several stopped the run after the plans before it had been searched, and printed
+    nothing of them (found by a hostile-input sweep); as vnav cost does, each such plan is
+    reported on its own line, the others optimised, and the exit status is 2."""
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("origin: CYUL\ndestination: XXXX\naircraft: E190\nweight_kg: 45000\n")
+    e190 = ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml"
+    code, out, err = run("optimize", e190, bad, A320, *SMALL, "--steps", "none", "-f", "csv")
+    assert code == 2
+    rows = list(csv.DictReader(io.StringIO(out)))
+    assert [r["name"] for r in rows] == [
+        "E190 CYUL-CYVR flight 4",
+        "A320 LFPG-LEMD warm, step climb",
+    ]
+    assert f"Error: {bad}:2: destination: unknown airport 'XXXX'" in err
+    assert err.rstrip().endswith("1 of 3 plans could not be optimised")
+    assert "Traceback" not in err

@@ -58,6 +58,8 @@ def optimize(
     ISA deviation, wind) stays as given. Prints the best profile, the plan as given and what
     the optimum saves, the candidates left out and why, and the ECON table: the best cost at
     each initial altitude and Mach. With several --ci values, how the optimum moves with it.
+    Of several plans, each one that cannot be optimised is reported on its own line and the
+    others are optimised; the exit status is then 2.
 
     \b
     Examples:
@@ -67,9 +69,9 @@ def optimize(
       vnav optimize plan.yaml --ci 1800 --steps none -o best.yaml && vnav cost best.yaml
     """
     from vnav_cli.cli.plan_options import plan_source, plan_specs
-    from vnav_cli.cli.stdout import emit
+    from vnav_cli.cli.stdout import emit, failing
     from vnav_cli.costing import load_flight, named
-    from vnav_cli.errors import VnavError
+    from vnav_cli.errors import VnavError, one_line
     from vnav_cli.outputs import refuse_inputs, show, write_text
     from vnav_cli.planning.optimize import beyond_message, unflyable_message
     from vnav_cli.planning.optimize import optimize as run_search
@@ -87,8 +89,8 @@ def optimize(
         raise click.UsageError(
             "-o writes one best profile: give one plan and at most one --ci value"
         )
-    runs = []
-    for spec in specs:
+
+    def optimized(spec: Any) -> Any:
         source_text, source = plan_source(spec)
         plan, pdb, route = load_flight(source_text, source, spec.overrides)
         cis = [plan.cost_index_kg_h] if cost_indexes is None else cost_indexes
@@ -111,7 +113,22 @@ def optimize(
         )
         if (unflyable := unflyable_message(run, pdb)) is not None:
             raise VnavError(f"{source}: {unflyable}")
-        runs.append(run)
+        return run
+
+    # Of several plans, one that cannot be optimised is reported on its own line and the others
+    # are optimised (as vnav cost does): the exit status is then its error's.
+    runs = []
+    failed: list[VnavError] = []
+    for spec in specs:
+        try:
+            runs.append(optimized(spec))
+        except VnavError as exc:
+            if len(specs) == 1:
+                raise
+            _clear_progress()
+            failing(exc.exit_code)
+            click.echo(f"Error: {one_line(str(exc))}", err=True)
+            failed.append(exc)
     if best_output is not None:
         _write_best(runs[0], None if to_stdout else best_output, write_text, emit)
         if to_stdout:
@@ -123,6 +140,9 @@ def optimize(
     else:
         text = render_table(runs)
     emit(text)
+    if failed:
+        click.echo(f"{len(failed)} of {len(specs)} plans could not be optimised", err=True)
+        raise SystemExit(max(exc.exit_code for exc in failed))
 
 
 def _write_best(run: Any, output: Path | None, write_text: Any, emit: Any) -> None:
