@@ -205,3 +205,21 @@ def test_of_several_plans_a_bad_one_is_reported_and_the_others_optimised(tmp_pat
     assert f"Error: {bad}:2: destination: unknown airport 'XXXX'" in err
     assert err.rstrip().endswith("1 of 3 plans could not be optimised")
     assert "Traceback" not in err
+
+
+def test_the_optimums_warnings_are_in_the_table_and_the_csv() -> None:
+    """The optimum's engine warnings (a trip fuel above the tank capacity here: the route flown
+    there and back and there again) were only in the JSON (found by a hostile-input sweep)."""
+    e190 = ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml"
+    args = ["--mach", "0.78-0.79", "--altitudes", "FL370-FL390", "--steps", "none"]
+    args += ["--set", "via=[CYWG, CYUL, CYWG]"]
+    code, out, err = run("optimize", e190, *args)
+    assert code == 0, err
+    lines = out.splitlines()
+    at = next(i for i, line in enumerate(lines) if line.startswith("CI 0 kg/h: best "))
+    assert lines[at + 1].startswith("  warning: the trip fuel ")
+    assert "above the aircraft's tank capacity 12680 kg" in lines[at + 1]
+    code, out, err = run("optimize", e190, *args, "-f", "csv")
+    (row,) = csv.DictReader(io.StringIO(out))
+    assert "above the aircraft's tank capacity 12680 kg" in row["warnings"]
+    assert row["error"] == "" and row["left_out"] == "0"

@@ -86,6 +86,7 @@ def render_table(runs: Sequence[Optimization]) -> str:
                 f"CI {ci:g} kg/h: best {op.best.profile.label()}{own}: fuel {t.fuel_kg:.1f} kg, "
                 f"time {t.time_min:.2f} min, cost {t.cost_kg:.1f} kg"
             )
+            out.extend(f"  warning: {one_line(w)}" for w in op.best_result.warnings)
             if isinstance(op.given, VnavError):
                 out.append(f"  as given ({given.label()}): cannot be flown: {op.given}")
             else:
@@ -189,6 +190,7 @@ SUMMARY_COLUMNS = (
     "candidates",
     "left_out",
     "error",
+    "warnings",
 )
 ECON_COLUMNS = (
     "name",
@@ -241,8 +243,8 @@ def render_csv(runs: Sequence[Optimization], econ: bool = False) -> str:
 
 def _summary_row(name: str, aircraft: str, op: Optimum) -> list[Any]:
     n_left = sum(op.left_out.values())
-    if op.best is None or op.best_result is None:
-        return [name, aircraft, op.cost_index_kg_h, *[""] * 11, op.n_candidates, n_left]
+    if op.best is None or op.best_result is None:  # (the optimum's ten columns empty)
+        return [name, aircraft, op.cost_index_kg_h, *[""] * 10, op.n_candidates, n_left, "", ""]
     p, t = op.best.profile, op.best_result.totals
     given: list[Any] = ["", "", ""]
     error = ""
@@ -267,6 +269,7 @@ def _summary_row(name: str, aircraft: str, op: Optimum) -> list[Any]:
         op.n_candidates,
         n_left,
         error,
+        "; ".join(op.best_result.warnings),
     ]
 
 
