@@ -123,3 +123,28 @@ def test_routes_optimised_together_give_the_rows_each_gives_alone(tmp_path: Path
     assert [r["status"] for r in rows] == ["ok", "ok", "ok", "error", "ok", "ok", "ok", "error"]
     assert any(r["best_step_climbs"] for r in rows)  # the steps are searched too
     assert together == alone
+
+
+def test_a_route_outside_the_fields_times_is_its_own_error_row_not_the_pdbs(tmp_path: Path) -> None:
+    """A route departing outside the weather field's times: every candidate was left out as
+    `the PDB cannot fly it`, the field's message inside, its location twice (found by a
+    hostile-input sweep); it is the error a plain batch gives, before any candidate."""
+    field = Path(__file__).resolve().parents[2] / "flightplans" / "weather"
+    nc = field / "jet-2026-12-15-era5-layout.nc"
+    routes = tmp_path / "dep.csv"
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg,departure_time\n"
+        "CYUL,CYVR,E190,45000,2026-12-15T10:00:00Z\n"
+        "CYUL,CYVR,E190,45000,2030-12-15T10:00:00Z\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "out.csv"
+    code, _, err = run(
+        "batch", routes, "--weather", nc, "--optimize", "--mach", "0.78-0.80", "-q", "-o", out
+    )
+    assert code == 1, err
+    ok, bad = csv.DictReader(io.StringIO(out.read_text(encoding="utf-8")))
+    assert ok["status"] == "ok" and bad["status"] == "error"
+    assert bad["error"].startswith(f"{routes}:3: weather: ") or bad["error"].startswith("dep.csv:3")
+    assert "the flight leaves the field's times: 2030-12-15T10:00Z is outside" in bad["error"]
+    assert "the PDB cannot fly it" not in bad["error"] and bad["error"].count(":3: ") == 1

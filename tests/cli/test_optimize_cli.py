@@ -223,3 +223,17 @@ def test_the_optimums_warnings_are_in_the_table_and_the_csv() -> None:
     (row,) = csv.DictReader(io.StringIO(out))
     assert "above the aircraft's tank capacity 12680 kg" in row["warnings"]
     assert row["error"] == "" and row["left_out"] == "0"
+
+
+def test_a_weather_file_that_is_not_there_is_the_plans_error(tmp_path: Path) -> None:
+    """The plan's field missing: the optimizer said no candidate could be flown, 122 left out
+    as `the PDB cannot fly it` (found by a hostile-input sweep); it is the plan's weather
+    error, as vnav cost gives it, before any flight is costed."""
+    plan = tmp_path / "field.yaml"
+    source = ROOT / "flightplans" / "e190-cyul-cyvr-field.yaml"
+    plan.write_text(source.read_text(encoding="utf-8"), encoding="utf-8")
+    code, out, err = run("optimize", plan, "--mach", "0.78-0.8")
+    assert code == 2 and out == ""
+    assert err.startswith(f"Error: {plan}:13: weather: "), err
+    assert "cannot read the weather file (No such file or directory)" in err
+    assert "costed" not in err and len(err.splitlines()) == 1

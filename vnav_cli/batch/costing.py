@@ -326,7 +326,12 @@ def _optimized(
 ) -> list[Any]:
     """The optimisations of (plan, PDB, route) items at their cost index (or the one given),
     all searched in lockstep, so that a chunk's candidates are costed in few batches."""
-    from vnav_cli.planning.optimize import beyond_message, optimize_many, unflyable_message
+    from vnav_cli.planning.optimize import (
+        beyond_message,
+        field_problem,
+        optimize_many,
+        unflyable_message,
+    )
 
     # A route whose aircraft cannot fly the grid at all is an error before any flight is
     # costed, and one none of whose candidates could be flown after: both named as
@@ -335,8 +340,9 @@ def _optimized(
     searches, where = [], []
     for plan, pdb, route in items:
         beyond = beyond_message(grid, pdb, float(route.track_deg([0.0])[0]))
-        out.append(None if beyond is None else VnavError(beyond))
-        if beyond is None:
+        problem = VnavError(beyond) if beyond is not None else field_problem(plan, route)
+        out.append(problem)
+        if problem is None:
             ci = plan.cost_index_kg_h if cost_index_kg_h is None else cost_index_kg_h
             searches.append((plan, pdb, route, [ci]))
             where.append(len(out) - 1)

@@ -73,7 +73,7 @@ def optimize(
     from vnav_cli.costing import load_flight, named
     from vnav_cli.errors import VnavError, one_line
     from vnav_cli.outputs import refuse_inputs, show, write_text
-    from vnav_cli.planning.optimize import beyond_message, unflyable_message
+    from vnav_cli.planning.optimize import beyond_message, field_problem, unflyable_message
     from vnav_cli.planning.optimize import optimize as run_search
     from vnav_cli.report.optimize import costed_text, render_csv, render_json, render_table
 
@@ -98,6 +98,8 @@ def optimize(
         track_deg = float(route.track_deg([0.0])[0])
         if (beyond := beyond_message(grid, pdb, track_deg)) is not None:
             raise VnavError(f"{source}: {beyond}")
+        if (problem := field_problem(plan, route)) is not None:
+            raise named(problem, source, spec.overrides)
         started = time.perf_counter()
         try:
             run = run_search(plan, pdb, route, grid, cis, _progress(plan.name))

@@ -490,6 +490,18 @@ def option_text(what: str, grid: SearchGrid) -> str:
     return f"--mach {low}" + ("" if high == low else f"-{high}")
 
 
+def field_problem(plan: FlightPlan, route: Any) -> VnavError | None:
+    """What keeps a plan through a weather field from being flown at all, whatever the
+    profile (its file, the field's area or levels, the departure outside its times), as the
+    plan's own error; None: nothing (or no field). Said before the search, so that it is not
+    every candidate's `the PDB cannot fly it`."""
+    if getattr(plan, "weather", None) is None:
+        return None
+    from vnav_cli.weather.along import uncovered_errors
+
+    return uncovered_errors([plan], [route]).get(0)
+
+
 def beyond_message(grid: SearchGrid, pdb: Any, track_deg: float) -> str | None:
     """The error when the aircraft cannot fly any candidate of the grid (beyond_aircraft),
     naming the options: `--altitudes FL450-FL500: every altitude is above ...: no candidate

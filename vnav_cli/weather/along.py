@@ -296,8 +296,8 @@ def cost_through_fields(cost: CostFn, plans: Sequence[Any], routes: Sequence[Any
     """Cost plans with `cost(plans, routes)`; a plan through a field that its route leaves
     (its area or levels), that departs outside its times or lands after them gets the error."""
     outcome: list[Any] = [None] * len(plans)
-    for i, exc in _uncovered(plans, routes).items():
-        outcome[i] = _in_plan(exc, plans[i])
+    for i, exc in uncovered_errors(plans, routes).items():
+        outcome[i] = exc
     todo = [i for i, o in enumerate(outcome) if o is None]
     results = cost([plans[i] for i in todo], [routes[i] for i in todo]) if todo else []
     fields: dict[Any, WeatherField] = {}  # (read_field looks at the file at every call)
@@ -314,6 +314,13 @@ def cost_through_fields(cost: CostFn, plans: Sequence[Any], routes: Sequence[Any
                 result = _in_plan(WeatherError(problem), plan)
         outcome[i] = result
     return outcome
+
+
+def uncovered_errors(plans: Sequence[Any], routes: Sequence[Any]) -> dict[int, VnavError]:
+    """The error of each plan through a field that its file cannot give, or that leaves the
+    field's area or levels, or departs outside its times, as the plan's own (`FILE:LINE:
+    weather: ...`), by position; plans without a field have none."""
+    return {i: _in_plan(exc, plans[i]) for i, exc in _uncovered(plans, routes).items()}
 
 
 def _uncovered(plans: Sequence[Any], routes: Sequence[Any]) -> dict[int, VnavError]:
