@@ -237,3 +237,24 @@ def test_a_weather_file_that_is_not_there_is_the_plans_error(tmp_path: Path) -> 
     assert err.startswith(f"Error: {plan}:13: weather: "), err
     assert "cannot read the weather file (No such file or directory)" in err
     assert "costed" not in err and len(err.splitlines()) == 1
+
+
+def test_a_track_near_the_semicircles_boundary_is_shown_on_its_side() -> None:
+    """A track of 179.97 deg printed as `180 deg (eastbound)` (found by a hostile-input sweep):
+    a whole degree that would cross into the other semicircle is shown to two decimals."""
+    from vnav_cli.report.optimize import _track_text
+
+    assert _track_text(53.2) == "053" and _track_text(179.4) == "179"
+    assert _track_text(179.97) == "179.97" and _track_text(359.98) == "359.98"
+    assert _track_text(180.0) == "180" and _track_text(0.2) == "000"
+    assert _track_text(-0.3) == "359.70"
+
+
+def test_o_dash_with_a_format_given_is_refused() -> None:
+    """`-f csv -o -` printed the best profile's YAML, not CSV, without a word (found by a
+    hostile-input sweep): -o - replaces the report, so a --format given is refused."""
+    code, out, err = run("optimize", A320, *SMALL, "-f", "csv", "-o", "-")
+    assert code == 2 and out == ""
+    assert (
+        "-o - writes the best profile (YAML) instead of the report: it takes no --format csv" in err
+    )

@@ -82,6 +82,13 @@ def optimize(
     grid = search_grid(**search)
     specs = plan_specs(plans, aircraft, weight_kg, sets)
     to_stdout = best_output is not None and str(best_output) == "-"
+    ctx = click.get_current_context()
+    if to_stdout and ctx.get_parameter_source("fmt") == click.core.ParameterSource.COMMANDLINE:
+        # (-o - prints the best profile's YAML instead of the report: a format would be lost)
+        raise click.UsageError(
+            f"-o - writes the best profile (YAML) instead of the report: it takes no --format "
+            f"{fmt}; give -o FILE to have both"
+        )
     if best_output is not None and not to_stdout:
         refuse_inputs(best_output, plans, "the output (-o)")
     n_ci = 1 if cost_indexes is None else len(cost_indexes)

@@ -56,6 +56,17 @@ def _search_text(o: Optimization) -> str:
     )
 
 
+def _track_text(track_deg: float) -> str:
+    """`053`; to two decimals where a whole degree would cross into the other semicircle of
+    the semicircular rule (179.97 is eastbound, `180` would read westbound: `179.97`)."""
+    from vnav_cli.planning.optimize import eastbound
+
+    whole = round(track_deg % 360.0) % 360
+    if eastbound(float(whole)) != eastbound(track_deg):
+        return f"{track_deg % 360.0:06.2f}"
+    return f"{whole:03d}"
+
+
 def _direction(o: Optimization) -> str:
     from vnav_cli.planning.optimize import eastbound
 
@@ -70,7 +81,7 @@ def render_table(runs: Sequence[Optimization]) -> str:
         plan = o.plan
         out.append(
             f"{one_line(plan.name)} ({plan.aircraft}): {o.length_nm:.1f} nm, initial track "
-            f"{o.track_deg:03.0f} deg ({_direction(o)}), weight {plan.weight_kg:.0f} kg"
+            f"{_track_text(o.track_deg)} deg ({_direction(o)}), weight {plan.weight_kg:.0f} kg"
         )
         out.append(_search_text(o))
         given = given_profile(o.plan)
