@@ -148,3 +148,22 @@ def test_a_route_outside_the_fields_times_is_its_own_error_row_not_the_pdbs(tmp_
     assert bad["error"].startswith(f"{routes}:3: weather: ") or bad["error"].startswith("dep.csv:3")
     assert "the flight leaves the field's times: 2030-12-15T10:00Z is outside" in bad["error"]
     assert "the PDB cannot fly it" not in bad["error"] and bad["error"].count(":3: ") == 1
+
+
+def test_a_fuel_plans_route_shows_the_weight_its_trip_was_optimised_at(tmp_path: Path) -> None:
+    """A route that gives zfw_kg is optimised as its trip, at the weight at 2,000 ft its fuel
+    plan finds; its weight_kg cell was left empty (found by a hostile-input sweep)."""
+    from vnav_cli.costing import load_flight
+    from vnav_cli.planning.optimize import SearchGrid, optimize
+
+    routes = tmp_path / "zfw.csv"
+    routes.write_text("origin,destination,aircraft,zfw_kg\nLFPG,LEMD,A320,60000\n")
+    out = tmp_path / "out.csv"
+    code, _, err = run("batch", routes, "--optimize", "--mach", "0.78-0.8", "-q", "-o", out)
+    assert code == 0, err
+    (row,) = csv.DictReader(io.StringIO(out.read_text(encoding="utf-8")))
+    text = "aircraft: A320\norigin: LFPG\ndestination: LEMD\nzfw_kg: 60000\n"
+    plan, pdb, route = load_flight(text, "zfw.yaml", [])
+    run_ = optimize(plan, pdb, route, SearchGrid(machs=(0.78, 0.79, 0.8)), [0.0])
+    assert float(row["weight_kg"]) == round(run_.plan.weight_kg, 1) > 60000.0
+    assert row["zfw_kg"] == "60000"

@@ -217,8 +217,9 @@ def _input_keys(columns: tuple[str, ...]) -> tuple[tuple[str, ...], dict[str, No
 def _used(inputs: dict[str, Any], plan: Any, outcome: Any = None) -> dict[str, Any]:
     """The input cells, each empty USED cell filled with the plan value the flight flew (the
     template's or the aircraft's default); a value the route gave stays as it gave it. A fuel
-    plan's weight_kg is the weight at 2,000 ft it found; a flight through a weather field has
-    no isa_dev_c of its own (the field's temperatures are flown)."""
+    plan's weight_kg is the weight at 2,000 ft it found (for the plan as given: an optimisation
+    is of the trip at that weight); a flight through a weather field has no isa_dev_c of its
+    own (the field's temperatures are flown)."""
     out = dict(inputs)
     for column, attribute in USED:
         if out.get(column) is not None:
@@ -227,6 +228,8 @@ def _used(inputs: dict[str, Any], plan: Any, outcome: Any = None) -> dict[str, A
         if column == "weight_kg" and getattr(plan, "zfw_kg", None) is not None:
             fp = getattr(outcome, "fuel_plan", None)
             value = None if fp is None else round(fp.tow_kg - fp.takeoff_kg, 1)
+            if fp is None and hasattr(outcome, "optima"):  # an optimisation: of its trip plan,
+                value = round(outcome.plan.weight_kg, 1)  # at the weight its fuel plan found
         elif column == "isa_dev_c" and getattr(plan, "weather", None) is not None:
             value = None
         elif column == "isa_dev_c" and plan.isa_profile:
