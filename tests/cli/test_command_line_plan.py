@@ -136,3 +136,21 @@ def test_set_from_the_environment_is_one_key_value_a_line() -> None:
     assert got["name"] == "Montreal - Vancouver"
     code, out, _ = run("cost", str(E190), "--format", "json", "--set", "cruise_mach=0.79")
     assert code == 0 and got["totals"] == flight(out)["totals"]
+
+
+def test_a_place_given_as_a_mapping_on_the_command_line() -> None:
+    """`vnav cost CYUL "{lat: 45.6, lon: -75.0}"` failed with `the flight's name: malformed
+    YAML` (found by a hostile-input sweep): the name made of the two places is quoted."""
+    code, out, err = run(
+        "cost", "CYUL", "{lat: 45.6, lon: -75.0}", "--aircraft", "E190", "--weight-kg", "45000",
+        "-f", "json",
+    )  # fmt: skip
+    assert code == 0, err
+    (flight,) = json.loads(out)
+    assert flight["name"] == "CYUL-{lat: 45.6, lon: -75.0}"
+    assert 50.0 < flight["totals"]["distance_nm"] < 70.0
+    code, _, err = run(
+        "optimize", "CYUL", "{lat: 45.6, lon: -75.0}", "--aircraft", "E190", "--weight-kg",
+        "45000", "--altitudes", "FL100-FL200", "--steps", "none",
+    )  # fmt: skip
+    assert "malformed YAML" not in err

@@ -6,6 +6,7 @@ without a plan file; on plan files the same options override the files' values.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -91,7 +92,9 @@ def plan_specs(
             Override("destination", destination, f"DESTINATION {destination}"),
         ]
         if not any(o.key == "name" for o in overrides):
-            ends.append(Override("name", f"{origin}-{destination}", "the flight's name"))
+            # (quoted: an override's value is YAML, and a place may be `{lat: ..., lon: ...}`)
+            name = json.dumps(f"{origin}-{destination}")
+            ends.append(Override("name", name, "the flight's name"))
         overrides = [*ends, *overrides]
     _refuse_twice(overrides)
     if _airports(args):
