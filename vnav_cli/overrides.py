@@ -57,9 +57,9 @@ def _value_node(override: Override, line: int, rules: Rules) -> Node:
         message = str(exc).removeprefix(f"{one_line(override.label)}:1:")
         raise FlightPlanError(one_line(f"{override.label}:{message}")) from None
     if node is None:
-        raise FlightPlanError(
-            one_line(f"{override.label}: {override.key}: no value; give KEY=VALUE")
-        )
+        # (--set KEY= names the form; --weight-kg '' and the like, their own option)
+        form = "KEY=VALUE" if override.label.startswith("--set ") else "a value"
+        raise FlightPlanError(one_line(f"{override.label}: {override.key}: no value; give {form}"))
     return _relined(node, line)
 
 

@@ -154,3 +154,15 @@ def test_a_place_given_as_a_mapping_on_the_command_line() -> None:
         "45000", "--altitudes", "FL100-FL200", "--steps", "none",
     )  # fmt: skip
     assert "malformed YAML" not in err
+
+
+def test_a_blank_option_value_is_named_quoted_and_asked_for_as_a_value() -> None:
+    """`--weight-kg ''` said `--weight-kg : weight_kg: no value; give KEY=VALUE`, the form of
+    --set (found by a hostile-input sweep)."""
+    plan = str(Path(__file__).resolve().parents[2] / "flightplans" / "a320-lfpg-lemd-steps.yaml")
+    code, _, err = run("cost", plan, "--weight-kg", "")
+    assert code == 2 and err.strip() == "Error: --weight-kg '': weight_kg: no value; give a value"
+    code, _, err = run("cost", plan, "--set", "weight_kg=")
+    assert (
+        code == 2 and err.strip() == "Error: --set weight_kg=: weight_kg: no value; give KEY=VALUE"
+    )

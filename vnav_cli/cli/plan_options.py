@@ -82,9 +82,9 @@ def plan_specs(
 
     overrides = [parse_set(pair) for pair in sets]
     if aircraft is not None:
-        overrides.insert(0, Override("aircraft", aircraft, f"--aircraft {aircraft}"))
+        overrides.insert(0, Override("aircraft", aircraft, f"--aircraft {_shown(aircraft)}"))
     if weight_kg is not None:
-        overrides.insert(0, Override("weight_kg", weight_kg, f"--weight-kg {weight_kg}"))
+        overrides.insert(0, Override("weight_kg", weight_kg, f"--weight-kg {_shown(weight_kg)}"))
     if _airports(args):
         origin, destination = args
         ends = [
@@ -100,6 +100,11 @@ def plan_specs(
     if _airports(args):
         return [PlanSpec(None, tuple(overrides))]
     return [PlanSpec(spec, tuple(overrides)) for spec in args]
+
+
+def _shown(value: str) -> str:
+    """An option's value as a message names it: quoted when blank (`--weight-kg ''`)."""
+    return value if value.strip() else repr(value)
 
 
 def _refuse_twice(overrides: list[Any]) -> None:
