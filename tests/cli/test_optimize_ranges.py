@@ -336,3 +336,12 @@ def test_a_plan_as_given_that_fails_keeps_the_advice_when_the_grid_left_out_the_
     line = error_line(err)
     assert "11 Mach above VMO at this altitude (VMO 320 kt)" in line, line
     assert line.endswith("; widen --altitudes or --mach"), line
+
+
+def test_an_altitude_far_too_large_is_not_shown_as_the_floats_digits() -> None:
+    """`--altitudes 99999999999999999999999` said `99999999999999991611392 ft is outside`
+    (found by a hostile-input sweep)."""
+    from vnav_cli.planning.limits import altitude_problem
+
+    assert altitude_problem(1e23) == "1e+23 ft is outside 3,000..60,000 ft"
+    assert altitude_problem(61000.0) == "61000 ft is outside 3,000..60,000 ft"

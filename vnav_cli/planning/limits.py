@@ -32,10 +32,16 @@ SEMICIRCULAR_STEP = (
 def altitude_problem(altitude_ft: float) -> str | None:
     low, high = ALTITUDE_LIMITS_FT
     if not low <= altitude_ft <= high:  # (NaN too)
-        return f"{altitude_ft:.0f} ft is outside {low:,.0f}..{high:,.0f} ft"
+        return f"{_feet_text(altitude_ft)} ft is outside {low:,.0f}..{high:,.0f} ft"
     if altitude_ft % 1000.0:
         return f"{altitude_ft:.0f} ft is not a multiple of 1,000 ft"
     return None
+
+
+def _feet_text(altitude_ft: float) -> str:
+    """An altitude as a message shows it: `61000`; one too large for its digits to mean
+    anything in 3 significant ones (`1e+23`, not the float's 99999999999999991611392)."""
+    return f"{altitude_ft:.0f}" if abs(altitude_ft) < 1e9 else f"{altitude_ft:.3g}"
 
 
 def mach_problem(mach: float) -> str | None:
