@@ -744,8 +744,10 @@ def _search(
     for k in range(0, len(points), group):
         candidates: list[Profile] = []
         origins: list[tuple[float, _Trend]] = []
+        # (a cell that steps at one point of a stage has states waiting after it: not done)
+        done: set[tuple[float, float]] = set()
+        stepped: set[tuple[float, float]] = set()
         for at_nm in points[k : k + group]:
-            done: list[tuple[float, float]] = []
             for cell, states in live.items():
                 waiting = []
                 for last_nm, o in pending[cell]:
@@ -767,12 +769,13 @@ def _search(
                         goes_on = goes_on or at_nm < o.tod_nm - _EPS_NM  # (before its TOC)
                         continue
                     goes_on = True
+                    stepped.add(cell)
                     candidates.append(o.profile.with_step(at_nm, a + step_ft))
                     origins.append((at_nm, t))
                 if not goes_on:
-                    done.append(cell)
-            for cell in done:
-                del live[cell]
+                    done.add(cell)
+        for cell in done - stepped:
+            del live[cell]
         if candidates:
             later = points[k + group : k + group + 1]
 
