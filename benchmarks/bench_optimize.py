@@ -26,7 +26,8 @@ from dataclasses import replace
 from pathlib import Path
 
 from vnav_cli.plan import read_plan
-from vnav_cli.planning.optimize import SearchGrid, optimize
+from vnav_cli.planning.candidates import SearchGrid
+from vnav_cli.planning.optimize import optimize
 from vnav_cli.route import build_route
 
 ROOT = Path(__file__).resolve().parents[1]

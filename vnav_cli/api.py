@@ -40,8 +40,9 @@ from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import FlightPlanError, VnavError
 from vnav_cli.plan import PLAN_YAML, FlightPlan, plan_from_mapping
 from vnav_cli.plan import read_plan_text as _read_plan_text
+from vnav_cli.planning.candidates import SearchGrid
 from vnav_cli.planning.limits import cost_index_problem
-from vnav_cli.planning.optimize import Optimization, SearchGrid, unflyable_advice
+from vnav_cli.planning.results import Optimization, unflyable_advice
 from vnav_cli.route import Route
 
 __all__ = ["Flight", "Optimization", "SearchGrid", "cost", "cost_many", "flight", "optimize"]

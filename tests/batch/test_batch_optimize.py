@@ -154,7 +154,8 @@ def test_a_fuel_plans_route_shows_the_weight_its_trip_was_optimised_at(tmp_path:
     """A route that gives zfw_kg is optimised as its trip, at the weight at 2,000 ft its fuel
     plan finds; its weight_kg cell was left empty (found by a hostile-input sweep)."""
     from vnav_cli.costing import load_flight
-    from vnav_cli.planning.optimize import SearchGrid, optimize
+    from vnav_cli.planning.candidates import SearchGrid
+    from vnav_cli.planning.optimize import optimize
 
     routes = tmp_path / "zfw.csv"
     routes.write_text("origin,destination,aircraft,zfw_kg\nLFPG,LEMD,A320,60000\n")

@@ -156,7 +156,8 @@ def test_a_range_partly_above_the_aircraft_is_searched_up_to_its_limit() -> None
 
 def test_the_python_search_of_a_grid_beyond_the_aircraft_has_no_optimum() -> None:
     from vnav_cli.costing import load_flight
-    from vnav_cli.planning.optimize import SearchGrid, optimize
+    from vnav_cli.planning.candidates import SearchGrid
+    from vnav_cli.planning.optimize import optimize
 
     plan, pdb, route = load_flight(E190.read_text(encoding="utf-8"), str(E190), ())
     grid = SearchGrid(low_ft=45000.0, high_ft=47000.0, machs=(0.78,), step_ft=None)

@@ -16,8 +16,7 @@ from vnav_cli.costing import cost_plan_text, load_flight
 from vnav_cli.engine.api import cost_many
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.overrides import Override
-from vnav_cli.planning.optimize import (
-    CLEAR_RISE_WINDOWS,
+from vnav_cli.planning.candidates import (
     REASON_IAS,
     REASON_LEVEL,
     REASON_MAX_ALTITUDE,
@@ -34,10 +33,10 @@ from vnav_cli.planning.optimize import (
     judge,
     levels_ft,
     may_step,
-    optimize,
     semicircular,
     step_points_nm,
 )
+from vnav_cli.planning.optimize import CLEAR_RISE_WINDOWS, optimize
 
 ROOT = Path(__file__).resolve().parents[2]
 PLANS = ROOT / "flightplans"

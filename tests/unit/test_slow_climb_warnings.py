@@ -8,7 +8,7 @@ from pathlib import Path
 
 from vnav_cli.costing import cost_plan_text
 from vnav_cli.overrides import Override
-from vnav_cli.planning.optimize import REASON_TOC, Profile, judge
+from vnav_cli.planning.candidates import REASON_TOC, Profile, judge
 
 ROOT = Path(__file__).resolve().parents[2]
 A333 = ROOT / "flightplans" / "a333-klax-kmsp-5.yaml"  # climbs slowly near FL300 as it is

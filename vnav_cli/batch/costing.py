@@ -329,12 +329,8 @@ def _optimized(
 ) -> list[Any]:
     """The optimisations of (plan, PDB, route) items at their cost index (or the one given),
     all searched in lockstep, so that a chunk's candidates are costed in few batches."""
-    from vnav_cli.planning.optimize import (
-        beyond_message,
-        field_problem,
-        optimize_many,
-        unflyable_message,
-    )
+    from vnav_cli.planning.optimize import optimize_many
+    from vnav_cli.planning.results import beyond_message, field_problem, unflyable_message
 
     # A route whose aircraft cannot fly the grid at all is an error before any flight is
     # costed, and one none of whose candidates could be flown after: both named as

@@ -73,8 +73,8 @@ def optimize(
     from vnav_cli.costing import load_flight, named
     from vnav_cli.errors import VnavError, one_line
     from vnav_cli.outputs import refuse_inputs, show, write_text
-    from vnav_cli.planning.optimize import beyond_message, field_problem, unflyable_message
     from vnav_cli.planning.optimize import optimize as run_search
+    from vnav_cli.planning.results import beyond_message, field_problem, unflyable_message
     from vnav_cli.report.optimize import costed_text, render_csv, render_json, render_table
 
     if econ and fmt != "csv":

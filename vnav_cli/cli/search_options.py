@@ -230,8 +230,8 @@ def search_grid(
     every_step_point: bool = False,
 ) -> Any:
     """The SearchGrid of the search options; UsageError for a combination that cannot be."""
+    from vnav_cli.planning.candidates import SearchGrid, mach_range
     from vnav_cli.planning.limits import SEMICIRCULAR_STEP, cells_problem
-    from vnav_cli.planning.optimize import SearchGrid, mach_range
 
     step_ft = None if steps == "none" else float(steps)
     if flight_levels == "semicircular" and step_ft == 1000.0:

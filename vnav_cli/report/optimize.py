@@ -12,7 +12,8 @@ from collections.abc import Sequence
 from typing import Any
 
 from vnav_cli.errors import VnavError, one_line
-from vnav_cli.planning.optimize import Optimization, Optimum, Outcome, Profile, given_profile
+from vnav_cli.planning.candidates import Outcome, Profile, given_profile
+from vnav_cli.planning.results import Optimization, Optimum
 
 
 def _fl(altitude_ft: float) -> str:
@@ -59,7 +60,7 @@ def _search_text(o: Optimization) -> str:
 def _track_text(track_deg: float) -> str:
     """`053`; to two decimals where a whole degree would cross into the other semicircle of
     the semicircular rule (179.97 is eastbound, `180` would read westbound: `179.97`)."""
-    from vnav_cli.planning.optimize import eastbound
+    from vnav_cli.planning.candidates import eastbound
 
     whole = round(track_deg % 360.0) % 360
     if eastbound(float(whole)) != eastbound(track_deg):
@@ -68,7 +69,7 @@ def _track_text(track_deg: float) -> str:
 
 
 def _direction(o: Optimization) -> str:
-    from vnav_cli.planning.optimize import eastbound
+    from vnav_cli.planning.candidates import eastbound
 
     return "eastbound" if eastbound(o.track_deg) else "westbound"
 
@@ -385,7 +386,7 @@ BATCH_FIELDS = (
 
 def batch_dict(run: Optimization) -> dict[str, Any]:
     """The BATCH_FIELDS of a one-cost-index optimisation; VnavError when nothing can be flown."""
-    from vnav_cli.planning.optimize import unflyable_message
+    from vnav_cli.planning.results import unflyable_message
 
     (op,) = run.optima
     if op.best is None or op.best_result is None:
