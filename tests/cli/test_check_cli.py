@@ -231,3 +231,44 @@ def test_update_with_some_plans_left_off_is_refused_before_writing(folder: Path)
     assert f"--update would drop 1 plan of {baseline} whose file is there but not given" in err
     assert A320.name in err
     assert baseline.read_bytes() == before
+
+
+@pytest.mark.parametrize(
+    "flaw",
+    ["a key given twice", "a figure mistyped", "cut short", "as JSON, a key given twice"],
+)
+def test_update_over_a_baseline_that_cannot_be_read_drops_no_plan_it_names(
+    folder: Path, flaw: str
+) -> None:
+    """A baseline with a flaw (a key given twice, a figure that is text, a file cut short) was
+    read as empty by --update, which then wrote the plans given alone, dropping every other
+    plan it held without a word (found by a hostile-input review). The plans its text names
+    whose files are there are now kept as a readable baseline's are: refused before writing;
+    given them all, it is rewritten afresh."""
+    baseline = folder / "baseline.yml"
+    text = baseline.read_text(encoding="utf-8")
+    if flaw.startswith("as JSON"):
+        baseline = folder / "baseline.json"
+        assert (
+            run("check", *sorted(folder.glob("*.yaml")), "--baseline", baseline, "--update")[0] == 0
+        )
+        text = baseline.read_text(encoding="utf-8")
+        text = text.replace('"cost_kg": ', '"cost_kg": 1, "cost_kg": ', 1)
+    elif flaw == "a key given twice":
+        text = re.sub(r"^( +)cost_kg: ", r"\1cost_kg: 1\n\1cost_kg: ", text, count=1, flags=re.M)
+    elif flaw == "a figure mistyped":
+        text = re.sub(r"(fuel_kg: )[0-9.]+", r"\1 12,345.6x", text, count=1)
+    else:
+        text = text[: len(text) // 2]
+    baseline.write_text(text, encoding="utf-8")
+    before = baseline.read_bytes()
+    code, _, err = run("check", folder / E190.name, "--baseline", baseline, "--update")
+    assert code == 2 and "Traceback" not in err, err
+    assert f"--update would drop 1 plan of {baseline} whose file is there but not given" in err
+    assert A320.name in err and "it cannot be read" in err
+    assert baseline.read_bytes() == before
+    code, out, err = run(
+        "check", *sorted(folder.glob("*.yaml")), "--baseline", baseline, "--update"
+    )
+    assert code == 0 and "written, 2 plans" in out, err
+    assert check(folder, baseline=baseline.name)[0] == 0

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import re
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -126,11 +129,12 @@ def check(
     current = {key: entry_of(cost_plan_text(*plan_text(spec))) for key, spec in keys.items()}
     n = f"{len(current)} plan{'s' if len(current) != 1 else ''}"
     if update:
+        unreadable: BaselineError | None = None
         try:
             before = read_baseline(baseline_path)
-        except BaselineError:
-            before = {}  # absent or not valid: written afresh
-        _refuse_dropping_plans_that_are_there(before, current, keys, baseline_path)
+        except BaselineError as exc:
+            before, unreadable = {}, exc  # absent or not valid: written afresh
+        _refuse_dropping_plans_that_are_there(before, current, keys, baseline_path, unreadable)
         differences = compare(before, current, rtol) if before else []
         write_baseline(baseline_path, current)
         if differences:
@@ -180,25 +184,65 @@ def check(
 
 
 def _refuse_dropping_plans_that_are_there(
-    before: dict[str, Any], current: dict[str, Any], given: dict[str, str], baseline: Path
+    before: dict[str, Any],
+    current: dict[str, Any],
+    given: dict[str, str],
+    baseline: Path,
+    unreadable: Exception | None = None,
 ) -> None:
     """--update rewrites the baseline from the plans given: a plan of the baseline that is not
     given is dropped, as it should be when its file was deleted. One whose file is still there
     (beside a plan given, or the baseline) was most likely left off the command line (`vnav
-    check one.yaml --update` dropped every other plan): refused, naming them, before writing."""
+    check one.yaml --update` dropped every other plan): refused, naming them, before writing.
+
+    A baseline that is there but cannot be read (`unreadable`: a key given twice, a figure
+    mistyped, a file cut short) is rewritten afresh; its plans are then the plan files there
+    whose names its text holds, so that a flaw in it does not drop the plans it keeps."""
     folders = {Path(spec).parent for spec in given.values()} | {baseline.parent}
+    names: Iterable[str] = before
+    if unreadable is not None and os.path.lexists(baseline):
+        names = _named_in(baseline, folders)
     there = sorted(
         name
-        for name in before
+        for name in names
         if name not in current and any((f / name).is_file() for f in folders)
     )
     if there:
         shown = ", ".join(there[:5]) + (f" and {len(there) - 5} more" if len(there) > 5 else "")
+        why = ""
+        if unreadable is not None:
+            why = f" (it cannot be read, {unreadable}; these are the plans its text names)"
         raise click.UsageError(
             f"--update would drop {len(there)} plan{'s' if len(there) != 1 else ''} of "
-            f"{baseline} whose file is there but not given ({shown}): give every plan (e.g. "
-            f"{baseline.parent / '*.yaml'}), or move a plan's file away to drop it"
+            f"{baseline} whose file is there but not given ({shown}){why}: give every plan "
+            f"(e.g. {baseline.parent / '*.yaml'}), or move a plan's file away to drop it"
         )
+
+
+def _named_in(baseline: Path, folders: Iterable[Path]) -> list[str]:
+    """The names of the plan files (*.yaml, *.yml, *.json) in these folders that the text of a
+    baseline holds as a key: `name:` or `"name":` (nothing when it cannot be read at all)."""
+    from vnav_cli.baseline import MAX_BASELINE_BYTES
+
+    try:
+        with baseline.open("rb") as stream:
+            text = stream.read(MAX_BASELINE_BYTES).decode("utf-8", "replace")
+    except OSError:
+        return []
+    out = set()
+    for folder in folders:
+        try:
+            files = [p.name for p in folder.iterdir() if p.suffix.lower() in _PLAN_SUFFIXES]
+        except OSError:
+            continue
+        for name in files:
+            key = re.escape(name)
+            if re.search(rf"""(^|[\s{{,])["']?{key}["']?\s*:""", text, re.M):
+                out.add(name)
+    return sorted(out)
+
+
+_PLAN_SUFFIXES = (".yaml", ".yml", ".json")
 
 
 # How a difference reads once --update has written the new figures.
