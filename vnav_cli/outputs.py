@@ -201,16 +201,23 @@ def write_bytes(
             with open_direct(path, "wb") as stream:
                 stream.write(data)
             return
-        tmp, fd = temporary_beside(path)
-        try:
-            with os.fdopen(fd, "wb") as stream:
-                stream.write(data)
-                stream.flush()
-                os.fsync(stream.fileno())
-            publish(tmp, path)
-        except BaseException:
-            with contextlib.suppress(OSError):
-                os.unlink(tmp)
-            raise
+        write_whole(path, data)
     except OSError as exc:
         raise error(f"{show(shown)}: {what}: {reason(exc)}") from None
+
+
+def write_whole(path: Path, data: bytes) -> None:
+    """Write bytes to a regular file whole or not at all: into a new file beside it, renamed
+    over it once written (OSError as it comes: a full disk, a file size limit, ...; the old
+    content, if any, is then intact)."""
+    tmp, fd = temporary_beside(path)
+    try:
+        with os.fdopen(fd, "wb") as stream:
+            stream.write(data)
+            stream.flush()
+            os.fsync(stream.fileno())
+        publish(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise

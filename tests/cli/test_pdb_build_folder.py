@@ -260,3 +260,35 @@ def test_a_folder_named_after_the_type_or_no_type_may_be_built_into() -> None:
         refuse_misnamed_folders({"A320": Path("pdbs") / name}, known)  # no error
     with pytest.raises(BuildRefusedError, match="E190 is another aircraft type's"):
         refuse_misnamed_folders({"A320": Path("pdbs") / "E190"}, known)
+
+
+@pytest.mark.needs_extra("model")
+def test_only_that_cannot_write_leaves_the_pdb_whole(tmp_path: Path) -> None:
+    """--only fuel-planning wrote holding.csv and aircraft.yaml in place: a write cut short (a
+    full disk, a file size limit, a Ctrl-C) left aircraft.yaml cut at 2,048 bytes, a PDB that no
+    command could read any more (found by a hostile-input review). Each file is now written
+    whole or not at all, and the error names the folder: exit 1, every file as it was."""
+    import os
+    import resource
+    import subprocess
+    import sys
+
+    folder = tmp_path / "A320"
+    shutil.copytree(ROOT / "pdb" / "A320", folder)
+    before = snapshot(folder)
+    assert len(before["aircraft.yaml"]) > 2048  # (the limit below cuts it)
+
+    def limited() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (2048, 2048))
+
+    command = [sys.executable, "-m", "vnav_cli", "pdb", "build", "--aircraft", "A320", "-o",
+               str(folder), "--only", "fuel-planning", "--jobs", "1"]  # fmt: skip
+    done = subprocess.run(
+        command, capture_output=True, text=True, preexec_fn=limited, cwd=tmp_path,
+        env={**os.environ, "VNAV_CACHE_DIR": "off"},
+    )  # fmt: skip
+    assert done.returncode == 1, (done.stdout, done.stderr)
+    assert "Traceback" not in done.stderr and done.stderr.count("\n") == 1, done.stderr
+    assert f"{folder}: cannot write the fuel-planning figures: " in done.stderr
+    assert snapshot(folder) == before  # (and no temporary file left beside them)
+    assert run("pdb", "check", str(folder))[0] == 0

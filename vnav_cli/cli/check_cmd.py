@@ -203,9 +203,7 @@ def _refuse_dropping_plans_that_are_there(
     if unreadable is not None and os.path.lexists(baseline):
         names = _named_in(baseline, folders)
     there = sorted(
-        name
-        for name in names
-        if name not in current and any((f / name).is_file() for f in folders)
+        name for name in names if name not in current and any((f / name).is_file() for f in folders)
     )
     if there:
         shown = ", ".join(there[:5]) + (f" and {len(there) - 5} more" if len(there) > 5 else "")

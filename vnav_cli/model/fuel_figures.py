@@ -283,6 +283,7 @@ def write_fuel_planning(folder: Any, model: phy.AircraftModel, compress: bool) -
     and holding.csv (gzipped when `compress`); the seven tables are not touched."""
     from pathlib import Path
 
+    from vnav_cli.outputs import OutputError, reason, show, write_whole
     from vnav_cli.pdb.aircraft import _YAML_RULES, AIRCRAFT_FILE
     from vnav_cli.pdb.compressed import write_table_file
     from vnav_cli.pdb.format import aircraft_yaml_text, encode_table, read_aircraft_yaml
@@ -295,8 +296,16 @@ def write_fuel_planning(folder: Any, model: phy.AircraftModel, compress: bool) -
     doc = plain(root) if root is not None else {}
     new = add_fuel_planning(doc, model)
     holding = holding_table(model, _holding_weights(model))
-    write_table_file(folder, "holding", encode_table(holding, compress), compress)
-    file.write_text(aircraft_yaml_text(new), encoding="utf-8")
+    text = aircraft_yaml_text(new)
+    # (each file whole or not at all: a full disk or a Ctrl-C leaves the PDB as it was, or
+    # with its new holding table and its aircraft.yaml as it was, both valid)
+    try:
+        write_table_file(folder, "holding", encode_table(holding, compress), compress)
+        write_whole(file, text.encode("utf-8"))
+    except OSError as exc:
+        raise OutputError(
+            f"{show(folder)}: cannot write the fuel-planning figures: {reason(exc)}"
+        ) from None
 
 
 def _holding_weights(model: phy.AircraftModel) -> tuple[float, ...]:

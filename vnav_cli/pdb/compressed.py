@@ -12,6 +12,7 @@ import zlib
 from pathlib import Path
 
 from vnav_cli.errors import encoding_hint
+from vnav_cli.outputs import write_whole
 from vnav_cli.pdb.aircraft import own_file
 
 PLAIN_SUFFIX = ".csv"
@@ -81,6 +82,6 @@ def write_table_file(folder: Path, name: str, data: bytes, compressed: bool) -> 
     plain = folder / f"{name}{PLAIN_SUFFIX}"
     packed = folder / f"{name}{GZIP_SUFFIX}"
     target, other = (packed, plain) if compressed else (plain, packed)
-    target.write_bytes(data)
+    write_whole(target, data)  # (whole or not at all: a PDB written into keeps its table)
     other.unlink(missing_ok=True)
     return target

@@ -11,6 +11,7 @@ import numpy as np
 import yaml
 
 from vnav_cli.errors import PdbError
+from vnav_cli.outputs import write_whole
 from vnav_cli.pdb.aircraft import (  # noqa: F401 - the format's public names, kept here
     _LIMIT_KEYS,
     _TOP_KEYS,
@@ -247,7 +248,7 @@ def write_encoded_pdb(
     path.mkdir(parents=True, exist_ok=True)
     # format first, then the documented keys in their documented order, then any others.
     text = aircraft_yaml_text(aircraft_yaml)
-    (path / AIRCRAFT_FILE).write_text(text, encoding="utf-8")
+    write_whole(path / AIRCRAFT_FILE, text.encode("utf-8"))
     for name in files:
         write_table_file(path, name, files[name], compressed)
 
