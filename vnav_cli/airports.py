@@ -1,8 +1,9 @@
 """`vnav airports QUERY`: airports of airportsdata by code, name or city.
 
 A query that is an airport's ICAO or IATA code finds that airport first; otherwise every word of
-the query must begin a word of the airport's name or city (case and accents ignored): airports
-of the city named first, then those with an IATA code (those of scheduled flights).
+the query must begin a word of the airport's name or city (case, accents and punctuation
+ignored): airports of the city named first, then those with an IATA code (those of scheduled
+flights).
 """
 
 from __future__ import annotations
@@ -30,10 +31,23 @@ class Airport:
     elevation_ft: float
 
 
+#: Letters that are not a base letter and an accent in Unicode (NFKD leaves them whole), as
+#: they are written without their stroke or ligature: `Tromsø` matches `tromso`, `Łódź` `lodz`.
+_PLAIN_LETTERS = str.maketrans(
+    {"ø": "o", "Ø": "O", "ł": "l", "Ł": "L", "đ": "d", "Đ": "D", "ð": "d", "Ð": "D", "ħ": "h",
+     "Ħ": "H", "ı": "i", "æ": "ae", "Æ": "AE", "œ": "oe", "Œ": "OE", "þ": "th", "Þ": "TH"}
+)  # fmt: skip
+
+
 def _folded(text: str) -> str:
-    """Text without case or accents: `Zürich` matches `zurich`."""
-    decomposed = unicodedata.normalize("NFKD", text)
+    """Text without case or accents: `Zürich` matches `zurich`, `Tromsø` `tromso`."""
+    decomposed = unicodedata.normalize("NFKD", text.translate(_PLAIN_LETTERS))
     return "".join(c for c in decomposed if not unicodedata.combining(c)).casefold()
+
+
+def _words(text: str) -> list[str]:
+    """The words of a name, a city or a query, folded: `Paris-Orly` is `paris` and `orly`."""
+    return _WORD.findall(_folded(text))
 
 
 def _airport(entry: dict[str, Any]) -> Airport:
@@ -53,7 +67,8 @@ def search_airports(query: str, limit: int) -> list[Airport]:
     """The airports a query finds (codes first, then name or city matches), at most limit."""
     from vnav_cli.route import all_airports
 
-    words = _folded(query).split()
+    # (split as names are: a word of the query holding `-`, `.` or `'` matched no name)
+    words = _words(query)
     if not words or len(query) > MAX_QUERY_CHARS:
         raise VnavError(
             f"airports: give a code, a name or a city of up to {MAX_QUERY_CHARS} characters, "
@@ -68,12 +83,13 @@ def search_airports(query: str, limit: int) -> list[Airport]:
     for entry in entries.values():
         if entry["icao"] in seen:
             continue
-        tokens = _WORD.findall(_folded(f"{entry.get('name', '')} {entry.get('city', '')}"))
+        tokens = _words(f"{entry.get('name', '')} {entry.get('city', '')}")
         if all(any(t.startswith(word) for t in tokens) for word in words):
             matches.append(entry)
     wanted = " ".join(words)
     # the city itself first (`paris`: the airports of Paris), then those with an IATA code
     matches.sort(
-        key=lambda e: (_folded(str(e.get("city") or "")) != wanted, not e.get("iata"), e["icao"])
-    )
+        key=lambda e: (" ".join(_words(str(e.get("city") or ""))) != wanted, not e.get("iata"),
+                       e["icao"])
+    )  # fmt: skip
     return [_airport(e) for e in (exact + matches)[:limit]]

@@ -66,8 +66,14 @@ def test_airportsdata_range_is_pinned() -> None:
 
 @pytest.mark.parametrize(
     ("query", "first"),
-    [("LFPG", "LFPG"), ("cdg", "LFPG"), ("zürich", "LSZH"), ("los angeles", "KLAX")],
-)
+    [
+        ("LFPG", "LFPG"), ("cdg", "LFPG"), ("zürich", "LSZH"), ("los angeles", "KLAX"),
+        # a name as it is printed, punctuation and all, and letters with a stroke or a ligature
+        # written plain (each found nothing: a hostile-input review)
+        ("Paris-Orly", "LFPO"), ("Paris-Orly Airport", "LFPO"), ("Wilkes-Barre", "KWBW"),
+        ("tromso", "ENTC"), ("Tromsø", "ENTC"), ("lodz", "EPLL"), ("Łódź", "EPLL"),
+    ],
+)  # fmt: skip
 def test_airports_by_code_name_or_city(query: str, first: str) -> None:
     code, out, _ = run("airports", *query.split())
     assert code == 0

@@ -23,7 +23,8 @@ def airports(query: tuple[str, ...], limit: int, fmt: str) -> None:
     """Find airports by ICAO or IATA code, name or city (from airportsdata).
 
     A code finds its airport first; otherwise every word must be in the name or the city
-    (case and accents ignored). Exit status 1 when nothing is found.
+    (case, accents and punctuation ignored: paris-orly, tromso). Exit status 1 when nothing
+    is found.
 
     \b
     Examples:
