@@ -394,12 +394,17 @@ def _numbers(
             raise fail(f"{where}.{figure}", "expected a finite number")
         # Every figure is a fuel, a time, a cost (fuel plus cost index, at least 0, times time)
         # or a distance along the route: none can be below 0.
-        if x < 0:
-            allowed = f"allowed: a finite number of at least 0 ({_WHAT[figure]})"
-            raise fail(f"{where}.{figure}", f"{x!r} is below 0; {allowed}")
+        if not 0 <= x <= MAX_FIGURE:
+            allowed = f"allowed: a number from 0 to {MAX_FIGURE:,.0f} ({_WHAT[figure]})"
+            what = f"{x!r} is below 0" if x < 0 else f"{float(x):.3g} is above {MAX_FIGURE:,.0f}"
+            raise fail(f"{where}.{figure}", f"{what}; {allowed}")
     return MappingProxyType({f: float(value[f]) + 0.0 for f in figures})
 
 
+#: The largest figure a baseline holds: a thousand times any flight's fuel (kg), time (min), cost
+#: (kg, at the highest cost index) or distance (nm). A baseline edited to 1e300 was read, and
+#: its 300-digit figure printed as the baseline's (found by a hostile-input review).
+MAX_FIGURE = 1e9
 #: What each figure is, for messages.
 _WHAT: Mapping[str, str] = MappingProxyType(
     {"fuel_kg": "a fuel in kg", "time_min": "a time in minutes", "cost_kg": "a cost in kg",

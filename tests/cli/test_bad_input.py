@@ -170,9 +170,9 @@ BASELINE_CASES: dict[str, tuple[int | None, str]] = {
     "unknown-phase-no-hint.yml": (16, "phases[8].phase: unknown phase 'holding' (the phases: "),
     "absurd-negative-fuel.yml": (
         8,
-        "phases[0].fuel_kg: -249.86 is below 0; allowed: a finite number of at least 0 (a fuel",
+        "phases[0].fuel_kg: -249.86 is below 0; allowed: a number from 0 to 1,000,000,000 (a fuel",
     ),
-    "absurd-negative-time.yml": (21, "totals.time_min: -274.152 is below 0; allowed: a finite"),
+    "absurd-negative-time.yml": (21, "totals.time_min: -274.152 is below 0; allowed: a number"),
     "absurd-negative-distance.yml": (12, "phases[4].distance_nm: -1711.51 is below 0; allowed"),
 }
 # Route files for `vnav batch FILE`: (line, reason) of the one-line error, or, for a file whose

@@ -151,13 +151,17 @@ YAML_LINES = {
         ("phases/0/time_min", -7.0, "a time in minutes"),
         ("phases/0/cost_kg", -8.0, "a cost in kg"),
         ("phases/0/distance_nm", -1e-9, "a distance in nm"),
+        ("totals/fuel_kg", 1e300, "a fuel in kg"),
+        ("phases/0/time_min", 1.5e9, "a time in minutes"),
     ],
 )
 @pytest.mark.parametrize("suffix", [".yml", ".json"])
-def test_a_negative_figure_is_refused(
+def test_a_negative_or_absurd_figure_is_refused(
     tmp_path: Path, figure: str, value: float, what: str, suffix: str
 ) -> None:
-    """Every figure is a fuel, time, cost or distance: none below 0 (it was compared as one)."""
+    """Every figure is a fuel, time, cost or distance: none below 0 (it was compared as one),
+    none above a billion (1e300 was read, and printed as a 300-digit baseline figure: found by
+    a hostile-input review)."""
     doc = edited(lambda d: _set(d, f"{P}/{figure}", value))
     path = tmp_path / f"baseline{suffix}"
     path.write_text(json.dumps(doc) if suffix == ".json" else yaml.safe_dump(doc))
@@ -170,7 +174,8 @@ def test_a_negative_figure_is_refused(
     )
     line = lines[figure.split("/")[-1]]
     place = f"{path}:{line}" if suffix == ".yml" else f"{path}"
-    message = f"{value!r} is below 0; allowed: a finite number of at least 0 ({what})"
+    said = f"{value!r} is below 0" if value < 0 else f"{value:.3g} is above 1,000,000,000"
+    message = f"{said}; allowed: a number from 0 to 1,000,000,000 ({what})"
     assert (code, out, err) == (2, "", f"Error: {place}: {where}: {message}{REWRITE}\n")
 
 
