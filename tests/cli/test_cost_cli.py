@@ -279,3 +279,14 @@ def test_every_command_has_help() -> None:
         code, out, _ = run(*args, "--help")
         assert code == 0 and "Usage" in out, args
         assert "Example" in out, args
+
+
+def test_the_two_landing_weights_of_a_fuel_plan_say_where_they_are() -> None:
+    """The totals' landing weight is at 2,000 ft, where they end; a fuel plan's LW at touchdown,
+    after the approach fuel: the table printed both as 'landing weight' and 'LW', 109 kg apart,
+    with no word of which is which (found by a hostile-input review)."""
+    code, out, _ = run("cost", str(ROOT / "flightplans" / "a320-lfpg-lemd-fuel-plan.yaml"))
+    assert code == 0
+    head = out.splitlines()[0]
+    assert re.search(r", landing weight \d+ kg \(at 2,000 ft\), TOC ", head), head
+    assert re.search(r"\+ approach \d+ kg", out) and re.search(r", LW \d+ kg, ", out)

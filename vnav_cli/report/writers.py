@@ -256,7 +256,8 @@ def summary_line(r: FlightResult, windy: bool = False) -> str:
         f"{shown(co2_kg(t.fuel_kg), 'fuel_kg')} kg, time {shown(t.time_min, 'time_min')} min, "
         f"cost {shown(t.cost_kg, 'fuel_kg')} kg (CI "
         f"{r.cost_index_kg_h:g} kg/h), distance {shown(t.distance_nm, 'distance_nm')} nm, "
-        f"landing weight {shown(t.landing_weight_kg, 'weight_kg')} kg, "
+        # (the totals' weight at 2,000 ft before landing; a fuel plan's LW is at touchdown)
+        f"landing weight {shown(t.landing_weight_kg, 'weight_kg')} kg (at 2,000 ft), "
         f"TOC {shown(t.toc_nm, 'distance_nm')} nm, TOD {shown(t.tod_nm, 'distance_nm')} nm"
     )
     if windy:
