@@ -314,7 +314,12 @@ def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
 #: How a YAML baseline is read (vnav_cli/safe_yaml.py): a duplicate plan key is refused, so that
 #: a tampered first copy cannot hide behind a good second one.
 _YAML_RULES = Rules(
-    BaselineError, "a baseline", syntax="not valid YAML", max_nodes=2_000_000, max_items=100_000
+    BaselineError,
+    "a baseline",
+    syntax="not valid YAML",
+    max_nodes=2_000_000,
+    max_items=100_000,
+    key_example="fuel_kg, or a plan's file name",
 )
 
 
@@ -344,7 +349,8 @@ def _entries(doc: Any, path: Path, lines: Mapping[str, int] | None) -> dict[str,
         raise fail("format", f"expected {FORMAT}", at="format" if "format" in doc else "")
     unknown = sorted(map(str, set(doc) - {"format", "plans"}))
     if unknown:
-        raise fail(f"{unknown}", "unknown keys", at=unknown[0])
+        what = "unknown key" if len(unknown) == 1 else "unknown keys"
+        raise fail(", ".join(unknown), f"{what}; a baseline holds format and plans", at=unknown[0])
     if "plans" not in doc:
         raise fail("plans", "missing: expected a mapping of plan file names to figures", at="")
     plans = doc["plans"]

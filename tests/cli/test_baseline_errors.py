@@ -79,7 +79,9 @@ def test_the_valid_document_is_read(tmp_path: Path, suffix: str) -> None:
     [
         ([VALID], "(top)", "expected a mapping with format: vnav-baseline/1 and plans:"),
         (edited(lambda d: _drop(d, "format")), "format", "expected vnav-baseline/1"),
-        (edited(lambda d: _set(d, "extra", 1)), "['extra']", "unknown keys"),
+        # (the key as written, and what a baseline holds: it said "['extra']: unknown keys")
+        (edited(lambda d: _set(d, "extra", 1)), "extra",
+         "unknown key; a baseline holds format and plans"),
         (edited(lambda d: _drop(d, "plans")), "plans",
          "missing: expected a mapping of plan file names to figures"),
         (edited(lambda d: _set(d, P, 3)), "plans.p.yaml",
@@ -124,7 +126,7 @@ def test_a_baseline_of_the_wrong_shape_names_the_place(
 YAML_LINES = {
     "(top)": 1,
     "format": 1,  # missing: the document's first line
-    "['extra']": 1,
+    "extra": 1,
     "plans": 1,  # missing: the document's first line
     "plans.p.yaml": 3,
     "plans.p.yaml.aircraft": 4,

@@ -272,3 +272,9 @@ def test_update_over_a_baseline_that_cannot_be_read_drops_no_plan_it_names(
     )
     assert code == 0 and "written, 2 plans" in out, err
     assert check(folder, baseline=baseline.name)[0] == 0
+
+
+def test_a_device_given_as_a_plan_is_called_a_device(folder: Path) -> None:
+    """`vnav check /dev/null` was refused as '/dev/null (a pipe)' (a hostile-input review)."""
+    code, _, err = run("check", "/dev/null", "--baseline", folder / "baseline.yml")
+    assert code == 2 and "/dev/null (a device): check reads plan files" in err

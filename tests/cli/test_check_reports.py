@@ -97,8 +97,24 @@ def test_report_formats_are_not_for_update(moved: tuple[list[Path], Path]) -> No
 def test_output_is_for_a_report(moved: tuple[list[Path], Path], tmp_path: Path) -> None:
     plans, baseline = moved
     code, _, err = run("check", *plans, "--baseline", baseline, "-o", tmp_path / "r.txt")
-    assert code == 2 and "-o writes a --format json or junit report" in err
+    assert code == 2 and "-o writes a JSON or JUnit report: give --format json or junit" in err
     assert not (tmp_path / "r.txt").exists()
+
+
+def test_output_takes_the_report_its_name_says(
+    moved: tuple[list[Path], Path], tmp_path: Path
+) -> None:
+    """-o r.json without --format was refused ('-o writes a --format json or junit report'),
+    while vnav cost -o takes the format from the name (found by a hostile-input review)."""
+    plans, baseline = moved
+    for name, start in (("r.json", "{"), ("r.xml", "<?xml")):
+        code, _, err = run("check", *plans, "--baseline", baseline, "-o", tmp_path / name)
+        assert code == 1 and "Traceback" not in err, err  # (the figures moved)
+        assert (tmp_path / name).read_text(encoding="utf-8").startswith(start)
+    code, _, err = run(
+        "check", *plans, "--baseline", baseline, "--update", "-o", tmp_path / "u.json"
+    )
+    assert code == 2 and "--update writes the baseline" in err
 
 
 def test_junit_of_a_plan_whose_file_name_holds_a_control_character_is_well_formed(

@@ -452,3 +452,15 @@ def test_info_shows_a_pdb_s_own_text_with_control_characters_escaped(tmp_path: P
     assert "\x1b" not in out
     for key in ("description", "source", "license"):
         assert f"x\\x1b[31m{key}\\x1b[0m\\ny" in out, out
+
+
+def test_a_file_given_as_a_pdb_folder_is_called_a_file(tmp_path: Path) -> None:
+    """`pdb build -o FILE` said 'exists and is not an empty folder', `pdb info FILE` 'no such
+    PDB folder' (found by a hostile-input review): each now says it is not a folder."""
+    file = tmp_path / "notes.txt"
+    file.write_text("mine\n", encoding="utf-8")
+    code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(file))
+    assert (code, out, err) == (2, "", f"Error: {file}: not a folder; give a folder for the PDB\n")
+    code, out, err = run("pdb", "info", str(file))
+    assert (code, out) == (2, "") and err == f"Error: {file}: not a folder (a PDB is a folder)\n"
+    assert file.read_text(encoding="utf-8") == "mine\n"

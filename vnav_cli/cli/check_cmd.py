@@ -14,7 +14,7 @@ from vnav_cli.baseline import ABS_FLOOR, DECIMALS, DEFAULT_RTOL_PCT, SUFFIXES, D
 from vnav_cli.cli.completion import complete_plan
 from vnav_cli.cli.numbers import DecimalRange
 from vnav_cli.cli.paths import FilePath
-from vnav_cli.cli.stdout import output_file, stdout_if_dash
+from vnav_cli.cli.stdout import output_file, output_format, stdout_if_dash
 
 
 def _baseline_path(ctx: click.Context, param: click.Parameter, value: Path) -> Path:
@@ -60,7 +60,8 @@ def _baseline_path(ctx: click.Context, param: click.Parameter, value: Path) -> P
     "--output",
     type=FilePath(dir_okay=False, path_type=Path),
     callback=stdout_if_dash,
-    help="Write the report to this file instead of standard output (`-`: standard output).",
+    help="Write the JSON or JUnit report to this file instead of standard output (`-`: "
+    "standard output); a name ending in .json or .xml picks the --format.",
 )
 def check(
     plans: tuple[str, ...],
@@ -102,12 +103,18 @@ def check(
     from vnav_cli.outputs import refuse_inputs, same_file
     from vnav_cli.plan import is_piped
 
+    if output is not None:
+        # (the report the file's name says, as vnav cost -o picks it: r.json, report.xml)
+        ctx = click.get_current_context()
+        fmt = output_format(ctx, fmt, output, {".json": "json", ".xml": "junit"})
+        if fmt == "table":
+            raise click.UsageError(
+                "-o writes a JSON or JUnit report: give --format json or junit, or a file name "
+                "ending in .json or .xml"
+            )
+        refuse_inputs(output, (*plans, baseline_path), "the report (-o)")
     if update and fmt != "table":
         raise click.UsageError("--format json|junit reports a check; --update writes the baseline")
-    if output is not None:
-        if fmt == "table":
-            raise click.UsageError("-o writes a --format json or junit report")
-        refuse_inputs(output, (*plans, baseline_path), "the report (-o)")
     if update:
         check_replaceable(baseline_path)  # before any work: never a plan or another file
     keys: dict[str, str] = {}
@@ -115,7 +122,7 @@ def check(
         if spec != "-" and same_file(spec, baseline_path):
             continue  # flightplans/*.y*ml may match the baseline itself
         if spec == "-" or is_piped(spec):  # /dev/fd/63 would be keyed "63", another run "62"
-            what = "standard input" if spec == "-" else f"{one_line(spec)} (a pipe)"
+            what = "standard input" if spec == "-" else f"{one_line(spec)} ({_kind(spec)})"
             raise click.UsageError(
                 f"{what}: check reads plan files, as a baseline keys plans by file name; "
                 "save the plan to a file"
@@ -215,6 +222,17 @@ def _refuse_dropping_plans_that_are_there(
             f"{baseline} whose file is there but not given ({shown}){why}: give every plan "
             f"(e.g. {baseline.parent / '*.yaml'}), or move a plan's file away to drop it"
         )
+
+
+def _kind(path: str) -> str:
+    """What a plan argument that is no plan file is: a pipe (`<(gen)`) or a device (/dev/null)."""
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return "a pipe"
+    return "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "a pipe"
 
 
 def _named_in(baseline: Path, folders: Iterable[Path]) -> list[str]:

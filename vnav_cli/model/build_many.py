@@ -229,8 +229,8 @@ TABLES = len(TABLE_SPECS)
 def refuse_existing(out_dirs: Iterable[Path]) -> None:
     """BuildRefusedError when a folder to build into exists and is not empty: a build never
     writes over a PDB unless told to (--force)."""
+    # (a file is not a folder at all: refuse_non_pdb says so, with or without --force)
     taken = [p for p in out_dirs if p.is_dir() and any(p.iterdir())]
-    taken += [p for p in out_dirs if p.exists() and not p.is_dir()]
     if taken:
         names = ", ".join(show(p) for p in taken[:5]) + (", ..." if len(taken) > 5 else "")
         verb = "exists and is" if len(taken) == 1 else "exist and are"

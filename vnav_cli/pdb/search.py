@@ -111,7 +111,8 @@ def find_pdb(name_or_path: str, allow_path: bool = True) -> Path:
     if allow_path and _is_explicit_path(name_or_path):
         folder = Path(name_or_path).expanduser()
         if not folder.is_dir():
-            raise PdbError(f"{name_or_path}: no such PDB folder")
+            what = "not a folder (a PDB is a folder)" if folder.exists() else "no such PDB folder"
+            raise PdbError(f"{name_or_path}: {what}")
         return folder
     for folder in search_path():  # the first folder holding the name, as list_pdbs has it
         with contextlib.suppress(OSError):
