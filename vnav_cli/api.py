@@ -73,6 +73,8 @@ def flight(plan: Any, source: str | None = None) -> Flight:
                 f"source is the name of a plan file (text or a path), not {type(source).__name__}"
             )
         label = "plan" if source is None else os.fspath(source)
+        if not label.strip():  # (it names the plan, and its name when the mapping gives none)
+            raise TypeError("source is the name of a plan file: give a name, not empty text")
         checked, pdb = plan_from_mapping(_plain_mapping(plan, label), label)
         return Flight(checked, pdb, routed(checked, label, route_of=cached_route))
     if isinstance(plan, str | os.PathLike):

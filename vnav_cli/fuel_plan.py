@@ -182,17 +182,24 @@ class _Solve:
     at_mtow: bool = False
 
 
+def _at_zfw(plan: Any, message: str) -> VnavError:
+    """The error of a plan's zfw_kg (`FILE:LINE: zfw_kg: ...`), or of the plan (a plan made in
+    Python without lines)."""
+    error = getattr(plan, "error", None)
+    return error("zfw_kg", message) if error is not None else VnavError(message)
+
+
 def plan_many(
     pdb: Any, plans: Sequence[Any], routes: Sequence[Any], alternate_routes: Sequence[Any]
 ) -> list[FlightResult | VnavError]:
     """Fuel plans of many plans with zfw_kg, of one PDB (alternate_routes[i] None without an
     alternate); each result is the trip's FlightResult with its `fuel_plan`, or the error."""
-    if pdb.holding is None:
-        error = VnavError(
-            f"{pdb.path}: this PDB has no holding table (holding.csv), which the reserves need; "
+    if pdb.holding is None:  # (named at each plan's zfw_kg: the key that asks for reserves)
+        why = (
+            f"the PDB {pdb.path} has no holding table (holding.csv), which the reserves need; "
             "give the PDB one (docs/pdb-format.md) or cost the flight from weight_kg"
         )
-        return [error for _ in plans]
+        return [_at_zfw(p, why) for p in plans]
     mtow = float(pdb.aircraft.mtow_kg)
     outcome: list[FlightResult | VnavError | None] = [None] * len(plans)
     # From MTOW: the heaviest flight never runs out of weight on the way (a light first guess

@@ -283,7 +283,9 @@ def test_a_pdb_without_the_fuel_planning_figures(tmp_path: Path) -> None:
     bare = tmp_path / "bare" / "A320"  # a new folder: a PDB is read once per folder
     shutil.copytree(pdb_dir, bare)
     (bare / "holding.csv.gz").unlink()
-    with pytest.raises(VnavError, match="no holding table"):
+    # (at the plan's zfw_kg, the key that asks for reserves: it named no line nor key, found
+    # by a hostile-input review)
+    with pytest.raises(VnavError, match=r"^plan\.yaml:\d+: zfw_kg: the PDB .* no holding table"):
         cost_plan_text(plan_text(aircraft=str(bare)), "plan.yaml")
     # and a plan with weight_kg still costs, with no fuel plan
     kept = {"zfw_kg": None, "alternate": None, "weight_kg": 70000}  # (an alternate: refused)

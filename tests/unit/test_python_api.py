@@ -233,6 +233,10 @@ def test_a_source_or_a_list_of_the_wrong_type_is_a_typeerror_naming_it() -> None
     assert api.flight(BASE, source=Path("study.yaml")).plan.source == "study.yaml"  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="source names a mapping"):
         api.flight(E190, source=5)  # type: ignore[arg-type]
+    # an empty name named the plan '' (a hostile-input review)
+    for empty in ("", "  "):
+        with pytest.raises(TypeError, match="give a name, not empty text"):
+            api.flight(BASE, source=empty)
     for wrong in (None, 5):
         with pytest.raises(
             TypeError, match=r"^cost_many takes a list of plans, not (NoneType|int)$"
