@@ -44,6 +44,16 @@ plans:
       tod_nm: 658.37
   a320-lfpg-lemd-fuel-plan.yaml:
     aircraft: A320
+    fuel_plan:
+      alternate_kg: 2315.57
+      block_kg: 8741.34
+      contingency_kg: 216.35
+      extra_kg: 500.0
+      final_reserve_kg: 1215.62
+      lw_kg: 64247.54
+      taxi_kg: 166.9
+      tow_kg: 68574.44
+      trip_kg: 4326.9
     phases:
     - {cost_kg: 370.36, distance_nm: 16.47, fuel_kg: 370.36, phase: climb_ias_250, time_min: 3.62}
     - {cost_kg: 112.66, distance_nm: 6.68, fuel_kg: 112.66, phase: acceleration, time_min: 1.256}

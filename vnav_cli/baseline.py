@@ -30,17 +30,24 @@ FORMAT = "vnav-baseline/1"
 SUFFIXES = (".yaml", ".yml", ".json")
 MAX_BASELINE_BYTES = 16 << 20
 DEFAULT_RTOL_PCT = 0.1
+TOTAL_FIGURES = ("fuel_kg", "time_min", "cost_kg", "distance_nm", "toc_nm", "tod_nm")
+PHASE_FIGURES = ("fuel_kg", "time_min", "cost_kg", "distance_nm")
+#: A plan with zfw_kg's fuel plan (vnav_cli/fuel_plan.py's FuelPlan), each in kg: what a change
+#: of taxi_kg, reserves or the alternate moves, and the 2,000 ft totals do not show.
+FUEL_PLAN_FIGURES = (
+    "taxi_kg", "trip_kg", "contingency_kg", "alternate_kg", "final_reserve_kg", "extra_kg",
+    "block_kg", "tow_kg", "lw_kg",
+)  # fmt: skip
 #: Decimals each figure is stored with (the same as vnav cost's JSON).
 DECIMALS: Mapping[str, int] = MappingProxyType(
     {"fuel_kg": 2, "time_min": 3, "cost_kg": 2, "distance_nm": 2, "toc_nm": 2, "tod_nm": 2}
+    | dict.fromkeys(FUEL_PLAN_FIGURES, 2)
 )
-TOTAL_FIGURES = ("fuel_kg", "time_min", "cost_kg", "distance_nm", "toc_nm", "tod_nm")
-PHASE_FIGURES = ("fuel_kg", "time_min", "cost_kg", "distance_nm")
 #: A move no larger than this is never a failure, whatever --rtol says: what vnav cost's table
 #: shows is 0.1 kg, 0.01 min and 0.1 nm, so a figure near 0 cannot fail on rounding alone.
 ABS_FLOOR: Mapping[str, float] = MappingProxyType(
     {"fuel_kg": 0.1, "time_min": 0.01, "cost_kg": 0.1, "distance_nm": 0.1, "toc_nm": 0.1,
-     "tod_nm": 0.1}
+     "tod_nm": 0.1} | dict.fromkeys(FUEL_PLAN_FIGURES, 0.1)
 )  # fmt: skip
 _HEADER = (
     "# vnav check baseline: the figures of the flight plans beside it, keyed by file name.\n"
@@ -65,6 +72,7 @@ class Entry:
     aircraft: str
     totals: Mapping[str, float]
     phases: tuple[tuple[str, Mapping[str, float]], ...]
+    fuel_plan: Mapping[str, float] | None = None  # a plan with zfw_kg's (FUEL_PLAN_FIGURES)
 
     def labelled_phases(self) -> dict[str, Mapping[str, float]]:
         """The phases by label: a phase flown again (cruise after a step climb) is 'cruise#2'."""
@@ -120,7 +128,11 @@ def entry_of(result: FlightResult) -> Entry:
         raw = {"fuel_kg": p.fuel_kg, "time_min": p.time_min, "cost_kg": cost_kg}
         raw["distance_nm"] = p.distance_nm
         phases.append((p.phase, MappingProxyType({f: _round(raw[f], f) for f in PHASE_FIGURES})))
-    return Entry(result.aircraft, MappingProxyType(totals), tuple(phases))
+    fp = result.fuel_plan
+    fuel_plan = None
+    if fp is not None:
+        fuel_plan = MappingProxyType({f: _round(getattr(fp, f), f) for f in FUEL_PLAN_FIGURES})
+    return Entry(result.aircraft, MappingProxyType(totals), tuple(phases), fuel_plan)
 
 
 # --- comparison ----------------------------------------------------------------------------------
@@ -142,6 +154,10 @@ def _figures(
     return out
 
 
+#: Where a fuel plan's figures are, in a Difference (beside "total" and the phases' labels).
+FUEL_PLAN = "fuel plan"
+
+
 def compare(
     baseline: Mapping[str, Entry], current: Mapping[str, Entry], rtol_pct: float
 ) -> list[Difference]:
@@ -161,6 +177,11 @@ def compare(
                 Difference(plan, "", "aircraft", old.aircraft, new.aircraft, True, "other aircraft")
             )
         out.extend(_figures(plan, "total", old.totals, new.totals, rtol_pct))
+        if old.fuel_plan is not None and new.fuel_plan is not None:
+            out.extend(_figures(plan, FUEL_PLAN, old.fuel_plan, new.fuel_plan, rtol_pct))
+        elif old.fuel_plan is not None or new.fuel_plan is not None:
+            note = "fuel plan not in the baseline" if old.fuel_plan is None else "no fuel plan now"
+            out.append(Difference(plan, FUEL_PLAN, "", None, None, True, note))
         old_phases, new_phases = old.labelled_phases(), new.labelled_phases()
         # Flight order: the current phases, then those no longer flown in the baseline's order.
         for label in [*new_phases, *(p for p in old_phases if p not in new_phases)]:
@@ -195,6 +216,11 @@ def to_text(entries: Mapping[str, Entry], suffix: str) -> str:
                 _Flow({"phase": phase, **{k: v + 0.0 for k, v in figures.items()}})
                 for phase, figures in e.phases
             ],
+            **(
+                {}
+                if e.fuel_plan is None
+                else {"fuel_plan": {k: v + 0.0 for k, v in e.fuel_plan.items()}}
+            ),
         }
         for name, e in sorted(entries.items())
     }
@@ -359,8 +385,14 @@ def _entries(doc: Any, path: Path, lines: Mapping[str, int] | None) -> dict[str,
     out: dict[str, Entry] = {}
     for name, item in plans.items():
         where = f"plans.{name}"
-        if not isinstance(item, dict) or set(item) != {"aircraft", "totals", "phases"}:
-            raise fail(where, "expected aircraft:, totals: and phases:")
+        if not isinstance(item, dict) or set(item) - {"fuel_plan"} != {
+            "aircraft",
+            "totals",
+            "phases",
+        }:
+            raise fail(
+                where, "expected aircraft:, totals: and phases: (and a fuel plan's fuel_plan:)"
+            )
         if not isinstance(item["aircraft"], str):
             raise fail(f"{where}.aircraft", "expected text")
         totals = _numbers(item["totals"], TOTAL_FIGURES, f"{where}.totals", fail)
@@ -375,7 +407,10 @@ def _entries(doc: Any, path: Path, lines: Mapping[str, int] | None) -> dict[str,
                 raise fail(f"{at}.phase", _unknown_phase(phase["phase"]))
             figures = {k: v for k, v in phase.items() if k != "phase"}
             phases.append((phase["phase"], _numbers(figures, PHASE_FIGURES, at, fail)))
-        out[str(name)] = Entry(item["aircraft"], totals, tuple(phases))
+        fuel_plan = None
+        if "fuel_plan" in item:
+            fuel_plan = _numbers(item["fuel_plan"], FUEL_PLAN_FIGURES, f"{where}.fuel_plan", fail)
+        out[str(name)] = Entry(item["aircraft"], totals, tuple(phases), fuel_plan)
     return out
 
 
@@ -416,6 +451,7 @@ _WHAT: Mapping[str, str] = MappingProxyType(
     {"fuel_kg": "a fuel in kg", "time_min": "a time in minutes", "cost_kg": "a cost in kg",
      "distance_nm": "a distance in nm", "toc_nm": "the top of climb's distance in nm",
      "tod_nm": "the top of descent's distance in nm"}
+    | dict.fromkeys(FUEL_PLAN_FIGURES, "a fuel plan's fuel in kg")
 )  # fmt: skip
 
 

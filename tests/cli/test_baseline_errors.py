@@ -85,10 +85,13 @@ def test_the_valid_document_is_read(tmp_path: Path, suffix: str) -> None:
         (edited(lambda d: _drop(d, "plans")), "plans",
          "missing: expected a mapping of plan file names to figures"),
         (edited(lambda d: _set(d, P, 3)), "plans.p.yaml",
-         "expected aircraft:, totals: and phases:"),
+         "expected aircraft:, totals: and phases: (and a fuel plan's fuel_plan:)"),
         (edited(lambda d: _drop(d, f"{P}/phases")), "plans.p.yaml",
-         "expected aircraft:, totals: and phases:"),
+         "expected aircraft:, totals: and phases: (and a fuel plan's fuel_plan:)"),
         (edited(lambda d: _set(d, f"{P}/aircraft", 190)), "plans.p.yaml.aircraft", "expected text"),
+        (edited(lambda d: _set(d, f"{P}/fuel_plan", {"taxi_kg": 1.0})), "plans.p.yaml.fuel_plan",
+         "expected exactly taxi_kg, trip_kg, contingency_kg, alternate_kg, final_reserve_kg, "
+         "extra_kg, block_kg, tow_kg, lw_kg"),
         (edited(lambda d: _drop(d, f"{P}/totals/tod_nm")), "plans.p.yaml.totals",
          "expected exactly fuel_kg, time_min, cost_kg, distance_nm, toc_nm, tod_nm"),
         (edited(lambda d: _set(d, f"{P}/totals/fuel_kg", "x")), "plans.p.yaml.totals.fuel_kg",
@@ -130,6 +133,7 @@ YAML_LINES = {
     "plans": 1,  # missing: the document's first line
     "plans.p.yaml": 3,
     "plans.p.yaml.aircraft": 4,
+    "plans.p.yaml.fuel_plan": 5,  # (sorted after aircraft, in the one document that has it)
     "plans.p.yaml.totals": 11,
     "plans.p.yaml.totals.fuel_kg": 14,
     "plans.p.yaml.totals.time_min": 15,

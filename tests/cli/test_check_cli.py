@@ -278,3 +278,31 @@ def test_a_device_given_as_a_plan_is_called_a_device(folder: Path) -> None:
     """`vnav check /dev/null` was refused as '/dev/null (a pipe)' (a hostile-input review)."""
     code, _, err = run("check", "/dev/null", "--baseline", folder / "baseline.yml")
     assert code == 2 and "/dev/null (a device): check reads plan files" in err
+
+
+def test_a_fuel_plans_figures_are_checked(tmp_path: Path) -> None:
+    """A plan with zfw_kg's fuel plan is in its baseline entry: a taxi fuel of 900 kg for 167
+    moved the block fuel by 733 kg and the check said 'every figure as in the baseline', as it
+    held the 2,000 ft to 2,000 ft figures alone (found by a hostile-input review). A baseline
+    written before (no fuel_plan:) is a difference to review, as a phase added is."""
+    plan = tmp_path / "fp.yaml"
+    shutil.copy(FLIGHTPLANS / "a320-lfpg-lemd-fuel-plan.yaml", plan)
+    baseline = tmp_path / "baseline.yml"
+    assert run("check", plan, "--baseline", baseline, "--update")[0] == 0
+    written = yaml.safe_load(baseline.read_text(encoding="utf-8"))
+    assert set(written["plans"]["fp.yaml"]["fuel_plan"]) == {
+        "taxi_kg", "trip_kg", "contingency_kg", "alternate_kg", "final_reserve_kg", "extra_kg",
+        "block_kg", "tow_kg", "lw_kg",
+    }  # fmt: skip
+    text = re.sub(r"(?m)^taxi_kg:.*\n", "", plan.read_text(encoding="utf-8"))
+    plan.write_text(text + "taxi_kg: 900\n", encoding="utf-8")
+    code, out, _ = run("check", plan, "--baseline", baseline)
+    assert code == 1
+    assert re.search(r"fuel plan +taxi_kg +166\.90 +900\.00 .*beyond tolerance", out), out
+    assert re.search(r"fuel plan +block_kg .*beyond tolerance", out), out
+    del written["plans"]["fp.yaml"]["fuel_plan"]  # a baseline of an earlier vnav
+    baseline.write_text(yaml.safe_dump(written), encoding="utf-8")
+    code, out, _ = run("check", plan, "--baseline", baseline)
+    assert code == 1 and "fuel plan not in the baseline" in out
+    code, out, _ = run("check", plan, "--baseline", baseline, "--update")
+    assert code == 0 and "fuel plan added" in out

@@ -268,6 +268,8 @@ _UPDATED = {
     "plan in the baseline, not given": "plan removed",
     "phase not in the baseline": "phase added",
     "phase no longer flown": "phase removed",
+    "fuel plan not in the baseline": "fuel plan added",
+    "no fuel plan now": "fuel plan removed",
 }
 
 
