@@ -431,15 +431,24 @@ def _numbers(
         raise fail(where, f"expected exactly {', '.join(figures)}")
     for figure in figures:
         x = value[figure]
-        if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x):
+        if isinstance(x, bool) or not isinstance(x, int | float):
             raise fail(f"{where}.{figure}", "expected a finite number")
-        # Every figure is a fuel, a time, a cost (fuel plus cost index, at least 0, times time)
-        # or a distance along the route: none can be below 0.
+        if isinstance(x, float) and not math.isfinite(x):
+            raise fail(f"{where}.{figure}", "expected a finite number")
+        # Every figure is a fuel, a time, a cost (fuel plus cost index, at least 0, times time),
+        # a distance along the route or a fuel plan's weight: none can be below 0. (An integer
+        # is compared as it is: 400 nines overflow a float.)
         if not 0 <= x <= MAX_FIGURE:
             allowed = f"allowed: a number from 0 to {MAX_FIGURE:,.0f} ({_WHAT[figure]})"
-            what = f"{x!r} is below 0" if x < 0 else f"{float(x):.3g} is above {MAX_FIGURE:,.0f}"
+            what = f"{_number_text(x)} is " + ("below 0" if x < 0 else f"above {MAX_FIGURE:,.0f}")
             raise fail(f"{where}.{figure}", f"{what}; {allowed}")
     return MappingProxyType({f: float(value[f]) + 0.0 for f in figures})
+
+
+def _number_text(x: float) -> str:
+    """A figure as the file gives it, a long integer's first digits and its length."""
+    text = repr(x)
+    return text if len(text) <= 24 else f"{text[:12]}... ({len(text.lstrip('-'))} digits)"
 
 
 #: The largest figure a baseline holds: a thousand times any flight's fuel (kg), time (min), cost
@@ -452,6 +461,8 @@ _WHAT: Mapping[str, str] = MappingProxyType(
      "distance_nm": "a distance in nm", "toc_nm": "the top of climb's distance in nm",
      "tod_nm": "the top of descent's distance in nm"}
     | dict.fromkeys(FUEL_PLAN_FIGURES, "a fuel plan's fuel in kg")
+    | {"tow_kg": "a fuel plan's take-off weight in kg",
+       "lw_kg": "a fuel plan's landing weight in kg"}
 )  # fmt: skip
 
 

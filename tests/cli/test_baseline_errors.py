@@ -159,6 +159,9 @@ YAML_LINES = {
         ("phases/0/distance_nm", -1e-9, "a distance in nm"),
         ("totals/fuel_kg", 1e300, "a fuel in kg"),
         ("phases/0/time_min", 1.5e9, "a time in minutes"),
+        # (an integer of 400 digits overflowed float(): a traceback; found by a review)
+        ("totals/distance_nm", int("9" * 400), "a distance in nm"),
+        ("totals/cost_kg", 1000400000, "a cost in kg"),
     ],
 )
 @pytest.mark.parametrize("suffix", [".yml", ".json"])
@@ -180,7 +183,8 @@ def test_a_negative_or_absurd_figure_is_refused(
     )
     line = lines[figure.split("/")[-1]]
     place = f"{path}:{line}" if suffix == ".yml" else f"{path}"
-    said = f"{value!r} is below 0" if value < 0 else f"{value:.3g} is above 1,000,000,000"
+    shown = repr(value) if len(repr(value)) <= 24 else f"{repr(value)[:12]}... (400 digits)"
+    said = f"{shown} is below 0" if value < 0 else f"{shown} is above 1,000,000,000"
     message = f"{said}; allowed: a number from 0 to 1,000,000,000 ({what})"
     assert (code, out, err) == (2, "", f"Error: {place}: {where}: {message}{REWRITE}\n")
 

@@ -274,6 +274,31 @@ def test_update_over_a_baseline_that_cannot_be_read_drops_no_plan_it_names(
     assert check(folder, baseline=baseline.name)[0] == 0
 
 
+def test_update_over_an_unreadable_baseline_keeps_plans_of_any_name(tmp_path: Path) -> None:
+    """The plans an unreadable baseline names are found by their names as YAML and JSON write
+    them as keys, whatever a plan file's name ends in: p.txt, noext, "#it's.yaml" (quoted
+    '#it''s.yaml'), q"b.yaml (JSON's "q\\"b.yaml") were dropped without a word (a review)."""
+    names = ["a.yaml", "p.txt", "noext", "#it's.yaml", 'q"b.yaml']
+    for name in names:
+        shutil.copy(E190, tmp_path / name)
+    for baseline in (tmp_path / "b.yml", tmp_path / "b.json"):
+        given = [tmp_path / n for n in names]
+        assert run("check", *given, "--baseline", baseline, "--update")[0] == 0
+        text = baseline.read_text(encoding="utf-8")
+        # a key given twice: the first plan's aircraft
+        twice = r"\1, \1" if baseline.suffix == ".json" else r"\1\n    \1"
+        broken = re.sub(r'("?aircraft"?: ?"?E190"?)', twice, text, count=1)
+        assert broken != text
+        baseline.write_text(broken, encoding="utf-8")
+        before = baseline.read_bytes()
+        code, _, err = run("check", tmp_path / "a.yaml", "--baseline", baseline, "--update")
+        assert code == 2 and "would drop 4 plans" in err, err
+        for name in names[1:]:
+            assert name in err
+        assert "rewrite it with --update" not in err  # (what is refused)
+        assert baseline.read_bytes() == before
+
+
 def test_a_device_given_as_a_plan_is_called_a_device(folder: Path) -> None:
     """`vnav check /dev/null` was refused as '/dev/null (a pipe)' (a hostile-input review)."""
     code, _, err = run("check", "/dev/null", "--baseline", folder / "baseline.yml")

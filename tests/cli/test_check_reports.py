@@ -114,7 +114,12 @@ def test_output_takes_the_report_its_name_says(
     code, _, err = run(
         "check", *plans, "--baseline", baseline, "--update", "-o", tmp_path / "u.json"
     )
-    assert code == 2 and "--update writes the baseline" in err
+    assert code == 2 and "-o writes a check's report; --update writes the baseline" in err
+    # a --format given is written as given, whatever the name (as before)
+    code, _, err = run(
+        "check", *plans, "--baseline", baseline, "-f", "junit", "-o", tmp_path / "j.json"
+    )
+    assert code == 1 and (tmp_path / "j.json").read_text(encoding="utf-8").startswith("<?xml"), err
 
 
 def test_junit_of_a_plan_whose_file_name_holds_a_control_character_is_well_formed(

@@ -14,7 +14,7 @@ from vnav_cli.baseline import ABS_FLOOR, DECIMALS, DEFAULT_RTOL_PCT, SUFFIXES, D
 from vnav_cli.cli.completion import complete_plan
 from vnav_cli.cli.numbers import DecimalRange
 from vnav_cli.cli.paths import FilePath
-from vnav_cli.cli.stdout import output_file, output_format, stdout_if_dash
+from vnav_cli.cli.stdout import output_file, stdout_if_dash
 
 
 def _baseline_path(ctx: click.Context, param: click.Parameter, value: Path) -> Path:
@@ -74,13 +74,13 @@ def check(
     """Cost flight plans and compare their figures with a baseline, e.g. in CI.
 
     Each plan's fuel, time, cost, distance, top of climb and top of descent, for the whole
-    flight and phase by phase, are compared with its entry in the baseline, keyed by the plan's
-    file name (so a plan is a file: not standard input, nor a pipe such as <(gen)). A table
-    shows what moved and by how much. Exit status 0 when every figure is within tolerance; 1
-    when one is not, when a phase appears or disappears, or when a plan was added or removed
-    since the baseline was written; 2 when a plan or the baseline cannot be read or is not
-    valid. --update rewrites the baseline from the plans given instead (exit 0):
-    review its diff, and commit it.
+    flight and phase by phase (and a plan with zfw_kg's fuel plan), are compared with its entry
+    in the baseline, keyed by the plan's file name (so a plan is a file: not standard input,
+    nor a pipe such as <(gen)). A table shows what moved and by how much. Exit status 0 when
+    every figure is within tolerance; 1 when one is not, when a phase or a fuel plan appears or
+    disappears, or when a plan was added or removed since the baseline was written; 2 when a
+    plan or the baseline cannot be read or is not valid. --update rewrites the baseline from
+    the plans given instead (exit 0): review its diff, and commit it.
 
     \b
     Examples:
@@ -103,18 +103,22 @@ def check(
     from vnav_cli.outputs import refuse_inputs, same_file
     from vnav_cli.plan import is_piped
 
+    if update and fmt != "table":
+        raise click.UsageError("--format json|junit reports a check; --update writes the baseline")
     if output is not None:
-        # (the report the file's name says, as vnav cost -o picks it: r.json, report.xml)
-        ctx = click.get_current_context()
-        fmt = output_format(ctx, fmt, output, {".json": "json", ".xml": "junit"})
+        if update:
+            raise click.UsageError("-o writes a check's report; --update writes the baseline")
+        # (without --format, the report the file's name says: r.json, report.xml; a --format
+        # given is written as given, whatever the name)
+        source = click.get_current_context().get_parameter_source("fmt")
+        if source in (None, click.core.ParameterSource.DEFAULT):
+            fmt = {".json": "json", ".xml": "junit"}.get(output.suffix.lower(), fmt)
         if fmt == "table":
             raise click.UsageError(
                 "-o writes a JSON or JUnit report: give --format json or junit, or a file name "
                 "ending in .json or .xml"
             )
         refuse_inputs(output, (*plans, baseline_path), "the report (-o)")
-    if update and fmt != "table":
-        raise click.UsageError("--format json|junit reports a check; --update writes the baseline")
     if update:
         check_replaceable(baseline_path)  # before any work: never a plan or another file
     keys: dict[str, str] = {}
@@ -215,8 +219,9 @@ def _refuse_dropping_plans_that_are_there(
     if there:
         shown = ", ".join(there[:5]) + (f" and {len(there) - 5} more" if len(there) > 5 else "")
         why = ""
-        if unreadable is not None:
-            why = f" (it cannot be read, {unreadable}; these are the plans its text names)"
+        if unreadable is not None:  # (its reader's advice, to rewrite it, is what is refused)
+            said = str(unreadable).removesuffix("; rewrite it with --update")
+            why = f" (it cannot be read, {said}; these are the plans its text names)"
         raise click.UsageError(
             f"--update would drop {len(there)} plan{'s' if len(there) != 1 else ''} of "
             f"{baseline} whose file is there but not given ({shown}){why}: give every plan "
@@ -236,8 +241,11 @@ def _kind(path: str) -> str:
 
 
 def _named_in(baseline: Path, folders: Iterable[Path]) -> list[str]:
-    """The names of the plan files (*.yaml, *.yml, *.json) in these folders that the text of a
-    baseline holds as a key: `name:` or `"name":` (nothing when it cannot be read at all)."""
+    """The names of the files in these folders (a plan file may have any name) that the text of
+    a baseline holds as a key, as YAML or JSON write it: `name:`, `'it''s.yaml':`,
+    `"q\\"b.yaml":` (nothing when it cannot be read at all)."""
+    import json
+
     from vnav_cli.baseline import MAX_BASELINE_BYTES
 
     try:
@@ -248,17 +256,19 @@ def _named_in(baseline: Path, folders: Iterable[Path]) -> list[str]:
     out = set()
     for folder in folders:
         try:
-            files = [p.name for p in folder.iterdir() if p.suffix.lower() in _PLAN_SUFFIXES]
+            names = [p.name for p in folder.iterdir() if p.is_file()]
         except OSError:
             continue
-        for name in files:
-            key = re.escape(name)
-            if re.search(rf"""(^|[\s{{,])["']?{key}["']?\s*:""", text, re.M):
+        for name in names:
+            written = {
+                name,
+                json.dumps(name, ensure_ascii=False),
+                "'" + name.replace("'", "''") + "'",
+            }
+            keys = "|".join(re.escape(w) for w in written)
+            if re.search(rf"(^|[\s{{,])({keys})\s*:", text, re.M):
                 out.add(name)
     return sorted(out)
-
-
-_PLAN_SUFFIXES = (".yaml", ".yml", ".json")
 
 
 # How a difference reads once --update has written the new figures.
