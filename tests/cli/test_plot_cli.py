@@ -70,6 +70,26 @@ def test_one_plan_is_titled_and_labelled(tmp_path: Path) -> None:
 
 
 @pytest.mark.needs_extra("plot")
+def test_a_name_with_dollars_is_drawn_as_written(tmp_path: Path) -> None:
+    """matplotlib reads what lies between two `$` as mathematics: a plan named 'x_1 $^$ y'
+    failed with a traceback, and 'Fare $5 to $9' was drawn as 'Fare 5*to*9' (found by a
+    hostile-input review). Both are drawn as written, alone and among several plans."""
+    texts: set[str] = set()
+    for k, name in enumerate(["x_1 $^$ y", "Fare $5 to $9"]):
+        plan = tmp_path / f"p{k}.yaml"
+        text = E190.read_text(encoding="utf-8").replace("name: E190 CYUL-CYVR flight 4", "")
+        plan.write_text(text + f"name: '{name}'\n", encoding="utf-8")
+        for group in ([plan], [plan, A320]):
+            target = tmp_path / f"p{k}-{len(group)}.svg"
+            code, _out, err = run("plot", *group, "-o", target)
+            assert code == 0 and "Traceback" not in err, err
+            root = ElementTree.parse(target).getroot()
+            texts |= {"".join(t.itertext()) for t in root.iter("{http://www.w3.org/2000/svg}text")}
+    assert "x_1 $^$ y (E190): fuel 9272 kg, time 274 min, 1994 nm" in texts
+    assert {"x_1 $^$ y (E190)", "Fare $5 to $9 (E190)"} <= texts
+
+
+@pytest.mark.needs_extra("plot")
 def test_png_to_standard_output_and_without_a_plan_file() -> None:
     code, out, err = run("plot", "LFPG", "LIRF", "--aircraft", "A320", "--weight-kg", "70000",
                          "-o", "-")  # fmt: skip

@@ -37,6 +37,12 @@ class PlotError(VnavError):
     """A plot that cannot be drawn: matplotlib missing, an unknown format."""
 
 
+def _literal(text: str) -> str:
+    """Text drawn as written: matplotlib reads what lies between two `$` as mathematics (a
+    plan named 'x_1 $^$ y' failed with a traceback, 'Fare $5 to $9' lost its dollars)."""
+    return text.replace("$", r"\$")
+
+
 def _matplotlib() -> Any:
     try:
         import matplotlib
@@ -128,7 +134,7 @@ def plot_flights(results: Sequence[FlightResult], fmt: str) -> bytes:
     if len(results) > 1:
         handles += [
             Line2D([], [], color="#000000", ls=LINE_STYLES[i % len(LINE_STYLES)], lw=1.5,
-                   label=f"{r.name} ({r.aircraft})")
+                   label=_literal(f"{r.name} ({r.aircraft})"))
             for i, r in enumerate(results)
         ]  # fmt: skip
         title = "Vertical profiles"
@@ -136,8 +142,8 @@ def plot_flights(results: Sequence[FlightResult], fmt: str) -> bytes:
         r = results[0]
         t = r.totals
         title = (
-            f"{r.name} ({r.aircraft}): fuel {t.fuel_kg:.0f} kg, time {t.time_min:.0f} min, "
-            f"{t.distance_nm:.0f} nm"
+            f"{_literal(f'{r.name} ({r.aircraft})')}: fuel {t.fuel_kg:.0f} kg, time "
+            f"{t.time_min:.0f} min, {t.distance_nm:.0f} nm"
         )
     ax.set_title(title, fontsize=11)
     fig.legend(handles=handles, loc="outside lower center", fontsize=7.5, ncols=6, frameon=False)
