@@ -62,3 +62,22 @@ def test_spacing_with_csv_and_no_report_is_refused_not_dropped(tmp_path: Path) -
     code, _, err = run("validate", PLAN, "--format", "csv", "--spacing", "10,50", "-o", str(out))
     assert code == 2 and "--spacing: the spacing sweep is printed in the table format" in err
     assert "give --report FILE too" in err and not out.exists()
+
+
+def test_the_report_escapes_a_plans_markup(tmp_path: Path) -> None:
+    """A plan named "A|B" split its row of the report's totals table, every value a column to
+    the right; `*`, backticks and <b> were read as markup (found by a hostile-input review)."""
+    plan = tmp_path / "p`q.yaml"
+    text = Path(PLAN).read_text(encoding="utf-8")
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("name:"))
+    plan.write_text(text + "\nname: 'A|B *c* `d` <b>e</b>'\n", encoding="utf-8")
+    report = tmp_path / "v.md"
+    code, _, err = run("validate", str(plan), "--report", str(report))
+    assert code == 0, err
+    lines = report.read_text(encoding="utf-8").splitlines()
+    header = next(line for line in lines if line.startswith("| flight"))
+    row = next(line for line in lines if line.startswith("| A"))
+    assert row.count(" | ") == header.count(" | ")  # (no cell more than the header's)
+    assert row.startswith(r"| A\|B \*c\* \`d\` \<b\>e\</b\> | A333 ")
+    assert r"### A\|B \*c\* \`d\` \<b\>e\</b\>" in lines
+    assert any(line.startswith(f"``{plan}``, A333, ") for line in lines)

@@ -6,6 +6,7 @@ import csv
 import io
 import itertools
 import platform
+import re
 import textwrap
 from collections.abc import Sequence
 from datetime import date
@@ -149,13 +150,32 @@ def to_table(results: Sequence[Validation]) -> str:
     return "\n\n".join(blocks) + "\n"
 
 
+#: The characters Markdown reads as markup in a plan's name, its aircraft or its file name: a
+#: name "A|B" split its row of the report's totals in two cells (a hostile-input review).
+_MARKUP = str.maketrans({c: "\\" + c for c in "\\`*_[]<>|"})
+
+
+def _md(text: str) -> str:
+    """Text of a plan (its name, aircraft, file name) as a Markdown report shows it: one line,
+    every markup character escaped."""
+    return one_line(text).translate(_MARKUP)
+
+
+def _code(text: str) -> str:
+    """A file name as a Markdown code span, fenced by one more backtick than it holds."""
+    text = one_line(text)
+    fence = "`" * (max((len(run) for run in re.findall("`+", text)), default=0) + 1)
+    pad = " " if text.startswith("`") or text.endswith("`") else ""
+    return f"{fence}{pad}{text}{pad}{fence}"
+
+
 def _phase_section(v: Validation) -> list[str]:
     """A flight's heading and per-phase table in a Markdown report."""
     from tabulate import tabulate
 
     return [
-        f"### {one_line(v.plan)}\n",
-        f"`{v.source}`, {v.aircraft}, {v.distance_nm:.1f} nm.\n",
+        f"### {_md(v.plan)}\n",
+        f"{_code(v.source)}, {_md(v.aircraft)}, {v.distance_nm:.1f} nm.\n",
         tabulate(_table_rows(v), headers=HEADERS, tablefmt="github", disable_numparse=True) + "\n",
     ]
 
@@ -163,8 +183,8 @@ def _phase_section(v: Validation) -> list[str]:
 def _total_cells(v: Validation) -> list[str]:
     """A flight's row of a report's totals table, up to its run times."""
     return [
-        one_line(v.plan),
-        v.aircraft,
+        _md(v.plan),
+        _md(v.aircraft),
         f"{v.distance_nm:.0f}",
         f"{v.total.fuel_pdb_kg:.1f}",
         f"{v.total.fuel_ref_kg:.1f}",
