@@ -943,7 +943,9 @@ def _step_climbs(
 
 def check_against_route(plan: FlightPlan, route_length_nm: float) -> None:
     """Refuse step climbs and ISA profile points that do not lie on a route of route_length_nm."""
-    span = f"(0..{route_length_nm:.0f} nm)"
+    # (the length cut to 0.1 nm, never rounded up: 1994 is outside a route of 1993.96 nm,
+    # which 'outside the route (0..1994 nm)' contradicted)
+    span = f"(0..{math.floor(route_length_nm * 10.0) / 10.0:.1f} nm)"
     for index, step in enumerate(plan.step_climbs):
         if not 0.0 < step.at_nm < route_length_nm:
             key = f"step_climbs[{index}].at_nm"

@@ -100,7 +100,7 @@ def test_an_override_outside_the_route_names_its_option() -> None:
     pair = "step_climbs=[{at_nm: 3000}]"
     code, _, err = run("cost", str(E190), "--set", pair)
     assert code == 2
-    outside = "step_climbs[0].at_nm: 3000 is outside the route (0..1994 nm)"
+    outside = "step_climbs[0].at_nm: 3000 is outside the route (0..1993.9 nm)"
     assert err == f"Error: --set {pair}: {outside}\n"
 
 

@@ -403,7 +403,7 @@ def test_step_climbs_and_isa_points_must_lie_on_the_route() -> None:
     with pytest.raises(FlightPlanError) as caught:
         check_against_route(plan, 1960.2)
     assert str(caught.value) == (
-        f"{SOURCE}:7: step_climbs[1].at_nm: 2500 is outside the route (0..1960 nm)"
+        f"{SOURCE}:7: step_climbs[1].at_nm: 2500 is outside the route (0..1960.2 nm)"
     )
     check_against_route(parse(BASE + "isa_dev_c: [{at_nm: 2100, isa_dev_c: 0}]\n"), 3000.0)
     with pytest.raises(FlightPlanError) as caught:
@@ -413,8 +413,12 @@ def test_step_climbs_and_isa_points_must_lie_on_the_route() -> None:
     with pytest.raises(FlightPlanError) as caught:
         check_against_route(plan_isa, 2000.0)
     assert str(caught.value) == (
-        f"{SOURCE}:5: isa_dev_c[1].at_nm: 2100 is outside the route (0..2000 nm)"
+        f"{SOURCE}:5: isa_dev_c[1].at_nm: 2100 is outside the route (0..2000.0 nm)"
     )
+    # a point just beyond a route that rounds to it was 'outside the route (0..1994 nm)' (found
+    # by a hostile-input review)
+    with pytest.raises(FlightPlanError, match=r"1994 is outside the route \(0\.\.1993\.9 nm\)"):
+        check_against_route(parse(BASE + "isa_dev_c: [{at_nm: 1994, isa_dev_c: 5}]\n"), 1993.96)
 
 
 def test_a_plan_builds_its_own_errors_at_a_key() -> None:
