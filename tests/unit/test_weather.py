@@ -235,6 +235,27 @@ def test_without_the_extra(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> N
         read_field(path)
 
 
+def test_a_file_not_named_as_a_field_is_refused_cached_or_not(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    """A copy of a field named field.txt was refused as not a weather file vnav reads while the
+    cache held none of its bytes, and read from the cache once it did (found by a hostile-input
+    review): the same answer whatever the cache holds."""
+    import shutil
+
+    monkeypatch.setenv("VNAV_CACHE_DIR", str(tmp_path / "cache"))
+    path = write_era5_netcdf(tmp_path / "era5.nc", _grid())
+    clear_cache()
+    read_field(path)  # (its bytes cached)
+    assert list((tmp_path / "cache").glob("weather-*.npz"))
+    other = tmp_path / "era5.txt"
+    shutil.copyfile(path, other)
+    for _ in range(2):
+        clear_cache()
+        with pytest.raises(WeatherError, match=r"era5\.txt: not a weather file vnav reads"):
+            read_field(other)
+
+
 def test_a_field_is_read_once_and_never_stale(
     monkeypatch: pytest.MonkeyPatch, tmp_path: Path
 ) -> None:

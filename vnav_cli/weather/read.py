@@ -61,6 +61,7 @@ def read_field(path: Path) -> WeatherField:
         raise WeatherError(
             f"{path}: not a regular file; a weather field is read from a NetCDF or GRIB2 file"
         )
+    _check_suffix(path)  # (before the caches: a .txt copy of a field is refused, cached or not)
     key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
     field = _CACHE.get(key)
     if field is None:
@@ -75,6 +76,15 @@ def read_field(path: Path) -> WeatherField:
     return field
 
 
+def _check_suffix(path: Path) -> None:
+    """WeatherError unless the file's name says NetCDF or GRIB2: the reader is chosen by it."""
+    if path.suffix.lower() not in (*GRIB_SUFFIXES, *NETCDF_SUFFIXES):
+        raise WeatherError(
+            f"{path}: not a weather file vnav reads; expected NetCDF "
+            f"({', '.join(NETCDF_SUFFIXES)}) or GRIB2 ({', '.join(GRIB_SUFFIXES)})"
+        )
+
+
 def _read(path: Path) -> WeatherField:
     try:
         import xarray as xr
@@ -86,13 +96,9 @@ def _read(path: Path) -> WeatherField:
         kwargs: dict[str, Any] = {
             "backend_kwargs": {"indexpath": "", "filter_by_keys": {"typeOfLevel": "isobaricInhPa"}}
         }
-    elif suffix in NETCDF_SUFFIXES:
-        engine, kwargs = _netcdf_engine(path), {}
     else:
-        raise WeatherError(
-            f"{path}: not a weather file vnav reads; expected NetCDF "
-            f"({', '.join(NETCDF_SUFFIXES)}) or GRIB2 ({', '.join(GRIB_SUFFIXES)})"
-        )
+        _check_suffix(path)
+        engine, kwargs = _netcdf_engine(path), {}
     # The readers' own warnings (xarray's SerializationWarning of times it cannot decode,
     # cfgrib's) and log records (cfgrib's traceback of each corrupt message) are not printed:
     # what they warn of is checked here, and said in one line.
