@@ -517,3 +517,36 @@ def test_a_profiles_plan_is_the_plan_dataclasses_replace_makes() -> None:
     )
     assert vars(made).keys() == vars(plan).keys() and made.lines is plan.lines
     assert [(s.at_nm, s.altitude_ft) for s in made.step_climbs] == [(600.0, 39000.0)]
+
+
+def test_a_field_that_stops_below_an_altitude_is_the_reason_not_the_pdb(tmp_path: Path) -> None:
+    """Through a field of levels up to 250 hPa (about FL340), the candidates above it were
+    left out as 'the PDB cannot fly it' (found by a hostile-input review): the reason is the
+    field's, with the engine's message as its example, and the PDB is blamed for none."""
+    from datetime import UTC, datetime
+
+    import numpy as np
+
+    from vnav_cli.planning.candidates import REASON_FIELD, REASON_PDB
+    from vnav_cli.planning.results import unflyable_message
+    from vnav_cli.weather.files import ERA5_LEVELS_HPA, jet_stream, write_era5_netcdf
+
+    start = datetime(2026, 12, 15, 9, tzinfo=UTC).timestamp()
+    levels = np.array([p for p in ERA5_LEVELS_HPA if p >= 250], dtype=np.float64)
+    grid = jet_stream(
+        start + 3 * 3600.0 * np.arange(5), np.arange(65.0, 19.9, -1.0),
+        np.arange(-140.0, -59.9, 1.0), levels, peak_kt=110.0, core_lat_deg=45.0,
+    )  # fmt: skip
+    write_era5_netcdf(tmp_path / "low.nc", grid)
+    text = (PLANS / "e190-cyul-cyvr-field.yaml").read_text(encoding="utf-8")
+    text = text.replace("weather/jet-2026-12-15-era5-layout.nc", "low.nc")
+    text = text.replace("cruise_altitude_ft: 35000", "cruise_altitude_ft: 31000")
+    (tmp_path / "p.yaml").write_text(text, encoding="utf-8")
+    plan, pdb, route = load_flight(text, str(tmp_path / "p.yaml"), [])
+    grid_ = SearchGrid(low_ft=31000, high_ft=37000, machs=(0.78,), step_ft=None)
+    run = optimize(plan, pdb, route, grid_, [0.0])
+    (op,) = run.optima
+    assert op.best is not None and op.best.profile.altitude_ft <= 34000
+    assert op.left_out.get(REASON_FIELD, 0) >= 3 and REASON_PDB not in op.left_out
+    assert "the flight leaves the field's levels" in op.examples[REASON_FIELD]
+    assert unflyable_message(run) is None

@@ -46,6 +46,7 @@ REASON_STEP = f"less than {MIN_CLIMB_FPM:g} ft/min of climb at the end of a step
 REASON_DESCENT = "a step climb the engine left out (before the top of climb or in the descent)"
 REASON_SHORT = "the route is too short to climb to this altitude"
 REASON_PDB = "the PDB cannot fly it"
+REASON_FIELD = "the flight leaves the plan's weather field (its levels, area or times)"
 
 
 def mach_range(low: float, high: float, step: float) -> tuple[float, ...]:
@@ -265,7 +266,10 @@ def judge(
     """
     if isinstance(result, VnavError):
         message = str(result).removeprefix(f"{plan.source}: ")
-        return Outcome(profile, reason=REASON_PDB, detail=message)
+        # (a field that stops below an altitude, or ends before a slow Mach lands, is the
+        # field's limit, not the PDB's: found by a hostile-input review)
+        why = REASON_FIELD if _LEAVES_FIELD in message else REASON_PDB
+        return Outcome(profile, reason=why, detail=message)
     t = result.totals
     reason, detail = None, ""
     if result.cruise_altitude_ft < profile.altitude_ft - 1e-6:
@@ -284,6 +288,9 @@ def judge(
     return Outcome(profile, t.fuel_kg, t.time_min, t.toc_nm, t.tod_nm, reason, detail)
 
 
+#: What the engine's error says of a flight through a weather field that leaves it
+#: (vnav_cli/weather/field.py, along.py).
+_LEAVES_FIELD = ": the flight leaves the field's "
 #: The engine's warnings (vnav_cli/engine/assemble.py, enroute.py) that leave a candidate out.
 _SLOW_CLIMB = re.compile(
     r"(?P<phase>[a-z_0-9]+): the climb through .* is only -?\d+( to -?\d+)? ft/min"

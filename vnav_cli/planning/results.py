@@ -10,6 +10,7 @@ from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import VnavError
 from vnav_cli.plan import FlightPlan
 from vnav_cli.planning.candidates import (
+    REASON_FIELD,
     REASON_IAS,
     REASON_LEVEL,
     REASON_MAX_ALTITUDE,
@@ -82,7 +83,7 @@ def _reason_text(why: str, n: int, op: Optimum, pdb: Any) -> str:
     """`11 Mach above VMO at this altitude (VMO 320 kt)`, `122 the PDB cannot fly it: ...`."""
     if (limit := _limit(why, pdb)) is not None:
         return f"{n} {why} ({limit})"
-    if why == REASON_PDB and op.examples.get(why):
+    if why in (REASON_PDB, REASON_FIELD) and op.examples.get(why):
         return f"{n} {why}: {op.examples[why]}"
     return f"{n} {why}"
 
