@@ -280,6 +280,25 @@ def test_a_routes_own_wind_or_isa_beside_the_field_keeps_the_templates_departure
         assert row["error"].endswith("(--weather: every route flies its field)"), row["error"]
 
 
+def test_a_routes_own_wind_beside_weather_is_not_the_templates(tmp_path: Path, field: Path) -> None:
+    """A route's wind_component_kt beside --weather was blamed on the template's wind, which
+    --weather takes out ('... (the template's value, t.yaml:3)'; found by a hostile-input
+    review): the row names the clash with the field, as a route's own wind column gets."""
+    template = tmp_path / "t.yaml"
+    template.write_text(
+        "aircraft: E190\nweight_kg: 42000\nwind: {component_kt: 100}\n"
+        "departure_time: 2026-12-15T10:00:00Z\n"
+    )
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,wind_component_kt\nCYUL,CYYZ,\nCYUL,CYYZ,-20\n")
+    code, rows, err = _batch(str(routes), "-t", str(template), "--weather", str(field))
+    assert code == 1, err
+    assert [r["status"] for r in rows] == ["ok", "error"]
+    error = rows[1]["error"]
+    assert ": wind: the plan gives a weather field" in error and "template" not in error, error
+    assert error.endswith("(--weather: every route flies its field)"), error
+
+
 def test_only_a_clash_with_the_field_says_every_route_flies_it(tmp_path: Path, field: Path) -> None:
     """'(--weather: every route flies its field)' was added to any message about a route's
     weather, departure_time, wind or ISA deviation, e.g. 'isa_dev_c[0].altitude_ft: unknown key';

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from vnav_cli.batch.output import CsvNumberCell
-from vnav_cli.batch.routes import RouteRow, Template
+from vnav_cli.batch.routes import CSV_ONLY, RouteRow, Template
 from vnav_cli.batch.row_plan import NUMBER_KEYS, RowPlans, mapping
 from vnav_cli.errors import FlightPlanError, VnavError
 from vnav_cli.plan import plan_from_mapping
@@ -149,7 +149,18 @@ def _located(message: str, row: RouteRow, job: BatchJob) -> str:
         template = job.template
         # (a fixed key's value is --weather's, not the template's: it is in place of the
         # template's own, whose line the template still records)
-        if top in template.lines and top not in row.given and top not in template.fixed:
+        # (a value of the template's, as the route flew it: not one the route gave itself, in a
+        # column of its own name or one that stands for it (wind_component_kt for wind), nor one
+        # --weather took out of the template, as it does the template's wind)
+        given = top in row.given or any(
+            column in row.given for column, (plan_key, _) in CSV_ONLY.items() if plan_key == top
+        )
+        if (
+            top in template.lines
+            and top in template.values
+            and not given
+            and top not in template.fixed
+        ):
             message += f" (the template's value, {template.source}:{template.lines[top]})"
         elif (
             "weather" in template.fixed
