@@ -355,6 +355,25 @@ def test_a_constant_field_equals_the_same_constant_wind(tmp_path: Path) -> None:
     assert field.totals.mean_wind_kt == pytest.approx(keys.totals.mean_wind_kt, abs=1e-3)
 
 
+def test_a_field_at_the_pdbs_isa_limit_is_flown_and_one_beyond_is_the_fields_error(
+    tmp_path: Path,
+) -> None:
+    """A field written at ISA+20 C (the E190 tables' last deviation) read 20.0000089 from its
+    32-bit temperatures, and the flight was refused as 'climb_ias: isa_dev_c 20.0000089116 is
+    outside the table's grid -20..20'; one at ISA+25 said the same, naming neither the field
+    nor its temperature (found by a hostile-input review). The first is flown as isa_dev_c: 20
+    is, the second is the error of the plan's weather: line."""
+    at_limit = _cost(_with(_uniform(tmp_path, 0.0, 0.0, 20.0)), tmp_path)
+    keys = _cost(PLAN + "isa_dev_c: 20\n", tmp_path)
+    assert at_limit.totals.fuel_kg == pytest.approx(keys.totals.fuel_kg, rel=2e-6)
+    with pytest.raises(VnavError) as caught:
+        _cost(_with(_uniform(tmp_path, 0.0, 0.0, 25.0)), tmp_path)
+    assert str(caught.value) == (
+        f"{tmp_path / 'plan.yaml'}:7: weather: the field's temperature is ISA+25.0 C at 2000 ft "
+        "on the flight, outside the PDB's ISA deviations -20..20 C (climb_ias)"
+    )
+
+
 def test_a_tailwind_field_lowers_fuel_and_time(tmp_path: Path) -> None:
     """CYUL to CYYZ flies south-west: a north-easterly is a tailwind."""
     still = _cost(_with(_uniform(tmp_path, 0.0, 0.0, 0.0)), tmp_path)

@@ -18,7 +18,7 @@ from vnav_cli import atmosphere as atm
 from vnav_cli.engine.inputs import FlightInputs
 from vnav_cli.engine.schedule import Schedule
 from vnav_cli.engine.state import Status
-from vnav_cli.errors import VnavError
+from vnav_cli.errors import FlightPlanError, VnavError
 from vnav_cli.pdb.table import PdbRangeError, Placed, Table
 from vnav_cli.speeds import SPEED_LIMIT_ALTITUDE_FT, cruise_mach
 from vnav_cli.wind import ground_speed_kt
@@ -123,8 +123,32 @@ class Run:
         if outside is not None and outside.any():
             xs = [c.x if isinstance(c, Placed) else c for c in coords]
             for i in np.flatnonzero(mask & outside):
-                self.status.fail(int(i), table.range_error(*(float(x[i]) for x in xs)))
+                point = [float(x[i]) for x in xs]
+                self.status.fail(int(i), self._field_error(table, point, int(i)))
         return values
+
+    def _field_error(self, table: Table, point: Sequence[float], i: int) -> VnavError:
+        """The error of a point outside a table's grid: for a flight through a weather field
+        whose temperature there is an ISA deviation the PDB does not reach, the field's, at the
+        plan's weather line (it read 'climb_ias: isa_dev_c 24.9999854216 is outside the table's
+        grid -20..20', naming neither the field nor that it was its temperature; a review)."""
+        error = table.range_error(*point)
+        field = self.inputs.isa.field
+        if field is None or "isa_dev_c" not in table.axes or i not in set(field.rows.tolist()):
+            return error
+        k = table.axes.index("isa_dev_c")
+        lo, hi = table.bounds("isa_dev_c")
+        if lo <= point[k] <= hi:
+            return error
+        plan = self.inputs.plans[i]
+        at = ""
+        if "altitude_ft" in table.axes:
+            at = f" at {point[table.axes.index('altitude_ft')]:.0f} ft"
+        return FlightPlanError(
+            f"{plan.location('weather')}: weather: the field's temperature is ISA"
+            f"{point[k]:+.1f} C{at} on the flight, outside the PDB's ISA deviations "
+            f"{lo:g}..{hi:g} C ({table.name})"
+        )
 
     def _lookup_one(self, table: Table, point: Sequence[float], mask: np.ndarray) -> list[float]:
         """Run.lookup of a flight alone, at a point of Python floats (Table.lookup_each's single
