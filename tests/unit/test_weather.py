@@ -156,11 +156,48 @@ def test_a_global_field_that_gives_a_meridian_twice_reads_it_once(
     other = dataclasses.replace(grid, u_m_s=u)
     with pytest.raises(WeatherError, match=r"the longitudes .* are the same meridian, with other"):
         read_field(write_era5_netcdf(tmp_path / "other.nc", other))
-    # a regional field across 180 degrees that gives it twice is refused as before, not read
-    # as a global one (found by a review)
+    # a regional field across 180 degrees that gives it twice (170..180 then -180..-170, as
+    # docs/weather.md shows it) is not read as a global one (found by a review), and reads as
+    # the same field with 180 once, 170..190 (it was refused as 'not strictly monotonic':
+    # found by a hostile-input review)
     pacific = _grid(lon=np.array([170.0, 175.0, 180.0, -180.0, -175.0, -170.0]))
-    with pytest.raises(WeatherError, match="not strictly monotonic"):
-        read_field(write_era5_netcdf(tmp_path / "pacific.nc", pacific))
+    twice = read_field(write_era5_netcdf(tmp_path / "pacific.nc", pacific))
+    lon_once = np.array([170.0, 175.0, 180.0, -175.0, -170.0])
+    once_grid = _grid(lon=lon_once)
+    once_field = read_field(write_era5_netcdf(tmp_path / "pacific-once.nc", once_grid))
+    assert list(twice.lon_deg) == [170.0, 175.0, 180.0, 185.0, 190.0] and not twice.wraps
+    assert np.array_equal(twice.east_kt, once_field.east_kt)
+    u = pacific.u_m_s.copy()
+    u[..., 3] += 1.0
+    with pytest.raises(WeatherError, match=r"the longitudes 180 and -180 are the same meridian"):
+        read_field(write_era5_netcdf(tmp_path / "p2.nc", dataclasses.replace(pacific, u_m_s=u)))
+
+
+@pytest.mark.parametrize("step", [0.1, 0.3])
+def test_a_global_field_of_32_bit_longitudes_wraps(tmp_path: Path, step: float) -> None:
+    """0..359.7 every 0.3 degrees (or 0.1) stored as 32-bit floats: its steps differed by more
+    than a global field's one step allows, and it was read as a regional field from 255.9 to
+    -103.8 degrees, whose area a flight across its seam left (found by a hostile-input
+    review). It reads as the same field stored as 64-bit floats."""
+    import xarray as xr
+
+    lon = np.round(np.arange(0.0, 360.0 - step / 2, step), 6)
+    lat = np.array([46.0, 44.0])
+    shape = (1, LEVELS_HPA.size, lat.size, lon.size)
+    h = np.asarray(atm.pressure_altitude_ft(LEVELS_HPA * 100.0))[None, :, None, None]
+    grid = Grid(
+        np.array([T0]), LEVELS_HPA, lat, lon, np.full(shape, 10.0), np.full(shape, -5.0),
+        np.asarray(atm.temperature_isa_k(h)) + np.zeros(shape),
+    )  # fmt: skip
+    wide = write_era5_netcdf(tmp_path / "g64.nc", grid)
+    with xr.open_dataset(wide) as ds:
+        ds.load().to_netcdf(tmp_path / "g32.nc", encoding={"longitude": {"dtype": "float32"}})
+    with xr.open_dataset(tmp_path / "g32.nc") as ds:
+        assert ds["longitude"].dtype == np.float32
+    clear_cache()
+    f64, f32 = read_field(wide), read_field(tmp_path / "g32.nc")
+    assert f64.wraps and f32.wraps
+    np.testing.assert_array_equal(f32.lon_deg, f64.lon_deg)
 
 
 @pytest.mark.parametrize("order", [1, -1])

@@ -38,8 +38,9 @@ _CHUNK = 1 << 22
 MAX_CACHED_BYTES = 256 << 20
 KEEP_ENTRIES = 16
 #: What read.py makes of a file: a new value for every change to it.
-_VERSION = "weather-cache 7"  # 2: u, v, t units, bounds; 3: times; 4: axes units; 5: dims;
-# 6: u, v, t without units refused; 7: a cyclic meridian once, a field across 180 not global
+_VERSION = "weather-cache 8"  # 2: u, v, t units, bounds; 3: times; 4: axes units; 5: dims;
+# 6: u, v, t without units refused; 7: a cyclic meridian once, a field across 180 not global;
+# 8: 32-bit latitudes and longitudes to 1e-4 degrees
 
 
 def _key(path: Path) -> str:

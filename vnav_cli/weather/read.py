@@ -182,6 +182,12 @@ def _degrees(ds: Any, name: str, source: str) -> np.ndarray:
     """The latitude or longitude axis in degrees: another unit (radians) or values beyond
     +-90 (latitude) or +-360 (longitude) are refused, not read as degrees."""
     values = np.asarray(ds[name].values, dtype=np.float64)
+    if ds[name].dtype == np.float32:
+        # The degrees a 32-bit axis stands for: its values are up to 1.5e-5 degrees off them
+        # near 360 (359.7 is 359.70001220703125), and a global 0.1 or 0.3 degree grid's steps
+        # then differ by more than the one step a global field has, so that it was read as a
+        # regional field with a seam at some meridian (found by a hostile-input review).
+        values = np.round(values, 4)
     units = str(ds[name].attrs.get("units", "degrees")).strip()
     allowed, bound = _DEGREES[name]
     if units.lower() not in (*allowed, "degrees", "degree", "deg"):
@@ -318,20 +324,28 @@ def _lon_origin(lon: np.ndarray) -> float:
 def _one_meridian_once(
     lon: np.ndarray, values: tuple[np.ndarray, ...], source: str
 ) -> tuple[np.ndarray, tuple[np.ndarray, ...]]:
-    """A global field's longitudes with a meridian given twice, as the axis's first and last
-    (-180 and 180, or 0 and 360: a cyclic column, as some tools write), kept once when its
-    values are the same both times (arrays of time, level, latitude, longitude); with other
-    values it is refused, naming it."""
-    # (only the axis's two ends, 360 degrees apart: another repeat, or a regional field that
-    # crosses 180 degrees with it twice, is left to the field's own check, which refuses it)
-    if len(lon) < 3 or abs(abs(float(lon[-1]) - float(lon[0])) - 360.0) > 1e-9:
+    """A field's longitudes with one meridian given twice kept once, when its values are the
+    same both times (arrays of time, level, latitude, longitude): a global field's first and
+    last (-180 and 180, or 0 and 360: a cyclic column, as some tools write), or a regional
+    field's 180 and -180 as it crosses 180 degrees (160..180 then -180..-160, which was refused
+    as 'not strictly monotonic': a hostile-input review). With other values it is refused,
+    naming both; more repeats are left to the field's own check, which refuses them."""
+    if len(lon) < 3:
         return lon, values
-    if not all(np.allclose(a[..., 0], a[..., -1], rtol=0.0, atol=1e-9) for a in values):
+    meridian = np.round(np.mod(lon, 360.0), 9) % 360.0
+    _, first, counts = np.unique(meridian, return_index=True, return_counts=True)
+    twice = np.flatnonzero(counts == 2)
+    if len(twice) != 1 or counts.max() > 2:
+        return lon, values
+    i = int(first[twice[0]])
+    j = int(np.flatnonzero(meridian == meridian[i])[1])
+    if not all(np.allclose(a[..., i], a[..., j], rtol=0.0, atol=1e-9) for a in values):
         raise WeatherError(
-            f"{source}: the longitudes {lon[0]:g} and {lon[-1]:g} are the same meridian, with "
+            f"{source}: the longitudes {lon[i]:g} and {lon[j]:g} are the same meridian, with "
             "other values at each; give each meridian once"
         )
-    return lon[:-1], tuple(a[..., :-1] for a in values)
+    keep = np.delete(np.arange(len(lon)), j)
+    return lon[keep], tuple(a[..., keep] for a in values)
 
 
 #: The times a field may hold (UTC, years): ERA5 begins in 1940; a time beyond these is a
