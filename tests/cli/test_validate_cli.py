@@ -81,3 +81,16 @@ def test_the_report_escapes_a_plans_markup(tmp_path: Path) -> None:
     assert row.startswith(r"| A\|B \*c\* \`d\` \<b\>e\</b\> | A333 ")
     assert r"### A\|B \*c\* \`d\` \<b\>e\</b\>" in lines
     assert any(line.startswith(f"``{plan}``, A333, ") for line in lines)
+
+
+def test_the_report_escapes_entities_strikethrough_and_a_closing_hash(tmp_path: Path) -> None:
+    """'R&amp;D ~~old~~ #' showed as 'R&D', struck-through text and a heading without its '#'
+    (found by a review of 65c51cf)."""
+    plan = tmp_path / "v.yaml"
+    text = Path(PLAN).read_text(encoding="utf-8")
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("name:"))
+    plan.write_text(text + "\nname: 'R&amp;D ~~old~~ #'\n", encoding="utf-8")
+    report = tmp_path / "v.md"
+    code, _, err = run("validate", str(plan), "--report", str(report))
+    assert code == 0, err
+    assert r"### R\&amp;D \~\~old\~\~ \#" in report.read_text(encoding="utf-8").splitlines()

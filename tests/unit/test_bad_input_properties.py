@@ -19,6 +19,7 @@ from vnav_cli.costing import cost_plan_text
 from vnav_cli.engine.result import FlightResult
 from vnav_cli.errors import PdbError, PdbRangeError, VnavError
 from vnav_cli.pdb import find_pdb, load_pdb
+from vnav_cli.pdb.table import AXIS_TOLERANCE
 from vnav_cli.plan import KEYS, decode_plan
 
 SOURCE = "random.yaml"
@@ -158,6 +159,7 @@ def test_random_bytes_cost_or_are_a_vnav_error(data: bytes) -> None:
 # --- PDB queries ---------------------------------------------------------------------------------
 
 E190 = load_pdb("E190")
+
 TABLES = E190.tables()
 
 
@@ -177,9 +179,12 @@ def queries(draw: st.DrawFn) -> tuple[str, list[float], bool]:
         elif kind == 3:
             x = draw(st.sampled_from([lo, hi]))
         else:
+            # (beyond the rounding a bound takes: 1e-9 of the span, or the axis's own, 1e-4 C of
+            # ISA deviation, for a weather field's 32-bit temperatures)
+            beyond = max(1e-6 * span, 2.0 * AXIS_TOLERANCE.get(axis, 0.0))
             x = draw(
-                st.floats(hi + 1e-6 * span, hi + 10 * span)
-                | st.floats(lo - 10 * span, lo - 1e-6 * span)
+                st.floats(hi + beyond, hi + 10 * span)
+                | st.floats(lo - 10 * span, lo - beyond)
                 | st.sampled_from([math.nan, math.inf, -math.inf])
             )
             inside = False

@@ -550,3 +550,37 @@ def test_a_field_that_stops_below_an_altitude_is_the_reason_not_the_pdb(tmp_path
     assert op.left_out.get(REASON_FIELD, 0) >= 3 and REASON_PDB not in op.left_out
     assert "the flight leaves the field's levels" in op.examples[REASON_FIELD]
     assert unflyable_message(run) is None
+
+
+def test_when_no_candidate_lands_within_the_fields_times_the_advice_is_not_to_widen(
+    tmp_path: Path,
+) -> None:
+    """Every candidate, and the plan as given, lands after the field's last time: no wider grid
+    would help, and the advice said to widen it once such candidates were the field's, not the
+    PDB's (found by a review of 2b9c366)."""
+    from datetime import UTC, datetime
+
+    import numpy as np
+
+    from vnav_cli.planning.candidates import REASON_FIELD
+    from vnav_cli.planning.results import unflyable_message
+    from vnav_cli.weather.files import ERA5_LEVELS_HPA, jet_stream, write_era5_netcdf
+
+    start = datetime(2026, 12, 15, 10, tzinfo=UTC).timestamp()
+    levels = np.array([p for p in ERA5_LEVELS_HPA if p >= 150], dtype=np.float64)
+    grid = jet_stream(
+        start + 600.0 * np.arange(2), np.arange(50.0, 39.9, -1.0), np.arange(-82.0, -71.9, 1.0),
+        levels, peak_kt=40.0, core_lat_deg=45.0,
+    )  # fmt: skip
+    write_era5_netcdf(tmp_path / "short.nc", grid)
+    text = (
+        "aircraft: E190\norigin: CYUL\ndestination: CYYZ\nweight_kg: 42000\n"
+        "cruise_altitude_ft: 33000\nweather: short.nc\ndeparture_time: 2026-12-15T10:00:00Z\n"
+    )
+    plan, pdb, route = load_flight(text, str(tmp_path / "p.yaml"), [])
+    run = optimize(plan, pdb, route, SearchGrid(machs=(0.76, 0.78), step_ft=None), [0.0])
+    (op,) = run.optima
+    assert op.best is None and REASON_FIELD in op.left_out
+    assert set(op.left_out) - {REASON_FIELD} <= {REASON_LEVEL, REASON_IAS}  # (before costing)
+    message = unflyable_message(run)
+    assert message is not None and message.endswith("; nor can the plan as given"), message

@@ -173,12 +173,13 @@ def test_a_global_field_that_gives_a_meridian_twice_reads_it_once(
         read_field(write_era5_netcdf(tmp_path / "p2.nc", dataclasses.replace(pacific, u_m_s=u)))
 
 
-@pytest.mark.parametrize("step", [0.1, 0.3])
+@pytest.mark.parametrize("step", [0.1, 0.3, 0.703125, 0.28125, 0.3515625])
 def test_a_global_field_of_32_bit_longitudes_wraps(tmp_path: Path, step: float) -> None:
     """0..359.7 every 0.3 degrees (or 0.1) stored as 32-bit floats: its steps differed by more
     than a global field's one step allows, and it was read as a regional field from 255.9 to
     -103.8 degrees, whose area a flight across its seam left (found by a hostile-input
-    review). It reads as the same field stored as 64-bit floats."""
+    review). It wraps as the same field stored as 64-bit floats does, Gaussian grids' steps
+    (0.703125: N128) too, which rounding the axis to 1e-4 degree broke (found by a review)."""
     import xarray as xr
 
     lon = np.round(np.arange(0.0, 360.0 - step / 2, step), 6)
@@ -197,7 +198,7 @@ def test_a_global_field_of_32_bit_longitudes_wraps(tmp_path: Path, step: float) 
     clear_cache()
     f64, f32 = read_field(wide), read_field(tmp_path / "g32.nc")
     assert f64.wraps and f32.wraps
-    np.testing.assert_array_equal(f32.lon_deg, f64.lon_deg)
+    np.testing.assert_allclose(f32.lon_deg, f64.lon_deg, rtol=0.0, atol=2e-5)
 
 
 @pytest.mark.parametrize("order", [1, -1])
@@ -291,6 +292,27 @@ def test_a_file_not_named_as_a_field_is_refused_cached_or_not(
         clear_cache()
         with pytest.raises(WeatherError, match=r"era5\.txt: not a weather file vnav reads"):
             read_field(other)
+
+
+def test_grib2_bytes_named_as_netcdf_are_refused_cached_or_not(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    """A GFS GRIB2 file copied to gfs.nc was refused as NetCDF until the .grib2 had been read,
+    and read from the cache of its bytes after (found by a review): the reader a name asks for
+    is in the cache's key."""
+    import shutil
+
+    monkeypatch.setenv("VNAV_CACHE_DIR", str(tmp_path / "cache"))
+    grib = write_gfs_grib2(tmp_path / "gfs.grib2", _grid(times=1, lon=np.arange(0.0, 360.0, 1.0)))
+    copy = tmp_path / "gfs.nc"
+    shutil.copyfile(grib, copy)
+    for first in (copy, grib, copy):
+        clear_cache()
+        if first == copy:
+            with pytest.raises(WeatherError, match=r"gfs\.nc: cannot read it as"):
+                read_field(copy)
+        else:
+            assert read_field(grib).wraps
 
 
 def test_a_field_is_read_once_and_never_stale(
@@ -405,10 +427,15 @@ def test_a_field_at_the_pdbs_isa_limit_is_flown_and_one_beyond_is_the_fields_err
     assert at_limit.totals.fuel_kg == pytest.approx(keys.totals.fuel_kg, rel=2e-6)
     with pytest.raises(VnavError) as caught:
         _cost(_with(_uniform(tmp_path, 0.0, 0.0, 25.0)), tmp_path)
+    field = tmp_path / "uniform-0.0-0.0-25.0.nc"
     assert str(caught.value) == (
-        f"{tmp_path / 'plan.yaml'}:7: weather: the field's temperature is ISA+25.0 C at 2000 ft "
-        "on the flight, outside the PDB's ISA deviations -20..20 C (climb_ias)"
+        f"{tmp_path / 'plan.yaml'}:7: weather: {field}: the field's temperature is ISA+25.0 C at "
+        "2000 ft on the flight, outside the PDB's ISA deviations -20..20 C (climb_ias)"
     )
+    # just beyond the edge, as many decimals as show it outside (20.001 read 'ISA+20.0 C': a
+    # review)
+    with pytest.raises(VnavError, match=r"ISA\+20\.001 C at 2000 ft on the flight, outside"):
+        _cost(_with(_uniform(tmp_path, 0.0, 0.0, 20.001)), tmp_path)
 
 
 def test_a_tailwind_field_lowers_fuel_and_time(tmp_path: Path) -> None:

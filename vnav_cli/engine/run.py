@@ -144,10 +144,12 @@ class Run:
         at = ""
         if "altitude_ft" in table.axes:
             at = f" at {point[table.axes.index('altitude_ft')]:.0f} ft"
+        # (to as many decimals as show it outside: 20.001 read 'ISA+20.0 C, outside -20..20')
+        digits = next((d for d in range(1, 7) if not lo <= round(point[k], d) <= hi), 7)
         return FlightPlanError(
-            f"{plan.location('weather')}: weather: the field's temperature is ISA"
-            f"{point[k]:+.1f} C{at} on the flight, outside the PDB's ISA deviations "
-            f"{lo:g}..{hi:g} C ({table.name})"
+            f"{plan.location('weather')}: weather: {plan.weather.path}: the field's temperature "
+            f"is ISA{point[k]:+.{digits}f} C{at} on the flight, outside the PDB's ISA "
+            f"deviations {lo:g}..{hi:g} C ({table.name})"
         )
 
     def _lookup_one(self, table: Table, point: Sequence[float], mask: np.ndarray) -> list[float]:

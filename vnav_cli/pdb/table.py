@@ -72,7 +72,7 @@ _CLAMP_FRACTION = 1e-9
 #: More rounding noise an axis may have, in its unit: a weather field's temperatures are stored
 #: as 32-bit floats, a few 1e-6 K apart near 250 K, so that a field written at ISA+20 C gave
 #: 20.0000035571, outside a grid that ends at 20 (found by a hostile-input review).
-_AXIS_TOLERANCE = {"isa_dev_c": 1e-4}
+AXIS_TOLERANCE = {"isa_dev_c": 1e-4}
 
 
 def fmt_number(x: float) -> str:
@@ -121,7 +121,7 @@ class _Kernel:
         self.grids = tuple(g.tolist() for g in table.grids)
         self.last = tuple(len(g) - 2 for g in table.grids)
         self.tol = tuple(
-            max(_CLAMP_FRACTION * float(g[-1] - g[0]), _AXIS_TOLERANCE.get(axis, 0.0))
+            max(_CLAMP_FRACTION * float(g[-1] - g[0]), AXIS_TOLERANCE.get(axis, 0.0))
             for axis, g in zip(table.axes, table.grids, strict=True)
         )
         # for Table.place: the inner nodes (a point's cell is how many of them lie at or below

@@ -145,7 +145,8 @@ def unflyable_advice(run: Optimization, widen: str = "widen --altitudes or --mac
     if op is None or not isinstance(op.given, VnavError):
         return widen
     costed = {why: n for why, n in op.left_out.items() if why not in _BEFORE_COSTING}
-    if set(costed) == {REASON_PDB} and costed[REASON_PDB] > 1:
+    # (the PDB's failures, or the field's: no altitude or Mach of a wider grid would help)
+    if costed and set(costed) <= {REASON_PDB, REASON_FIELD} and sum(costed.values()) > 1:
         return "nor can the plan as given"
     return widen
 

@@ -152,7 +152,7 @@ def to_table(results: Sequence[Validation]) -> str:
 
 #: The characters Markdown reads as markup in a plan's name, its aircraft or its file name: a
 #: name "A|B" split its row of the report's totals in two cells (a hostile-input review).
-_MARKUP = str.maketrans({c: "\\" + c for c in "\\`*_[]<>|"})
+_MARKUP = str.maketrans({c: "\\" + c for c in "\\`*_[]<>|&~#"})
 
 
 def _md(text: str) -> str:

@@ -40,12 +40,17 @@ KEEP_ENTRIES = 16
 #: What read.py makes of a file: a new value for every change to it.
 _VERSION = "weather-cache 8"  # 2: u, v, t units, bounds; 3: times; 4: axes units; 5: dims;
 # 6: u, v, t without units refused; 7: a cyclic meridian once, a field across 180 not global;
-# 8: 32-bit latitudes and longitudes to 1e-4 degrees
+# 8: a 32-bit global grid wraps, the reader (the name's suffix: NetCDF or GRIB2) in the key
 
 
 def _key(path: Path) -> str:
-    """A digest of a weather file's bytes, vnav's version and the reader's (_VERSION)."""
-    h = hashlib.sha256(f"vnav {__version__} {_VERSION}\n".encode())
+    """A digest of a weather file's bytes, vnav's version and the reader's (_VERSION), and of
+    which reader its name asks for: GRIB2 bytes named .nc are read (and refused) as NetCDF,
+    cached or not (they were costed once the .grib2 had been read: a review)."""
+    from vnav_cli.weather.read import GRIB_SUFFIXES
+
+    kind = "grib2" if path.suffix.lower() in GRIB_SUFFIXES else "netcdf"
+    h = hashlib.sha256(f"vnav {__version__} {_VERSION} {kind}\n".encode())
     with path.open("rb") as stream:
         while chunk := stream.read(_CHUNK):
             h.update(chunk)

@@ -89,9 +89,12 @@ class WeatherField:
         if lon.size < 2:
             return False
         step = lon[1] - lon[0]
-        if not np.allclose(np.diff(lon), step, rtol=1e-4, atol=0.0):
+        # (within 1e-4 of a step or 1e-4 degree: 32-bit longitudes are 1.5e-5 degree off near
+        # 360, read.py's _step_slack)
+        slack = max(1e-4 * abs(step), 1e-4)
+        if not np.allclose(np.diff(lon), step, rtol=0.0, atol=slack):
             return False
-        return bool(abs(lon[-1] + step - (lon[0] + 360.0)) < 1e-6 * max(step, 1e-9))
+        return bool(abs(lon[-1] + step - (lon[0] + 360.0)) <= slack)
 
     def longitude(self, lon_deg: np.ndarray) -> np.ndarray:
         """Longitudes brought into the field's turn: lon0 <= x < lon0 + 360."""

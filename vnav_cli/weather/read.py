@@ -182,12 +182,6 @@ def _degrees(ds: Any, name: str, source: str) -> np.ndarray:
     """The latitude or longitude axis in degrees: another unit (radians) or values beyond
     +-90 (latitude) or +-360 (longitude) are refused, not read as degrees."""
     values = np.asarray(ds[name].values, dtype=np.float64)
-    if ds[name].dtype == np.float32:
-        # The degrees a 32-bit axis stands for: its values are up to 1.5e-5 degrees off them
-        # near 360 (359.7 is 359.70001220703125), and a global 0.1 or 0.3 degree grid's steps
-        # then differ by more than the one step a global field has, so that it was read as a
-        # regional field with a seam at some meridian (found by a hostile-input review).
-        values = np.round(values, 4)
     units = str(ds[name].attrs.get("units", "degrees")).strip()
     allowed, bound = _DEGREES[name]
     if units.lower() not in (*allowed, "degrees", "degree", "deg"):
@@ -304,6 +298,14 @@ def _field(ds: Any, source: str) -> WeatherField:
     )
 
 
+def _step_slack(step: float) -> float:
+    """How much two steps of a grid may differ and be one step: 1e-4 of it, or 1e-4 degree, as
+    32-bit longitudes of a 0.1 or 0.3 degree grid are up to 1.5e-5 degree off near 360 (359.7
+    is 359.70001220703125); a global field of them was read as a regional one with a seam at
+    an arbitrary meridian (found by a hostile-input review)."""
+    return max(1e-4 * step, 1e-4)
+
+
 def _lon_origin(lon: np.ndarray) -> float:
     """Where the field's longitude axis begins once wrapped into one turn: its lowest value,
     unless it crosses 180 degrees (170..180 and -180..-170, as a regional field of the Pacific
@@ -315,7 +317,7 @@ def _lon_origin(lon: np.ndarray) -> float:
         return low
     gaps = np.diff(np.append(turn, turn[0] + 360.0))
     widest = int(np.argmax(gaps))
-    if widest == turn.size - 1 or gaps[widest] <= gaps.min() * (1.0 + 1e-4):
+    if widest == turn.size - 1 or gaps[widest] - gaps.min() <= _step_slack(gaps.min()):
         return low  # (the gap is at the seam already, or a global grid's every gap is a step)
     origin = low + float(turn[widest + 1])
     return origin - 360.0 if origin > 180.0 else origin
