@@ -64,17 +64,22 @@ def test_spacing_with_csv_and_no_report_is_refused_not_dropped(tmp_path: Path) -
     assert "give --report FILE too" in err and not out.exists()
 
 
+def _report_of_named(plan: Path, name: str) -> list[str]:
+    """The lines of the --report of the sample plan renamed `name`, written as `plan`."""
+    text = Path(PLAN).read_text(encoding="utf-8")
+    text = "\n".join(line for line in text.splitlines() if not line.startswith("name:"))
+    plan.write_text(text + f"\nname: '{name}'\n", encoding="utf-8")
+    report = plan.with_name("v.md")
+    code, _, err = run("validate", str(plan), "--report", str(report))
+    assert code == 0, err
+    return report.read_text(encoding="utf-8").splitlines()
+
+
 def test_the_report_escapes_a_plans_markup(tmp_path: Path) -> None:
     """A plan named "A|B" split its row of the report's totals table, every value a column to
     the right; `*`, backticks and <b> were read as markup (found by a hostile-input review)."""
     plan = tmp_path / "p`q.yaml"
-    text = Path(PLAN).read_text(encoding="utf-8")
-    text = "\n".join(line for line in text.splitlines() if not line.startswith("name:"))
-    plan.write_text(text + "\nname: 'A|B *c* `d` <b>e</b>'\n", encoding="utf-8")
-    report = tmp_path / "v.md"
-    code, _, err = run("validate", str(plan), "--report", str(report))
-    assert code == 0, err
-    lines = report.read_text(encoding="utf-8").splitlines()
+    lines = _report_of_named(plan, "A|B *c* `d` <b>e</b>")
     header = next(line for line in lines if line.startswith("| flight"))
     row = next(line for line in lines if line.startswith("| A"))
     assert row.count(" | ") == header.count(" | ")  # (no cell more than the header's)
@@ -86,11 +91,5 @@ def test_the_report_escapes_a_plans_markup(tmp_path: Path) -> None:
 def test_the_report_escapes_entities_strikethrough_and_a_closing_hash(tmp_path: Path) -> None:
     """'R&amp;D ~~old~~ #' showed as 'R&D', struck-through text and a heading without its '#'
     (found by a review of 65c51cf)."""
-    plan = tmp_path / "v.yaml"
-    text = Path(PLAN).read_text(encoding="utf-8")
-    text = "\n".join(line for line in text.splitlines() if not line.startswith("name:"))
-    plan.write_text(text + "\nname: 'R&amp;D ~~old~~ #'\n", encoding="utf-8")
-    report = tmp_path / "v.md"
-    code, _, err = run("validate", str(plan), "--report", str(report))
-    assert code == 0, err
-    assert r"### R\&amp;D \~\~old\~\~ \#" in report.read_text(encoding="utf-8").splitlines()
+    lines = _report_of_named(tmp_path / "v.yaml", "R&amp;D ~~old~~ #")
+    assert r"### R\&amp;D \~\~old\~\~ \#" in lines
