@@ -177,6 +177,23 @@ def test_a_malformed_line_is_named_by_its_line(
     assert len(err.splitlines()) == 1 and not target.exists()
 
 
+@pytest.mark.parametrize("at", [1, 3])
+def test_a_row_given_twice_is_refused(interrupted: tuple[Path, Path, Path], at: int) -> None:
+    """A kept row's line given again (row 49 twice, as an editor's copy makes it) was taken for
+    that route's next line: the resume exited 0 with the route twice in the results, one line
+    more than an uninterrupted run (found by a hostile-input review)."""
+    routes, template, target = interrupted
+    partial = Path(f"{target}.partial")
+    lines = partial.read_bytes().split(b"\n")
+    assert len(lines) > 5 and lines[at].startswith(f"{at},".encode())
+    lines.insert(at + 1, lines[at])
+    partial.write_bytes(b"\n".join(lines))
+    code, err = resume(routes, template, target)
+    want = f"Error: {partial}:{at + 2}: cannot resume: row {at} is given twice"
+    assert code == 2 and err.startswith(want), err
+    assert len(err.splitlines()) == 1 and not target.exists()
+
+
 def test_a_malformed_json_line_is_named_by_its_line(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -204,6 +204,11 @@ class PartialFile:
         keep = offset = 0
         number = 0  # the line's, in the partial file
         current: tuple[int, str, str | None] | None = None
+        # (a route's one line, or with --phases its lines, one a phase: a line given again, or a
+        # route's row again without phases, was taken for the route's next phase, and its route
+        # written twice in the results: found by a hostile-input review)
+        phases = "phase" in self.names
+        previous = b""
         with open(os.dup(fd), "rb") as stream:
             stream.seek(0)
             if head:
@@ -226,6 +231,9 @@ class PartialFile:
                 if b"\r" in line:  # (vnav escapes line breaks in cells; it ends lines with \n)
                     self._mismatch("the line ends in \\r\\n, which vnav does not write", number)
                 row = int(match.group(1))
+                if current is not None and row == current[0] and (not phases or line == previous):
+                    self._mismatch(f"row {row} is given twice", number)
+                previous = line
                 if current is None or row != current[0]:
                     if row != self.done + (current is not None) + 1:
                         self._mismatch(f"row {row} follows row {self.done + 1}", number)
