@@ -7,6 +7,7 @@ wrong value reads as it would in a file, the option standing where a file gives 
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
@@ -48,8 +49,29 @@ def _relined(node: Node, line: int) -> Node:
     return replace(node, value=value, line=line)
 
 
+#: A `#` at the start of a value or after a space: YAML's comment, which drops the rest.
+_COMMENT = re.compile(r"(^|\s)#")
+
+
 def _value_node(override: Override, line: int, rules: Rules) -> Node:
-    """The override's text read as a YAML value (a number, text, list or mapping)."""
+    """The override's text read as a YAML value (a number, text, list or mapping).
+
+    What YAML would drop or fold without a word is refused: a comment (`--set 'name=Flight
+    #12'` named the flight 'Flight'), a line break (folded into a space). A quoted value, a
+    list or a mapping is read as YAML reads it."""
+    text, key = override.text, override.key
+    if "\n" in text or "\r" in text:
+        raise FlightPlanError(
+            one_line(f"{override.label}: {key}: a line break in a value; give it on one line")
+        )
+    if not text.lstrip().startswith(("'", '"', "[", "{")) and _COMMENT.search(text):
+        form = f"--set '{key}=\"...\"'" if override.label.startswith("--set ") else "quotes"
+        raise FlightPlanError(
+            one_line(
+                f"{override.label}: {key}: a # at the start of a value or after a space starts "
+                f"a YAML comment, which would drop the rest of it; quote the value ({form})"
+            )
+        )
     try:
         node = compose(override.text, override.label, rules)
     except FlightPlanError as exc:

@@ -166,3 +166,26 @@ def test_a_blank_option_value_is_named_quoted_and_asked_for_as_a_value() -> None
     assert (
         code == 2 and err.strip() == "Error: --set weight_kg=: weight_kg: no value; give KEY=VALUE"
     )
+
+
+@pytest.mark.parametrize(
+    ("value", "key"),
+    [("name=Flight #12", "name"), ("cruise_mach=0.79 # comment", "cruise_mach"),
+     ("name=#hash", "name")],
+)  # fmt: skip
+def test_a_set_value_with_a_yaml_comment_is_refused_not_cut(value: str, key: str) -> None:
+    """YAML reads ' #' as a comment: --set 'name=Flight #12' named the flight 'Flight', '0.79 #
+    comment' was 0.79 and 'name=#hash' had 'no value', each without a word (found by a
+    hostile-input review). Refused, asking for quotes; a quoted value and a # inside a word
+    keep theirs."""
+    code, _, err = run("cost", str(E190), "--set", value)
+    assert code == 2 and err.count("\n") == 1, err
+    assert f"Error: --set {value}: {key}: a # at the start of a value or after a space" in err
+    for kept, name in (('name="Flight #12"', "Flight #12"), ("name=C#", "C#")):
+        code, out, err = run("cost", str(E190), "--set", kept)
+        assert code == 0 and out.startswith(f"{name} (E190): "), err
+
+
+def test_a_set_value_with_a_line_break_is_refused_not_folded() -> None:
+    code, _, err = run("cost", str(E190), "--set", "name=a\nb")
+    assert code == 2 and "name: a line break in a value; give it on one line" in err, err
