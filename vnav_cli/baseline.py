@@ -431,9 +431,8 @@ def _numbers(
         raise fail(where, f"expected exactly {', '.join(figures)}")
     for figure in figures:
         x = value[figure]
-        if isinstance(x, bool) or not isinstance(x, int | float):
-            raise fail(f"{where}.{figure}", "expected a finite number")
-        if isinstance(x, float) and not math.isfinite(x):
+        number = isinstance(x, int | float) and not isinstance(x, bool)
+        if not number or (isinstance(x, float) and not math.isfinite(x)):
             raise fail(f"{where}.{figure}", "expected a finite number")
         # Every figure is a fuel, a time, a cost (fuel plus cost index, at least 0, times time),
         # a distance along the route or a fuel plan's weight: none can be below 0. (An integer

@@ -147,11 +147,10 @@ def _located(message: str, row: RouteRow, job: BatchJob) -> str:
         key = _TOP_KEY.match(said)
         top = key.group(0) if key else ""
         template = job.template
-        # (a fixed key's value is --weather's, not the template's: it is in place of the
-        # template's own, whose line the template still records)
         # (a value of the template's, as the route flew it: not one the route gave itself, in a
-        # column of its own name or one that stands for it (wind_component_kt for wind), nor one
-        # --weather took out of the template, as it does the template's wind)
+        # column of its own name or one that stands for it (wind_component_kt for wind), nor a
+        # fixed key's, --weather's in place of the template's own, nor one --weather took out
+        # of the template, as it does its wind: the template still records their lines)
         given = top in row.given or any(
             column in row.given for column, (plan_key, _) in CSV_ONLY.items() if plan_key == top
         )

@@ -8,8 +8,9 @@ semicircular rule's levels for the initial track; a Mach the cruise would not fl
 the crossover of the climb IAS); less than 300 ft/min of climb at the top of climb or at the
 end of a step climb (the engine's own warning: a band's rate from its distance in the climb
 table over its TAS); a step the engine left out (it would not end before the top of descent);
-a route too short to reach the altitude; a lookup outside the PDB's grid. docs/optimize.md
-describes it all for users.
+a route too short to reach the altitude; a flight that leaves the plan's weather field (its
+levels, area or times); a lookup outside the PDB's grid. docs/optimize.md describes it all
+for users.
 """
 
 from __future__ import annotations

@@ -89,9 +89,7 @@ class WeatherField:
         if lon.size < 2:
             return False
         step = lon[1] - lon[0]
-        # (within 1e-4 of a step or 1e-4 degree: 32-bit longitudes are 1.5e-5 degree off near
-        # 360, read.py's _step_slack)
-        slack = max(1e-4 * abs(step), 1e-4)
+        slack = step_slack(abs(step))
         if not np.allclose(np.diff(lon), step, rtol=0.0, atol=slack):
             return False
         return bool(abs(lon[-1] + step - (lon[0] + 360.0)) <= slack)
@@ -237,6 +235,14 @@ class _Grid:
         # and last cells (NaN too, at the last, as searchsorted on the whole grid places it)
         i = self.interior.searchsorted(q, side="right")
         return i, np.minimum(np.maximum((q - self.lower[i]) / self.span[i], 0.0), 1.0)
+
+
+def step_slack(step: float) -> float:
+    """How much two steps of a grid may differ and be one step: 1e-4 of it, or 1e-4 degree, as
+    32-bit longitudes of a 0.1 or 0.3 degree grid are up to 1.5e-5 degree off near 360 (359.7
+    is 359.70001220703125); a global field of them was read as a regional one with a seam at
+    an arbitrary meridian (found by a hostile-input review)."""
+    return max(1e-4 * step, 1e-4)
 
 
 def _slack(grid: np.ndarray) -> float:

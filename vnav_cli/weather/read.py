@@ -31,7 +31,7 @@ from vnav_cli import atmosphere as atm
 from vnav_cli.atmosphere import KT_M_S
 from vnav_cli.errors import AtmosphereError
 from vnav_cli.outputs import read_as_input
-from vnav_cli.weather.field import WeatherError, WeatherField
+from vnav_cli.weather.field import WeatherError, WeatherField, step_slack
 
 #: The extra that reads fields, as the error messages name it.
 EXTRA = "pip install 'vnav-cli[weather]'"
@@ -298,14 +298,6 @@ def _field(ds: Any, source: str) -> WeatherField:
     )
 
 
-def _step_slack(step: float) -> float:
-    """How much two steps of a grid may differ and be one step: 1e-4 of it, or 1e-4 degree, as
-    32-bit longitudes of a 0.1 or 0.3 degree grid are up to 1.5e-5 degree off near 360 (359.7
-    is 359.70001220703125); a global field of them was read as a regional one with a seam at
-    an arbitrary meridian (found by a hostile-input review)."""
-    return max(1e-4 * step, 1e-4)
-
-
 def _lon_origin(lon: np.ndarray) -> float:
     """Where the field's longitude axis begins once wrapped into one turn: its lowest value,
     unless it crosses 180 degrees (170..180 and -180..-170, as a regional field of the Pacific
@@ -317,7 +309,7 @@ def _lon_origin(lon: np.ndarray) -> float:
         return low
     gaps = np.diff(np.append(turn, turn[0] + 360.0))
     widest = int(np.argmax(gaps))
-    if widest == turn.size - 1 or gaps[widest] - gaps.min() <= _step_slack(gaps.min()):
+    if widest == turn.size - 1 or gaps[widest] - gaps.min() <= step_slack(gaps.min()):
         return low  # (the gap is at the seam already, or a global grid's every gap is a step)
     origin = low + float(turn[widest + 1])
     return origin - 360.0 if origin > 180.0 else origin
