@@ -132,6 +132,26 @@ def test_vnav_variables_set_options_and_help_names_them() -> None:
     assert code == 2 and "'xml' is not one of" in err
 
 
+def test_a_bad_value_names_its_variable_only_when_it_came_from_one() -> None:
+    """click named the variable (env var: 'VNAV_CHECK_RTOL') beside every bad value of an
+    option that has one, even one typed on the command line, sending the user to a variable
+    they never set."""
+    baseline = FLIGHTPLANS / "baseline.yml"
+    code, _, err = run("check", E190, "--baseline", baseline, "--rtol", "abc")
+    assert code == 2 and "Invalid value for '--rtol': 'abc'" in err and "env var" not in err
+    code, _, err = run("check", E190, "--baseline", baseline, env={"VNAV_CHECK_RTOL": "abc"})
+    assert code == 2 and "'--rtol' (env var: 'VNAV_CHECK_RTOL'): 'abc'" in err
+    # the command line wins over a variable set as well, and is the one named
+    env = {"VNAV_CHECK_RTOL": "0.5"}
+    code, _, err = run("check", E190, "--baseline", baseline, "--rtol", "-1", env=env)
+    assert code == 2 and "Invalid value for '--rtol': " in err and "env var" not in err
+    # a missing option can still be given by its variable: the message says which
+    code, _, err = run("check", E190)
+    assert code == 2 and "VNAV_CHECK_BASELINE" in err
+    code, _, err = run("cost", E190, "--format", "xml")
+    assert code == 2 and "Invalid value for '-f' / '--format': 'xml'" in err
+
+
 def test_no_click_call_that_click_9_removes() -> None:
     for path in (ROOT / "vnav_cli").rglob("*.py"):
         assert "get_text_stream" not in path.read_text(encoding="utf-8"), path

@@ -42,9 +42,33 @@ def _with_envvars(command: click.Command, path: str) -> None:
             continue
         param.envvar = f"VNAV_{path}_{longest.lstrip('-')}".upper().replace("-", "_")
         param.show_envvar = True
+        _hint_from_source(param)
     if isinstance(command, click.Group):
         for name, sub in command.commands.items():
             _with_envvars(sub, f"{path}_{name}")
+
+
+def _hint_from_source(param: click.Option) -> None:
+    """Name the option's variable beside a bad or missing value unless the value was typed on
+    the command line: click names it there too, sending the user to a variable they never set
+    (a missing value may be given by it)."""
+    key = ("vnav-value-source", id(param))
+    consume_value = param.consume_value
+
+    def consume_and_note(ctx: click.Context, opts: Any) -> Any:
+        value, source = consume_value(ctx, opts)
+        ctx.meta[key] = source
+        return value, source
+
+    def error_hint(ctx: click.Context | None) -> str:
+        hint = click.Parameter.get_error_hint(param, ctx)
+        source = None if ctx is None else ctx.meta.get(key)
+        if source is not click.core.ParameterSource.COMMANDLINE:
+            hint += f" (env var: '{param.envvar}')"
+        return hint
+
+    param.consume_value = consume_and_note  # type: ignore[method-assign]
+    param.get_error_hint = error_hint  # type: ignore[method-assign]
 
 
 def _refuse_repeats(command: click.Command) -> None:
