@@ -52,7 +52,7 @@ def _hint_from_source(param: click.Option) -> None:
     """Name the option's variable beside a bad or missing value unless the value was typed on
     the command line: click names it there too, sending the user to a variable they never set
     (a missing value may be given by it)."""
-    key = ("vnav-value-source", id(param))
+    key = f"vnav-value-source-{id(param)}"
     consume_value = param.consume_value
 
     def consume_and_note(ctx: click.Context, opts: Any) -> Any:
