@@ -24,7 +24,7 @@ from typing import Any, NoReturn
 from vnav_cli.errors import FlightPlanError, PdbError, RouteError, encoding_hint
 from vnav_cli.errors import one_line as _one_line
 from vnav_cli.outputs import folder_name
-from vnav_cli.overrides import Override, apply_overrides
+from vnav_cli.overrides import COMMAND_LINE, Override, apply_overrides
 from vnav_cli.pdb.aircraft import DEFAULT_KEYS
 from vnav_cli.plan_keys import (  # noqa: F401 - KEYS and the limits are this module's API too
     FIELDS,
@@ -514,9 +514,11 @@ def _plan_of_root(
     via = tuple(check.place(item, f"via[{i}]") for i, item in enumerate(via_nodes))
     destination = check.place(given["destination"], "destination")
     if name is None:
-        # A pipe's file name says nothing (/dev/fd/63 would be "63"): named as a flight given
-        # on the command line is (`vnav cost CYUL CYVR ...` is "CYUL-CYVR").
-        name = f"{origin.label()}-{destination.label()}" if is_piped(source) else _stem(source)
+        # A flight given on the command line, or by a pipe (whose file name says nothing:
+        # /dev/fd/63 would be "63"), is named after its ends: `vnav cost CYUL CYVR ...` is
+        # "CYUL-CYVR", a place given as a mapping its name or its coordinates.
+        named_by_ends = source == COMMAND_LINE or is_piped(source)
+        name = f"{origin.label()}-{destination.label()}" if named_by_ends else _stem(source)
     _check_consecutive(
         check, [given["origin"], *via_nodes, given["destination"]], (origin, *via, destination)
     )

@@ -140,15 +140,23 @@ def test_set_from_the_environment_is_one_key_value_a_line() -> None:
 
 def test_a_place_given_as_a_mapping_on_the_command_line() -> None:
     """`vnav cost CYUL "{lat: 45.6, lon: -75.0}"` failed with `the flight's name: malformed
-    YAML` (found by a hostile-input sweep): the name made of the two places is quoted."""
+    YAML` (found by a hostile-input sweep): the flight is named after its two places."""
     code, out, err = run(
         "cost", "CYUL", "{lat: 45.6, lon: -75.0}", "--aircraft", "E190", "--weight-kg", "45000",
         "-f", "json",
     )  # fmt: skip
     assert code == 0, err
     (flight,) = json.loads(out)
-    assert flight["name"] == "CYUL-{lat: 45.6, lon: -75.0}"
+    assert flight["name"] == "CYUL-45.6000,-75.0000"
     assert 50.0 < flight["totals"]["distance_nm"] < 70.0
+    # named by the place's name, not its YAML (found by a review: the flight was named
+    # "{name: Home, lat: 45.6, lon: -75.0}-CYVR"); an airport by its ICAO code, as typed or not
+    code, out, err = run(
+        "cost", "{name: Home, lat: 45.6, lon: -75.0}", "yvr", "--aircraft", "E190",
+        "--weight-kg", "45000", "-f", "json",
+    )  # fmt: skip
+    assert code == 0, err
+    assert json.loads(out)[0]["name"] == "Home-CYVR"
     code, _, err = run(
         "optimize", "CYUL", "{lat: 45.6, lon: -75.0}", "--aircraft", "E190", "--weight-kg",
         "45000", "--altitudes", "FL100-FL200", "--steps", "none",

@@ -6,7 +6,6 @@ without a plan file; on plan files the same options override the files' values.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -87,14 +86,11 @@ def plan_specs(
         overrides.insert(0, Override("weight_kg", weight_kg, f"--weight-kg {_shown(weight_kg)}"))
     if _airports(args):
         origin, destination = args
+        # (without --set name=..., the plan is named after its ends: plan.py)
         ends = [
             Override("origin", origin, f"ORIGIN {origin}"),
             Override("destination", destination, f"DESTINATION {destination}"),
         ]
-        if not any(o.key == "name" for o in overrides):
-            # (quoted: an override's value is YAML, and a place may be `{lat: ..., lon: ...}`)
-            name = json.dumps(f"{origin}-{destination}")
-            ends.append(Override("name", name, "the flight's name"))
         overrides = [*ends, *overrides]
     _refuse_twice(overrides)
     if _airports(args):
