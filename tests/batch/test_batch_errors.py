@@ -165,7 +165,7 @@ def test_a_route_file_too_large_to_read_whole(tmp_path: Path) -> None:
 def test_a_route_file_of_too_many_values_is_refused_at_the_bound(tmp_path: Path) -> None:
     # About 6 MB: one route with a via list of 3.3 million items took 80 s and 2.4 GB.
     path = tmp_path / "routes.yaml"
-    path.write_text("- {a: 1, b: 2, c: 3}\n" * 60_000)  # 420,000 values
+    path.write_text("- {a: 1, b: 2, c: 3}\n" * 28_600)  # 200,200 values
     code, out, err = run("batch", str(path), "--jobs", "1")
     assert (code, out) == (2, "")
     assert err.startswith(f"Error: {path}:") and "more than 200,000 values" in err, err

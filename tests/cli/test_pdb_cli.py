@@ -345,9 +345,8 @@ def test_build_force_refuses_a_file(tmp_path: Path) -> None:
 def test_build_force_rebuilds_a_pdb_folder_that_holds_a_readme(tmp_path: Path) -> None:
     """A PDB folder may hold a README and hidden files (`vnav pdb check` leaves them alone), so
     --force rebuilds it and leaves them; a misnamed table beside aircraft.yaml is refused."""
-    folder = tmp_path / "E190"
-    code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(folder))
-    assert code == 0, (out, err)
+    # (the shipped PDB as the folder to rebuild: a build of its own took 8 s of the suite)
+    folder = shutil.copytree(ROOT / "pdb" / "E190", tmp_path / "E190")
     (folder / "README.md").write_text("our notes\n")
     (folder / ".DS_Store").write_text("")
     code, out, err = run("pdb", "build", "--aircraft", "E190", "-o", str(folder), "--force")

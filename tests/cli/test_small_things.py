@@ -159,7 +159,7 @@ def test_no_click_call_that_click_9_removes() -> None:
 
 @pytest.mark.needs_extra("model")
 def test_validate_progress_line_only_when_asked(tmp_path: Path) -> None:
-    code, _, err = run("validate", E190, E190, "--format", "csv")
+    code, _, err = run("validate", E190, "--format", "csv")
     assert code == 0 and err == ""  # not a terminal: no progress
     code, _, err = run("validate", E190, E190, "--format", "csv", "--progress")
     assert code == 0
