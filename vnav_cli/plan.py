@@ -19,13 +19,25 @@ from dataclasses import MISSING, dataclass, field, fields, replace
 from datetime import datetime
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any, NoReturn
+from typing import Any
 
-from vnav_cli.errors import FlightPlanError, PdbError, RouteError, encoding_hint
-from vnav_cli.errors import one_line as _one_line
+from vnav_cli.errors import FlightPlanError, PdbError, encoding_hint
 from vnav_cli.outputs import folder_name
 from vnav_cli.overrides import COMMAND_LINE, Override, apply_overrides
 from vnav_cli.pdb.aircraft import DEFAULT_KEYS
+from vnav_cli.plan_check import _bounds, _Checker, _fmt, _limits_of, _Range, _what
+from vnav_cli.plan_fields import (  # noqa: F401 - StepClimb, Reserves: FlightPlan's parts
+    RESERVE_KEYS,
+    STEP_CLIMB_FT,
+    Reserves,
+    StepClimb,
+    _check_consecutive,
+    _check_grids,
+    _fuel_planning,
+    _isa,
+    _step_climbs,
+    _wind,
+)
 from vnav_cli.plan_keys import (  # noqa: F401 - KEYS and the limits are this module's API too
     FIELDS,
     ISA_LIMIT_C,
@@ -41,19 +53,18 @@ from vnav_cli.plan_keys import (  # noqa: F401 - KEYS and the limits are this mo
     field_names,
     required_fields,
 )
-from vnav_cli.route import Place, find_airport
+from vnav_cli.route import Place
 from vnav_cli.safe_yaml import Node as _Node
 from vnav_cli.safe_yaml import Rules, compose
 from vnav_cli.safe_yaml import record_lines as _record_lines
 from vnav_cli.weather.source import WeatherSource, parse_departure_time
-from vnav_cli.wind import STILL_AIR, Wind, WindLevel
+from vnav_cli.wind import STILL_AIR, Wind
 
 MAX_PLAN_BYTES = 1 << 20
 #: How a plan file is read (vnav_cli/safe_yaml.py): a via list of more than 1,000 points, or a
 #: plan of more than 20,000 values, is refused before it is built.
 PLAN_YAML = Rules(FlightPlanError, "a flight plan")
 #: The keys of `reserves:` (fuel planning, docs/flight-plan.md).
-RESERVE_KEYS = field_names("reserves")
 #: The keys that only a fuel plan (zfw_kg) reads.
 FUEL_PLAN_KEYS = tuple(key for key, spec in PLAN_KEYS.items() if spec.together == "zfw_kg")
 # Keys whose default comes from the PDB's aircraft defaults.
@@ -61,30 +72,7 @@ AIRCRAFT_DEFAULT_KEYS = DEFAULT_KEYS
 DEFAULT_LOW_IAS_KT = 250.0
 DEFAULT_SPACING_NM = 25.0
 DEFAULT_TOLERANCE_NM = 0.1
-STEP_CLIMB_FT = 2000.0
-_MIN_ALTITUDE_FT, _MIN_MACH, _MIN_IAS_KT = MIN_ALTITUDE_FT, MIN_MACH, MIN_IAS_KT
 _first = operator.itemgetter(0)
-
-
-@dataclass(frozen=True)
-class StepClimb:
-    """A planned step climb: at at_nm from the origin, climb to altitude_ft; line in the plan."""
-
-    at_nm: float
-    altitude_ft: float
-    line: int
-
-
-@dataclass(frozen=True)
-class Reserves:
-    """The reserve policy of a fuel plan (defaults: ICAO Annex 6 Part I and EASA, as
-    docs/flight-plan.md cites them); alternate_cruise_altitude_ft None: the aircraft's."""
-
-    contingency_pct: float = 5.0
-    contingency_min_minutes: float = 5.0
-    final_reserve_minutes: float = 30.0
-    alternate_cruise_altitude_ft: float | None = None
-    extra_kg: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -119,7 +107,7 @@ class FlightPlan:
     weather: WeatherSource | None = None  # a gridded field of wind and temperature
     zfw_kg: float | None = None
     alternate: Place | None = None
-    reserves: Reserves = Reserves()
+    reserves: Reserves = Reserves()  # noqa: RUF009 - a frozen dataclass
     taxi_kg: float | None = None  # None: not given and no default in the PDB
     lines: Mapping[str, int] = field(
         default_factory=lambda: MappingProxyType({}), compare=False, hash=False, repr=False
@@ -200,151 +188,6 @@ def replaced_plan(plan: FlightPlan, **changes: Any) -> FlightPlan:
     out = object.__new__(FlightPlan)
     object.__setattr__(out, "__dict__", state)
     return out
-
-
-# --- YAML with lines -----------------------------------------------------------------------------
-
-
-def _fmt(x: float) -> str:
-    if math.isfinite(x) and x == int(x) and abs(x) < 1e15:
-        return str(int(x))
-    return repr(float(x))
-
-
-def _what(value: Any) -> str:
-    if value is None:
-        return "no value (null)"
-    if isinstance(value, bool):
-        return f"{str(value).lower()} (a yes/no value)"
-    if isinstance(value, str):
-        return f"text {value[:40]!r}"
-    if isinstance(value, list):
-        return "a list"
-    if isinstance(value, dict):
-        return "a mapping"
-    if isinstance(value, int | float):
-        return f"the number {str(value)[:20]}"
-    # (only a mapping made in Python holds other values: vnav_cli.api, plan_from_mapping)
-    return f"a value of Python type {type(value).__name__}"
-
-
-@dataclass(frozen=True)
-class _Range:
-    """Allowed values of a number: low..high (high None: no upper limit), with their names."""
-
-    low: float
-    low_name: str
-    high: float | None
-    high_name: str
-    unit: str
-
-    def allowed(self) -> str:
-        unit = f" {self.unit}" if self.unit else ""
-        if self.high is None:
-            return f"a number of at least {_fmt(self.low)}{unit}"
-        return f"a number from {_fmt(self.low)} to {_fmt(self.high)}{unit}"
-
-
-@functools.lru_cache(maxsize=64)
-def _fixed(low: float, high: float | None, unit: str) -> _Range:
-    unit_text = f" {unit}" if unit else ""
-    high_name = "" if high is None else f"the maximum {_fmt(high)}{unit_text}"
-    return _Range(low, f"the minimum {_fmt(low)}{unit_text}", high, high_name, unit)
-
-
-def _bounds(spec: Key) -> _Range:
-    """The fixed range of a key of vnav_cli/plan_keys.py."""
-    assert spec.low is not None and not spec.limit  # a table entry, not user input
-    return _fixed(spec.low, spec.high, spec.unit)
-
-
-class _Checker:
-    """Reads typed, range-checked values out of the nodes; every failure names FILE:LINE: KEY."""
-
-    def __init__(self, source: str, labels: Mapping[int, str] | None = None) -> None:
-        self.source = source
-        self.labels = labels or {}
-
-    def fail(self, line: int, key: str, message: str) -> NoReturn:
-        where = self.labels.get(line) or f"{self.source}:{line}"
-        raise FlightPlanError(_one_line(f"{where}: {key}: {message}"))
-
-    def keys(
-        self, node: _Node, path: str, known: tuple[str, ...], required: tuple[str, ...]
-    ) -> None:
-        for key, child in sorted(node.value.items(), key=lambda item: item[1].line):
-            if key not in known:
-                import difflib
-
-                close = difflib.get_close_matches(key, known, n=1)
-                hint = (
-                    f"did you mean '{close[0]}'?" if close else f"the keys are {', '.join(known)}"
-                )
-                shown = key if key.strip() else repr(key)
-                self.fail(child.line, f"{path}{shown}", f"unknown key {key!r}; {hint}")
-        for key in required:
-            if key not in node.value:
-                self.fail(node.line, f"{path}{key}", f"missing; required: {', '.join(required)}")
-
-    def number(self, node: _Node, key: str, allowed: _Range, note: str = "") -> float:
-        value = node.value
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            self.fail(node.line, key, f"expected {allowed.allowed()}, got {_what(value)}")
-        try:
-            x = float(value)
-        except OverflowError:
-            self.fail(
-                node.line, key, f"{str(value)[:20]}... is too large; allowed: {allowed.allowed()}"
-            )
-        if not math.isfinite(x):
-            self.fail(
-                node.line,
-                key,
-                f"{_fmt(x)}{note} is not a finite number; allowed: {allowed.allowed()}",
-            )
-        if x < allowed.low:
-            self.fail(node.line, key, f"{_fmt(x)}{note} is below {allowed.low_name}")
-        if allowed.high is not None and x > allowed.high:
-            self.fail(node.line, key, f"{_fmt(x)}{note} is above {allowed.high_name}")
-        return x + 0.0  # -0 is 0 (a cost index of -0.0 was printed "CI -0 kg/h")
-
-    def text(self, node: _Node, key: str, what: str) -> str:
-        if not isinstance(node.value, str) or not node.value.strip():
-            got = "empty text" if isinstance(node.value, str) else _what(node.value)
-            self.fail(node.line, key, f"expected {what}, got {got}")
-        return node.value.strip()
-
-    def items(self, node: _Node, key: str, what: str) -> list[_Node]:
-        if not isinstance(node.value, list):
-            self.fail(node.line, key, f"expected {what}, got {_what(node.value)}")
-        return node.value
-
-    def mapping(
-        self, node: _Node, key: str, known: tuple[str, ...], required: tuple[str, ...]
-    ) -> dict[str, _Node]:
-        if not isinstance(node.value, dict):
-            what = "a mapping {" + ", ".join(known) + "}"
-            self.fail(node.line, key, f"expected {what}, got {_what(node.value)}")
-        self.keys(node, f"{key}.", known, required)
-        return node.value
-
-    def place(self, node: _Node, key: str) -> Place:
-        if isinstance(node.value, str):
-            try:
-                return find_airport(node.value)
-            except RouteError as exc:
-                self.fail(node.line, key, f"{exc}; give an airport code or {{lat: ..., lon: ...}}")
-        if not isinstance(node.value, dict):
-            what = "an ICAO or IATA airport code, or {lat: ..., lon: ...}"
-            self.fail(node.line, key, f"expected {what}, got {_what(node.value)}")
-        fields = FIELDS["place"]
-        entries = self.mapping(node, key, field_names("place"), required_fields("place"))
-        lat = self.number(entries["lat"], f"{key}.lat", _bounds(fields["lat"]))
-        lon = self.number(entries["lon"], f"{key}.lon", _bounds(fields["lon"]))
-        name = None
-        if "name" in entries:
-            name = self.text(entries["name"], f"{key}.name", "text naming the point")
-        return Place(code=None, name=name, lat=lat, lon=lon)
 
 
 def _is_explicit_path(aircraft: str) -> bool:
@@ -587,226 +430,6 @@ def _plan_of_root(
     return plan, pdb
 
 
-def _fuel_planning(
-    check: _Checker, given: dict[str, _Node], destination: Place, info: Any, altitude: _Range
-) -> dict[str, Any]:
-    """The fuel-planning fields of a plan that gives zfw_kg: zfw, alternate, reserves, taxi."""
-    out: dict[str, Any] = {"zfw_kg": check.number(given["zfw_kg"], "zfw_kg", _limits_of(info)[0])}
-    if "alternate" in given:
-        alternate = check.place(given["alternate"], "alternate")
-        if same_place(alternate, destination):
-            check.fail(
-                given["alternate"].line,
-                "alternate",
-                f"{alternate.label()} is the destination; an alternate is another airport",
-            )
-        out["alternate"] = alternate
-    if "reserves" in given:
-        entries = check.mapping(given["reserves"], "reserves", RESERVE_KEYS, ())
-        if "alternate_cruise_altitude_ft" in entries and "alternate" not in given:
-            check.fail(  # it was ignored: no alternate leg is planned without one
-                entries["alternate_cruise_altitude_ft"].line,
-                "reserves.alternate_cruise_altitude_ft",
-                "the plan gives no alternate, whose cruise altitude this is; give alternate "
-                "(an airport) or leave the key out",
-            )
-        fields = FIELDS["reserves"]
-        allowed = {
-            key: altitude if spec.limit == "altitude" else _bounds(spec)
-            for key, spec in fields.items()
-        }
-        allowed["extra_kg"] = _fixed(0.0, float(info.mtow_kg), "kg")  # at most the MTOW
-        out["reserves"] = Reserves(
-            **{
-                key: check.number(node, f"reserves.{key}", allowed[key])
-                for key, node in entries.items()
-            }
-        )
-    taxi = _bounds(PLAN_KEYS["taxi_kg"])
-    if "taxi_kg" in given:
-        out["taxi_kg"] = check.number(given["taxi_kg"], "taxi_kg", taxi)
-    elif (info.defaults or {}).get("taxi_kg") is not None:
-        node = _Node(info.defaults["taxi_kg"], given["aircraft"].line)
-        out["taxi_kg"] = check.number(node, "taxi_kg", taxi, " (the aircraft's default)")
-    return out
-
-
-#: (plan field, PDB tables whose grid must hold it, the tables' axis)
-_GRID_CHECKS = (
-    ("climb_ias_kt", ("climb_ias",), "ias_kt"),
-    ("low_ias_kt", ("climb_ias", "descent_ias"), "ias_kt"),
-    ("descent_ias_kt", ("descent_ias",), "ias_kt"),
-    ("climb_mach", ("climb_mach",), "mach"),
-    ("cruise_mach", ("cruise_mach",), "mach"),
-    ("descent_mach", ("descent_mach",), "mach"),
-)
-
-
-_GRID_CACHE: dict[int, tuple[Any, dict[tuple[str, str], tuple[float, float]] | None]] = {}
-
-
-def _grid_bounds_of(pdb: Any) -> dict[tuple[str, str], tuple[float, float]] | None:
-    """(table, axis) -> grid bounds of a PDB, computed once per PDB; None without tables."""
-    hit = _GRID_CACHE.get(id(pdb))
-    if hit is None or hit[0] is not pdb:
-        tables = getattr(pdb, "tables", None)
-        found: dict[tuple[str, str], tuple[float, float]] | None = None
-        if callable(tables):
-            found = {
-                (name, axis): table.bounds(axis)
-                for name, table in tables().items()
-                for axis in table.axes
-            }
-        if len(_GRID_CACHE) > 64:
-            _GRID_CACHE.clear()
-        hit = (pdb, found)
-        _GRID_CACHE[id(pdb)] = hit
-    return hit[1]
-
-
-def _check_grids(
-    check: _Checker, plan: FlightPlan, pdb: Any, given: dict[str, _Node], aircraft_line: int
-) -> None:
-    """Speeds and ISA deviations inside the PDB's grids: an error at the plan's line, not later.
-
-    The aircraft's limits (VMO, MMO) can be wider than what its tables cover; the engine would
-    stop at the first lookup outside a table, naming the table but not the plan's line.
-    """
-    bounds = _grid_bounds_of(pdb)
-    if bounds is None:
-        return  # a stand-in PDB without tables (tests of the plan format alone)
-
-    def within(key: str, value: float, names: tuple[str, ...], axis: str, line: int) -> None:
-        for name in names:
-            span = bounds.get((name, axis))
-            if span is None:
-                continue
-            lo, hi = span
-            if not lo - 1e-9 <= value <= hi + 1e-9:
-                check.fail(
-                    line,
-                    key,
-                    f"{_fmt(value)} is outside the PDB's {name} grid of {axis} "
-                    f"{_fmt(lo)}..{_fmt(hi)}",
-                )
-
-    for key, names, axis in _GRID_CHECKS:
-        line = given[key].line if key in given else aircraft_line
-        within(key, float(getattr(plan, key)), names, axis, line)
-    isa_tables = ("climb_ias", "cruise_mach", "descent_ias")
-    node = given.get("isa_dev_c")
-    if plan.isa_profile and node is not None and isinstance(node.value, list):
-        for index, (_at, isa) in enumerate(plan.isa_profile):
-            item = node.value[index]
-            line = item.value["isa_dev_c"].line if isinstance(item.value, dict) else item.line
-            within(f"isa_dev_c[{index}].isa_dev_c", isa, isa_tables, "isa_dev_c", line)
-    elif node is not None:
-        within("isa_dev_c", plan.isa_dev_c, isa_tables, "isa_dev_c", node.line)
-
-
-_LIMITS_CACHE: dict[int, tuple[Any, tuple[_Range, _Range, _Range, _Range]]] = {}
-
-
-def _limits_of(info: Any) -> tuple[_Range, _Range, _Range, _Range]:
-    """_limits, computed once per aircraft (a batch validates thousands of plans of each)."""
-    hit = _LIMITS_CACHE.get(id(info))
-    if hit is None or hit[0] is not info:
-        if len(_LIMITS_CACHE) > 64:
-            _LIMITS_CACHE.clear()
-        hit = (info, _limits(info))
-        _LIMITS_CACHE[id(info)] = hit
-    return hit[1]
-
-
-def _limits(info: Any) -> tuple[_Range, _Range, _Range, _Range]:
-    """The allowed weight, altitude, Mach and IAS ranges of the aircraft info of a PDB."""
-    oew, mtow, max_ft = float(info.oew_kg), float(info.mtow_kg), float(info.max_altitude_ft)
-    mmo, vmo = float(info.mmo), float(info.vmo_kt)
-    return (
-        _Range(
-            oew, f"the aircraft's OEW {_fmt(oew)} kg",
-            mtow, f"the aircraft's MTOW {_fmt(mtow)} kg", "kg",
-        ),
-        _Range(
-            _MIN_ALTITUDE_FT, f"the minimum {_fmt(_MIN_ALTITUDE_FT)} ft",
-            max_ft, f"the aircraft's maximum altitude {_fmt(max_ft)} ft", "ft",
-        ),
-        _Range(_MIN_MACH, f"the minimum {_MIN_MACH}", mmo, f"the aircraft's MMO {_fmt(mmo)}", ""),
-        _Range(
-            _MIN_IAS_KT, f"the minimum {_fmt(_MIN_IAS_KT)} kt",
-            vmo, f"the aircraft's VMO {_fmt(vmo)} kt", "kt",
-        ),
-    )  # fmt: skip
-
-
-def default_problems(info: Any, file: str) -> list[str]:
-    """What of an aircraft.yaml's `defaults:` no plan could fly, one message each naming
-    FILE: defaults.KEY: each default is checked as a plan's value of its key (`vnav pdb
-    check`; a plan that leaves the key out is refused the same way, naming the default)."""
-    by_limit = dict(zip(("weight", "altitude", "mach", "ias"), _limits_of(info), strict=True))
-    check = _Checker(file, {0: file})
-    out = []
-    for key, value in (info.defaults or {}).items():
-        spec = PLAN_KEYS[key]
-        allowed = by_limit[spec.limit] if spec.limit else _bounds(spec)
-        try:
-            check.number(_Node(value, 0), f"defaults.{key}", allowed)
-        except FlightPlanError as exc:
-            out.append(str(exc))
-    return out
-
-
-def same_place(a: Place, b: Place) -> bool:
-    """True when a and b are one place: the same coordinates, or longitudes 360 degrees apart
-    (180 and -180), or the same pole at any longitude (the route would have a leg of 0 nm)."""
-    if a.lat != b.lat:
-        return False
-    return abs(a.lat) == 90.0 or a.lon == b.lon or abs(a.lon - b.lon) == 360.0
-
-
-def _check_consecutive(check: _Checker, nodes: list[_Node], points: tuple[Place, ...]) -> None:
-    paths = ["origin", *(f"via[{i}]" for i in range(len(points) - 2)), "destination"]
-    for i in range(1, len(points)):
-        if same_place(points[i], points[i - 1]):
-            same = f"{points[i].label()} is the same place as {paths[i - 1]}"
-            message = f"{same}; consecutive points must differ"
-            check.fail(nodes[i].line, paths[i], message)
-
-
-def _isa(check: _Checker, given: dict[str, _Node]) -> tuple[float, tuple[tuple[float, float], ...]]:
-    isa = _bounds(PLAN_KEYS["isa_dev_c"])
-    node = given.get("isa_dev_c")
-    if node is None:
-        return 0.0, ()
-    if not isinstance(node.value, list):
-        if isinstance(node.value, bool) or not isinstance(node.value, int | float):
-            what = f"{isa.allowed()}, or a list of {{at_nm, isa_dev_c}} points"
-            check.fail(node.line, "isa_dev_c", f"expected {what}, got {_what(node.value)}")
-        return check.number(node, "isa_dev_c", isa), ()
-    if not node.value:
-        check.fail(node.line, "isa_dev_c", "empty list; give at least one {at_nm, isa_dev_c} point")
-    profile: list[tuple[float, float]] = []
-    for index, item in enumerate(node.value):
-        path = f"isa_dev_c[{index}]"
-        point = check.mapping(item, path, field_names("isa_point"), required_fields("isa_point"))
-        at_nm = check.number(point["at_nm"], f"{path}.at_nm", _bounds(FIELDS["isa_point"]["at_nm"]))
-        if profile and at_nm <= profile[-1][0]:
-            message = (
-                f"{_fmt(at_nm)} is not after the previous point's {_fmt(profile[-1][0])} nm; "
-                "points must be in increasing at_nm order"
-            )
-            check.fail(point["at_nm"].line, f"{path}.at_nm", message)
-        isa_dev_c = _bounds(FIELDS["isa_point"]["isa_dev_c"])
-        profile.append((at_nm, check.number(point["isa_dev_c"], f"{path}.isa_dev_c", isa_dev_c)))
-    return profile[0][1], tuple(profile)
-
-
-_WIND_FORMS = (
-    "{component_kt: -40} (along the track, + a tailwind), {speed_kt: 80, from_deg: 270}, or a "
-    "list of {altitude_ft, speed_kt, from_deg}"
-)
-
-
 def _weather(check: _Checker, given: dict[str, _Node], source: str) -> WeatherSource | None:
     """The plan's gridded field and departure time: both or neither, and then no wind or ISA
     deviation of its own (the field gives them)."""
@@ -838,109 +461,6 @@ def _weather(check: _Checker, given: dict[str, _Node], source: str) -> WeatherSo
     if isinstance(departure, str):
         check.fail(when.line, "departure_time", departure)
     return WeatherSource(Path(in_plan_folder(file, source)), departure)
-
-
-def _wind(check: _Checker, given: dict[str, _Node]) -> Wind:
-    """The plan's wind: an along-track component, a vector, or vectors at altitudes."""
-    node = given.get("wind")
-    if node is None:
-        return STILL_AIR
-    vector, level_fields = FIELDS["wind_vector"], FIELDS["wind_level"]
-    if isinstance(node.value, dict):
-        mixed = "component_kt" in node.value and {"speed_kt", "from_deg"} & set(node.value)
-        if mixed:
-            check.fail(
-                node.line,
-                "wind",
-                "give either {component_kt} (along the track) or {speed_kt, from_deg} (a "
-                "vector), not both",
-            )
-        if "component_kt" in node.value:
-            entries = check.mapping(
-                node, "wind", field_names("wind_component"), required_fields("wind_component")
-            )
-            along = _bounds(FIELDS["wind_component"]["component_kt"])
-            return Wind(
-                component_kt=check.number(entries["component_kt"], "wind.component_kt", along)
-            )
-        entries = check.mapping(
-            node, "wind", field_names("wind_vector"), required_fields("wind_vector")
-        )
-        level = WindLevel(
-            0.0,
-            check.number(entries["speed_kt"], "wind.speed_kt", _bounds(vector["speed_kt"])),
-            check.number(entries["from_deg"], "wind.from_deg", _bounds(vector["from_deg"])),
-        )
-        return Wind(levels=(level,))
-    if not isinstance(node.value, list):
-        check.fail(node.line, "wind", f"expected {_WIND_FORMS}, got {_what(node.value)}")
-    if len(node.value) < 2:
-        check.fail(
-            node.line,
-            "wind",
-            "a wind profile needs at least 2 altitudes; give {speed_kt, from_deg} for one wind "
-            "at every altitude",
-        )
-    levels: list[WindLevel] = []
-    for index, item in enumerate(node.value):
-        path = f"wind[{index}]"
-        point = check.mapping(item, path, field_names("wind_level"), required_fields("wind_level"))
-        level = WindLevel(
-            *(
-                check.number(point[key], f"{path}.{key}", _bounds(level_fields[key]))
-                for key in ("altitude_ft", "speed_kt", "from_deg")
-            )
-        )
-        if levels and level.altitude_ft <= levels[-1].altitude_ft:
-            check.fail(
-                point["altitude_ft"].line,
-                f"{path}.altitude_ft",
-                f"{_fmt(level.altitude_ft)} is not above the previous point's "
-                f"{_fmt(levels[-1].altitude_ft)} ft; points must be in increasing altitude order",
-            )
-        levels.append(level)
-    return Wind(levels=tuple(levels))
-
-
-def _step_climbs(
-    check: _Checker, given: dict[str, _Node], cruise_altitude_ft: float, altitude: _Range
-) -> tuple[StepClimb, ...]:
-    node = given.get("step_climbs")
-    if node is None:
-        return ()
-    items = check.items(node, "step_climbs", "a list of {at_nm, altitude_ft} step climbs")
-    steps: list[StepClimb] = []
-    previous_ft = cruise_altitude_ft
-    for index, item in enumerate(items):
-        path = f"step_climbs[{index}]"
-        step = check.mapping(item, path, field_names("step"), required_fields("step"))
-        at_node = step["at_nm"]
-        at_nm = check.number(at_node, f"{path}.at_nm", _bounds(FIELDS["step"]["at_nm"]))
-        if at_nm == 0.0:
-            check.fail(
-                at_node.line, f"{path}.at_nm", "0 is not after the origin; allowed: above 0 nm"
-            )
-        if steps and at_nm <= steps[-1].at_nm:
-            message = (
-                f"{_fmt(at_nm)} is not after the previous step climb's {_fmt(steps[-1].at_nm)} nm; "
-                "step climbs must be in increasing at_nm order"
-            )
-            check.fail(at_node.line, f"{path}.at_nm", message)
-        if "altitude_ft" in step:
-            altitude_node, note = step["altitude_ft"], ""
-        else:
-            altitude_node = _Node(previous_ft + STEP_CLIMB_FT, item.line)
-            note = f" (the default: previous altitude {_fmt(previous_ft)} + {_fmt(STEP_CLIMB_FT)})"
-        altitude_ft = check.number(altitude_node, f"{path}.altitude_ft", altitude, note)
-        if altitude_ft <= previous_ft:
-            message = (
-                f"{_fmt(altitude_ft)} is not above the previous cruise altitude "
-                f"{_fmt(previous_ft)} ft; a step climb must climb"
-            )
-            check.fail(altitude_node.line, f"{path}.altitude_ft", message)
-        steps.append(StepClimb(at_nm=at_nm, altitude_ft=altitude_ft, line=item.line))
-        previous_ft = altitude_ft
-    return tuple(steps)
 
 
 def check_against_route(plan: FlightPlan, route_length_nm: float) -> None:

@@ -21,7 +21,6 @@ from typing import Any
 from vnav_cli.batch.routes import CSV_ONLY, RouteRow, Template
 from vnav_cli.errors import FlightPlanError, PdbError, RouteError
 from vnav_cli.plan import (
-    _GRID_CHECKS,
     AIRCRAFT_DEFAULT_KEYS,
     DEFAULT_LOW_IAS_KT,
     DEFAULT_SPACING_NM,
@@ -32,20 +31,20 @@ from vnav_cli.plan import (
     PLAN_KEYS,
     REQUIRED_KEYS,
     FlightPlan,
-    StepClimb,
     _aircraft_path,
     _as_node,
-    _bounds,
-    _Checker,
+    _weather,
+    made_plan,
+)
+from vnav_cli.plan_check import _bounds, _Checker, _limits_of, _Range
+from vnav_cli.plan_fields import (
+    _GRID_CHECKS,
+    StepClimb,
     _fuel_planning,
     _grid_bounds_of,
     _isa,
-    _limits_of,
-    _Range,
     _step_climbs,
-    _weather,
     _wind,
-    made_plan,
     same_place,
 )
 from vnav_cli.route import Place, find_airport
@@ -508,7 +507,7 @@ class RowPlans:
 
     @staticmethod
     def _check_grids(plan: FlightPlan, ac: _Aircraft, isa_given: bool) -> None:
-        """Refuse a value outside the PDB's grids, as plan._check_grids does."""
+        """Refuse a value outside the PDB's grids, as plan_fields._check_grids does."""
         if ac.grids is None:
             return
         for key, low, high in ac.grids:

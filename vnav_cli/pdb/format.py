@@ -69,7 +69,7 @@ def check_pdb(path: Path) -> list[str]:
     problems, pdb = _scan(Path(path))
     if pdb is None:
         return problems
-    from vnav_cli.plan import default_problems
+    from vnav_cli.plan_check import default_problems
 
     return [
         *default_problems(pdb.aircraft, str(Path(path) / AIRCRAFT_FILE)),
