@@ -1,7 +1,7 @@
 """vnav's trip fuel (brake release to touchdown) against ICAO's fuel-by-distance table.
 
 ICAO's table (Carbon Emissions Calculator Methodology, Appendix C; the rows in
-vnav_cli/report/validation.py, ICAO_FUEL_BY_DISTANCE_KG, with their source) is a fleet
+vnav_cli/report/icao_comparison.py, ICAO_FUEL_BY_DISTANCE_KG, with their source) is a fleet
 average from CORINAIR's figures, landing and take-off cycle included, at no stated weight: a
 check of order of magnitude and of slope, not a reference to match. The bands hold what
 docs/validation.md shows (0.73-0.97 today) with a margin:
@@ -22,7 +22,7 @@ import functools
 
 import pytest
 
-from vnav_cli.report.validation import (
+from vnav_cli.report.icao_comparison import (
     ICAO_COMPARISON,
     ICAO_DISTANCES_NM,
     icao_fuel_kg,
@@ -60,7 +60,7 @@ def test_icao_table_is_read_at_its_own_distances_and_between() -> None:
 def test_the_discussions_figures_are_the_tables() -> None:
     """The discussion under the table is worked out from the table's own figures (it once held
     figures written by hand that the table had left behind: 6.23 kg/nm where it gave 6.28)."""
-    from vnav_cli.report.validation import _lto_discussion
+    from vnav_cli.report.icao_comparison import _lto_discussion
 
     figures = {  # (trip, take-off, approach, ICAO) at 500, 1,000 and 2,000 nm
         "A320": {500.0: (3400.0, 200.0, 100.0, 4585.0), 1000.0: (6500.0, 220.0, 100.0, 7772.0),

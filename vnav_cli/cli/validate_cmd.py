@@ -157,7 +157,9 @@ def validate(
         if spacing:
             command += " --spacing " + ",".join(f"{s:g}" for s in spacing)
         command += f" --report {report}"
-        write_text(report, writers.to_markdown(results, command))
+        from vnav_cli.report.validation_report import to_markdown
+
+        write_text(report, to_markdown(results, command))
         click.echo(show(f"wrote {report}"), err=True)
 
 
