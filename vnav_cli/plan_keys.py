@@ -40,6 +40,7 @@ class Key:
     high: float | None = None
     limit: Limit = ""
     together: str = ""  # a key that must be given with this one
+    above: bool = False  # low itself is not allowed (a step climb's at_nm is above 0)
     instead: str = ""  # a required key that this other key may replace (weight_kg, zfw_kg)
 
 
@@ -141,7 +142,9 @@ FIELDS = MappingProxyType(
             "isa_dev_c": Key("number", "ISA deviation.", True, "C", -ISA_LIMIT_C, ISA_LIMIT_C),
         },
         "step": {
-            "at_nm": Key("number", "Distance from the origin (above 0).", True, "nm", 0.0),
+            "at_nm": Key(
+                "number", "Distance from the origin (above 0).", True, "nm", 0.0, above=True
+            ),
             "altitude_ft": _limited(
                 "New cruise altitude; default: the previous + 2,000 ft.", "altitude", "ft",
                 MIN_ALTITUDE_FT,

@@ -37,8 +37,10 @@ def _describe(spec: Key) -> str:
 def _number(spec: Key) -> dict[str, Any]:
     out: dict[str, Any] = {"type": "number"}
     if spec.low is not None:
-        # a weight is above 0 (the checker says so before the aircraft's OEW)
-        out["exclusiveMinimum" if spec.limit == "weight" else "minimum"] = spec.low
+        # a weight is above 0 (the checker says so before the aircraft's OEW), as a step
+        # climb's at_nm is (the checker refuses 0: "not after the origin")
+        above = spec.limit == "weight" or spec.above
+        out["exclusiveMinimum" if above else "minimum"] = spec.low
     if spec.high is not None:
         out["maximum"] = spec.high
     return out

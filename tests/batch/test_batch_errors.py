@@ -120,10 +120,10 @@ def test_a_bug_while_costing_one_flight_gives_an_error_row(
 @pytest.mark.parametrize(
     ("data", "line", "reason"),
     [
-        (b"# routes\n\norigin: CYUL\ndestination: CYYZ\n", 3, "a YAML route file is a list of "
-         "flight plans"),
-        (b"", 1, "a YAML route file is a list of flight plans"),
-        (b"# nothing yet\n", 1, "a YAML route file is a list of flight plans"),
+        (b"# routes\n\norigin: CYUL\ndestination: CYYZ\n", 3, "a YAML or JSON route file is a "
+         "list of flight plans"),
+        (b"", 1, "a YAML or JSON route file is a list of flight plans"),
+        (b"# nothing yet\n", 1, "a YAML or JSON route file is a list of flight plans"),
         (b"- origin: CYUL\n  destination: CYYZ\n bad: indent\n", 3, "malformed YAML: expected "
          "<block end>, but found '<block mapping start>' (while parsing a block collection from "
          "line 1)"),

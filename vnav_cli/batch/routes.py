@@ -222,8 +222,7 @@ def readable(path: Path) -> Iterator[Path]:
         copy = Path(folder) / f"routes{path.suffix}"
         try:
             with path.open("rb") as stream, copy.open("wb") as out:
-                yaml = path.suffix.lower() in (".yaml", ".yml")
-                _copy_text(stream, out, show(path), yaml)
+                _copy_text(stream, out, show(path), _kind_of(path) == "yaml")
         except OSError as exc:
             raise BatchError(f"{show(path)}: cannot read the route file: {reason(exc)}") from None
         yield copy
@@ -241,7 +240,7 @@ _BOM = b"\xef\xbb\xbf"
 def _copy_text(stream: Any, out: Any, source: str, yaml: bool | None) -> bytes:
     """Copy a stream of route text to out, block by block, and give its first byte that is not
     blank (after a byte-order mark; b"" for none); `yaml`: whether it is a YAML route file
-    (None: not known, YAML when that byte is `-` or `[`), which is read whole later, so at most
+    (None: not known, YAML when that byte is `-`, `[` or `{`), which is read whole later, so at most
     MAX_YAML_BYTES of it are copied. Refused: a stream that holds a NUL byte (binary data, or a
     device such as /dev/zero, which would otherwise be copied until the disk is full), and one
     whose first MAX_LEADING_BLANK bytes are blank."""
@@ -251,7 +250,7 @@ def _copy_text(stream: Any, out: Any, source: str, yaml: bool | None) -> bytes:
             skip = len(_BOM) if size == 0 and block.startswith(_BOM) else 0
             first = block[skip:].lstrip(_BLANK)[:1]
             if yaml is None and first:
-                yaml = first in (b"-", b"[")
+                yaml = first in (b"-", b"[", b"{")
         if yaml:  # (as a regular YAML file is read: its first MAX_YAML_BYTES + 1 bytes)
             block = block[: MAX_YAML_BYTES + 1 - size]
         text.see(block)
@@ -274,7 +273,7 @@ def _copy_text(stream: Any, out: Any, source: str, yaml: bool | None) -> bytes:
 
 def _stdin_copy(folder: Path) -> Path:
     """Standard input copied into folder: read as a YAML list of plans when its first
-    character that is not blank is `-` or `[`, else as CSV."""
+    character that is not blank is `-` or `[`, as JSON Lines when it is `{`, else as CSV."""
     import sys
 
     if sys.stdin is None:
@@ -285,7 +284,20 @@ def _stdin_copy(folder: Path) -> Path:
             first = _copy_text(sys.stdin.buffer, out, "<stdin>", None)
     except (OSError, ValueError) as exc:
         raise BatchError(f"<stdin>: cannot read the route file: {reason(exc)}") from None
-    return copy.rename(copy.with_suffix(".yaml" if first in (b"-", b"[") else ".csv"))
+    kind = ".yaml" if first in (b"-", b"[") else JSON_LINES_SUFFIX if first == b"{" else ".csv"
+    return copy.rename(copy.with_suffix(kind))
+
+
+#: The names of route files read whole as a list of plans (a JSON list is YAML), and of those
+#: read as JSON Lines (one plan a line: one mapping of a YAML list each, _read_yaml). Any
+#: other name is CSV.
+YAML_SUFFIXES = (".yaml", ".yml", ".json")
+JSON_LINES_SUFFIX = ".jsonl"
+
+
+def _kind_of(path: Path) -> str:
+    suffix = path.suffix.lower()
+    return "yaml" if suffix in YAML_SUFFIXES or suffix == JSON_LINES_SUFFIX else "csv"
 
 
 class RouteFile:
@@ -294,7 +306,7 @@ class RouteFile:
     def __init__(self, path: Path, template: Template, source: str | None = None) -> None:
         self.path = path
         self.source = str(path) if source is None else source
-        self.kind = "yaml" if path.suffix.lower() in (".yaml", ".yml") else "csv"
+        self.kind = _kind_of(path)
         self._yaml_rows: list[RouteRow] | None = None
         self._header: tuple[str, ...] = ()
         with self._open_bytes() as stream:
@@ -382,10 +394,15 @@ class RouteFile:
         too_many = "; use a CSV route file, read row by row"
         rules = Rules(BatchError, "a route file", max_nodes=MAX_YAML_VALUES, too_many=too_many)
         text = _read_text(self.path, MAX_YAML_BYTES, "route file", self.source)
+        if self.path.suffix.lower() == JSON_LINES_SUFFIX:
+            # each line a JSON object, an item of a YAML list (its line kept): `- {...}`
+            text = "\n".join(f"- {line}" if line.strip() else line for line in text.split("\n"))
         root = compose_plan_yaml(text, self.source, rules)
         if root is None or not isinstance(root.value, list):
             line = 1 if root is None else root.line
-            raise BatchError(f"{self.source}:{line}: a YAML route file is a list of flight plans")
+            raise BatchError(
+                f"{self.source}:{line}: a YAML or JSON route file is a list of flight plans"
+            )
         rows = []
         for index, item in enumerate(root.value, start=1):
             if isinstance(item.value, dict):

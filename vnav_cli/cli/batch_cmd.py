@@ -16,7 +16,13 @@ from vnav_cli.batch.output import FORMATS
 from vnav_cli.cli.numbers import MAX_JOBS, WholeRange
 from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.progress import Progress, stderr_is_terminal
-from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
+from vnav_cli.cli.search_options import (
+    cost_index_option,
+    option_named,
+    search_grid,
+    search_options,
+)
+from vnav_cli.cli.search_options import given as given_option
 from vnav_cli.cli.signals import (
     cleanup_uninterrupted,
     stop_status,
@@ -106,7 +112,8 @@ def batch(**options: Any) -> None:
 
     ROUTES (`-`: standard input) is a CSV file with one flight a row, an `origin` and a
     `destination` column and any flight-plan key as a further column (an empty cell takes the
-    template's value), or a YAML file holding a list of flight plans. See docs/batch.md. A
+    template's value), or a YAML file holding a list of flight plans (a JSON one named .json, or
+    JSON Lines named .jsonl: one plan a line). See docs/batch.md. A
     route that cannot be costed gets an error row and the batch goes on. Exit status: 0 when
     every route was costed; 1 when some have an error row, or the results could not be
     written; 2 when the batch cannot start (an input it cannot use: a route file without an
@@ -168,15 +175,12 @@ def _batch(
     from vnav_cli.pdb.search import search_path
 
     search_path()  # a VNAV_PDB_PATH folder that is not there: an error now, not in every row
-    given = [
-        name
-        for name in ("cost_indexes", *search)
-        if ctx.get_parameter_source(name) == click.core.ParameterSource.COMMANDLINE
-    ]
+    # (an option given on the command line, or by its VNAV_ variable, which is named: it was
+    # dropped without a word)
+    given = [name for name in ("cost_indexes", *search) if given_option(ctx, name)]
     if given and not optimize:
         # (the option as the user wrote it: --mach, not its parameter's name, mach_bounds)
-        option = next(max(p.opts, key=len) for p in ctx.command.params if p.name == given[0])
-        raise click.UsageError(f"{option} is an option of --optimize")
+        raise click.UsageError(f"{option_named(ctx, given[0])} is an option of --optimize")
     if optimize and phases:
         raise click.UsageError("--optimize writes one row a route: it does not take --phases")
     optimizing = None

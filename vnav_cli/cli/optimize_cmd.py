@@ -11,7 +11,12 @@ import click
 
 from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.plan_options import plan_value_options, plans_argument
-from vnav_cli.cli.search_options import cost_index_option, search_grid, search_options
+from vnav_cli.cli.search_options import (
+    cost_index_option,
+    search_grid,
+    search_options,
+    with_sources,
+)
 from vnav_cli.cli.stdout import output_file
 
 
@@ -104,7 +109,7 @@ def optimize(
         # A grid the aircraft cannot fly at all is an error before any flight is costed.
         track_deg = float(route.track_deg([0.0])[0])
         if (beyond := beyond_message(grid, pdb, track_deg)) is not None:
-            raise VnavError(f"{source}: {beyond}")
+            raise VnavError(f"{source}: {with_sources(ctx, beyond)}")
         if (problem := field_problem(plan, route)) is not None:
             raise named(problem, source, spec.overrides)
         started = time.perf_counter()
@@ -121,7 +126,7 @@ def optimize(
             err=True,
         )
         if (unflyable := unflyable_message(run, pdb)) is not None:
-            raise VnavError(f"{source}: {unflyable}")
+            raise VnavError(f"{source}: {with_sources(ctx, unflyable)}")
         return run
 
     # Of several plans, one that cannot be optimised is reported on its own line and the others

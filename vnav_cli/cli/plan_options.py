@@ -7,7 +7,7 @@ without a plan file; on plan files the same options override the files' values.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -77,13 +77,21 @@ def plan_specs(
 ) -> list[PlanSpec]:
     """The plans the arguments and options name: the files given, each with the overrides;
     or, when there are two arguments that are not plan files, one flight between them."""
+    from vnav_cli.cli.search_options import came_from, option_named
     from vnav_cli.overrides import Override, parse_set
 
+    # (an option's value that came from its VNAV_ variable is named with it: the user never
+    # typed --weight-kg)
+    ctx = click.get_current_context(silent=True)
     overrides = [parse_set(pair) for pair in sets]
+    from_variable = came_from(ctx, "sets")  # ` (from VNAV_COST_SET)`, or ""
+    overrides = [replace(o, label=o.label + from_variable) for o in overrides]
     if aircraft is not None:
-        overrides.insert(0, Override("aircraft", aircraft, f"--aircraft {_shown(aircraft)}"))
+        label = option_named(ctx, "aircraft", _shown(aircraft))
+        overrides.insert(0, Override("aircraft", aircraft, label))
     if weight_kg is not None:
-        overrides.insert(0, Override("weight_kg", weight_kg, f"--weight-kg {_shown(weight_kg)}"))
+        label = option_named(ctx, "weight_kg", _shown(weight_kg))
+        overrides.insert(0, Override("weight_kg", weight_kg, label))
     if _airports(args):
         origin, destination = args
         # (without --set name=..., the plan is named after its ends: plan.py)

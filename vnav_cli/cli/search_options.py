@@ -28,6 +28,8 @@ _MACH_FORMS = (
     "LOW-HIGH Mach numbers, each with or without M (M0.72, 0.72 or .72), e.g. 0.72-0.82 or "
     "M0.72-M0.82 (one Mach number: M0.78)"
 )
+#: The decimals a searched Mach number may have (the grid holds them rounded to 1e-4).
+MACH_DECIMALS = 4
 # An end without a decimal point (M78, 78): not read as M0.78, nor as Mach 78.
 _WHOLE_MACH = re.compile(r"(?:M\s*)?\d+", re.IGNORECASE | re.ASCII)
 
@@ -100,6 +102,13 @@ def _mach_bounds(_ctx: click.Context, _param: click.Parameter, value: str) -> tu
         elif whole := [e.strip() for e in value.split("-") if _WHOLE_MACH.fullmatch(e.strip())]:
             hint = f"{whole[0]} has no decimal point (Mach 0.78 is M0.78, 0.78 or .78); "
         raise click.BadParameter(f"{value!r}: {hint}expected {_MACH_FORMS}")
+    for end in (m[1], m[2]):
+        if end and len(end.partition(".")[2]) > MACH_DECIMALS:
+            # (the grid's Mach numbers are rounded to 1e-4: M0.8200001 was searched as M0.82)
+            raise click.BadParameter(
+                f"{value!r}: {end} has more than {MACH_DECIMALS} decimals; give Mach numbers to "
+                f"{MACH_DECIMALS} decimals at most (e.g. 0.7825)"
+            )
     low = float(m[1])
     high = float(m[2]) if m[2] else low
     from vnav_cli.planning.limits import mach_problem
@@ -112,6 +121,15 @@ def _mach_bounds(_ctx: click.Context, _param: click.Parameter, value: str) -> tu
             f"{value!r}: the highest Mach is below the lowest (M{high:g} < M{low:g}); give LOW-HIGH"
         )
     return low, high
+
+
+def _mach_step(step: float) -> float:
+    if round(step, MACH_DECIMALS) != step:
+        raise click.BadParameter(
+            f"{step!r} has more than {MACH_DECIMALS} decimals; give it to {MACH_DECIMALS} "
+            "decimals at most, e.g. 0.005 (the Mach numbers searched are)"
+        )
+    return step
 
 
 def cost_index_option(many: bool) -> Callable[..., Any]:
@@ -175,7 +193,8 @@ _SEARCH_OPTIONS = (
         type=DecimalRange(0.001, 0.1),
         default=0.01,
         show_default=True,
-        help="Step of the Mach numbers searched.",
+        callback=lambda _ctx, _param, value: _mach_step(value),
+        help="Step of the Mach numbers searched (to 4 decimals at most).",
     ),
     click.option(
         "--steps",
@@ -219,6 +238,60 @@ _SEARCH_OPTIONS = (
 )
 
 
+def given(ctx: click.Context | None, name: str) -> bool:
+    """Whether the user gave the option of parameter `name`: on the command line or in its
+    VNAV_ variable (not its default)."""
+    if ctx is None:
+        return False
+    source = ctx.get_parameter_source(name)
+    return source in (
+        click.core.ParameterSource.COMMANDLINE,
+        click.core.ParameterSource.ENVIRONMENT,
+    )
+
+
+def option_named(ctx: click.Context | None, name: str, shown: str = "") -> str:
+    """The option of parameter `name` as a message names it, with `shown` (its value as
+    given) after it, and the VNAV_ variable it came from: `--mach 0.765-0.78 (from
+    VNAV_OPTIMIZE_MACH)`; a user who never typed the option is told where it came from."""
+    param = _param(ctx, name)
+    option = max(param.opts, key=len) if param is not None and param.opts else f"--{name}"
+    text = f"{option} {shown}" if shown else option
+    return text + came_from(ctx, name)
+
+
+def came_from(ctx: click.Context | None, name: str) -> str:
+    """` (from VNAV_...)` when the value of parameter `name` came from its variable, else ""."""
+    param = _param(ctx, name)
+    if ctx is None or not isinstance(param, click.Option) or not param.envvar:
+        return ""
+    if ctx.get_parameter_source(name) != click.core.ParameterSource.ENVIRONMENT:
+        return ""
+    return f" (from {param.envvar})"
+
+
+def _param(ctx: click.Context | None, name: str) -> click.Parameter | None:
+    return next((p for p in ctx.command.params if p.name == name), None) if ctx else None
+
+
+def with_sources(ctx: click.Context | None, message: str) -> str:
+    """A message of the core that names --altitudes or --mach with its value (planning/
+    results.py: `--altitudes FL450-FL500: every altitude is above ...`), each naming the VNAV_
+    variable it came from, if it did."""
+    for name, option in (("altitudes", "--altitudes"), ("mach_bounds", "--mach")):
+        named = option_named(ctx, name)
+        if named != option:  # (from its variable)
+            tail = named[len(option) :]
+            found = re.search(rf"{option} [^\s:;,]+", message)
+            if found is not None:
+                message = message[: found.end()] + tail + message[found.end() :]
+    return message
+
+
+#: The options of the step climbs: none of them means anything with --steps none.
+_STEP_OPTIONS = ("min_step_nm", "step_every_nm", "every_step_point")
+
+
 def search_grid(
     altitudes: tuple[float, float],
     mach_bounds: tuple[float, float],
@@ -229,22 +302,32 @@ def search_grid(
     flight_levels: str,
     every_step_point: bool = False,
 ) -> Any:
-    """The SearchGrid of the search options; UsageError for a combination that cannot be."""
+    """The SearchGrid of the search options; UsageError for a combination that cannot be (each
+    option named with the VNAV_ variable it came from, if it did)."""
     from vnav_cli.planning.candidates import SearchGrid, mach_range
     from vnav_cli.planning.limits import SEMICIRCULAR_STEP, cells_problem
 
+    ctx = click.get_current_context(silent=True)
     step_ft = None if steps == "none" else float(steps)
+    if step_ft is None:
+        for name in _STEP_OPTIONS:
+            if given(ctx, name):
+                raise click.UsageError(
+                    f"{option_named(ctx, name)} is an option of the step climbs, which "
+                    f"{option_named(ctx, 'steps', 'none')} leaves out: give one or the other"
+                )
     if flight_levels == "semicircular" and step_ft == 1000.0:
         raise click.UsageError(
-            f"--steps 1000: {SEMICIRCULAR_STEP}: use --steps 2000 or 4000, or --flight-levels any"
+            f"{option_named(ctx, 'steps', '1000')}: {SEMICIRCULAR_STEP}: use --steps 2000 or "
+            "4000, or --flight-levels any"
         )
     machs = mach_range(*mach_bounds, mach_step)
     low, high = mach_bounds
     if abs(machs[-1] - high) > 1e-6:  # the grid would stop short of the Mach asked for
         raise click.UsageError(
-            f"--mach {low:g}-{high:g}: {high:g} is not {low:g} + a whole number of --mach-step "
-            f"{mach_step:g} (the last would be {machs[-1]:g}); give --mach {low:g}-{machs[-1]:g} "
-            "or another --mach-step"
+            f"{option_named(ctx, 'mach_bounds', f'{low:g}-{high:g}')}: {high:g} is not {low:g} "
+            f"+ a whole number of --mach-step {mach_step:g} (the last would be "
+            f"{machs[-1]:g}); give --mach {low:g}-{machs[-1]:g} or another --mach-step"
         )
     if (problem := cells_problem(*altitudes, len(machs))) is not None:
         raise click.UsageError(f"{problem}: narrow --altitudes or --mach, or raise --mach-step")

@@ -63,11 +63,11 @@ def cost_index_problem(ci: float, before: Sequence[float] = ()) -> str | None:
     """What is wrong with a cost index (kg/h) given after those `before` (None: nothing)."""
     if not 0.0 <= ci <= MAX_COST_INDEX_KG_H:  # (NaN too)
         return (
-            f"{ci:g} is outside 0..{MAX_COST_INDEX_KG_H:g} kg/h (an Airbus CI in kg/min is "
+            f"{ci:.15g} is outside 0..{MAX_COST_INDEX_KG_H:g} kg/h (an Airbus CI in kg/min is "
             "x 60: CI 30 is 1800 kg/h)"
         )
     if ci in before:
-        return f"{ci:g} is given twice; give each once"
+        return f"{ci:.15g} is given twice; give each once"
     return None
 
 

@@ -253,7 +253,7 @@ def _search(
     # it is noted last.
     altitudes = [own.profile.altitude_ft, *(alt for _, alt in own.profile.steps)]
     if grid.flight_levels == "semicircular" and not all(semicircular(a, east) for a in altitudes):
-        own = replace(own, reason=REASON_LEVEL)
+        own = replace(own, reason=REASON_LEVEL, detail="")  # (an engine error is not why)
     elif own.reason is None:
         # the limits every cell is held to (MMO, VMO at the altitude, a Mach the cruise flies),
         # at each of its altitudes: a plan below its crossover flies an IAS, not its Mach
@@ -261,7 +261,7 @@ def _search(
         for alt in dict.fromkeys(altitudes):
             reason = cell_reason(plan, pdb, alt, own.profile.mach)
             if reason is not None:
-                own = replace(own, reason=reason)
+                own = replace(own, reason=reason, detail="")
                 break
     as_given = replace(plan, cost_index_kg_h=ci)
     # The plan as given and the optimum at this cost index, as `vnav cost` gives them, are
