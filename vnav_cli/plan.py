@@ -73,6 +73,11 @@ DEFAULT_LOW_IAS_KT = 250.0
 DEFAULT_SPACING_NM = 25.0
 DEFAULT_TOLERANCE_NM = 0.1
 _first = operator.itemgetter(0)
+#: The required keys as a message lists them: `weight_kg (or zfw_kg, for a fuel plan)`.
+_REQUIRED_SHOWN = ", ".join(
+    f"{k} (or {PLAN_KEYS[k].instead}, for a fuel plan)" if PLAN_KEYS[k].instead else k
+    for k in REQUIRED_KEYS
+)
 
 
 @dataclass(frozen=True)
@@ -279,9 +284,7 @@ def _plan_of_root(
 ) -> tuple[FlightPlan, Any]:
     """The validated plan of a composed YAML document (parse_plan and plan_from_mapping)."""
     if root is None:
-        raise FlightPlanError(
-            f"{source}:1: empty flight plan; required: {', '.join(REQUIRED_KEYS)}"
-        )
+        raise FlightPlanError(f"{source}:1: empty flight plan; required: {_REQUIRED_SHOWN}")
     if not isinstance(root.value, dict):
         raise FlightPlanError(
             f"{source}:{root.line}: expected a mapping of keys to values ('key: value' lines), "
@@ -301,7 +304,7 @@ def _plan_of_root(
         )
     # a required key that another key given stands in for (weight_kg, for zfw_kg) is not needed
     required = tuple(k for k in REQUIRED_KEYS if PLAN_KEYS[k].instead not in given)
-    check.keys(root, "", KEYS, required)
+    check.keys(root, "", KEYS, required, _REQUIRED_SHOWN)
     if not fuel_planning:  # read by a fuel plan only: never dropped silently
         for key in FUEL_PLAN_KEYS:
             if key in given:

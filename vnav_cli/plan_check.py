@@ -95,8 +95,15 @@ class _Checker:
         raise FlightPlanError(_one_line(f"{where}: {key}: {message}"))
 
     def keys(
-        self, node: _Node, path: str, known: tuple[str, ...], required: tuple[str, ...]
+        self,
+        node: _Node,
+        path: str,
+        known: tuple[str, ...],
+        required: tuple[str, ...],
+        required_shown: str = "",
     ) -> None:
+        """Refuse an unknown key (naming the closest known one) and a missing required one
+        (listing them all: `required_shown`, else the keys)."""
         for key, child in sorted(node.value.items(), key=lambda item: item[1].line):
             if key not in known:
                 import difflib
@@ -109,7 +116,8 @@ class _Checker:
                 self.fail(child.line, f"{path}{shown}", f"unknown key {key!r}; {hint}")
         for key in required:
             if key not in node.value:
-                self.fail(node.line, f"{path}{key}", f"missing; required: {', '.join(required)}")
+                listed = required_shown or ", ".join(required)
+                self.fail(node.line, f"{path}{key}", f"missing; required: {listed}")
 
     def number(self, node: _Node, key: str, allowed: _Range, note: str = "") -> float:
         value = node.value

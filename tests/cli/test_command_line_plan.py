@@ -72,7 +72,7 @@ def test_set_overrides_a_plan_files_value(tmp_path: Path) -> None:
         (
             ["--aircraft", "A320"],
             "Error: <command line>: weight_kg: missing; required: aircraft, origin, "
-            "destination, weight_kg\n",
+            "destination, weight_kg (or zfw_kg, for a fuel plan)\n",
         ),
         (
             ["--aircraft", "A320", "--weight-kg", "heavy"],

@@ -30,7 +30,8 @@ _BY_SUFFIX = {".csv": "csv", ".json": "json", ".jsonl": "jsonl", ".geojson": "ge
 @click.option(
     "--totals",
     is_flag=True,
-    help="csv, jsonl: one row of totals a flight (the columns of vnav batch), not its phases.",
+    help="csv, jsonl: one row of totals a flight (the totals columns of vnav batch), not its "
+    "phases.",
 )
 @click.option(
     "--segments", is_flag=True, help="Every band and waypoint segment instead of one row per phase."

@@ -194,8 +194,9 @@ def cli() -> None:
       1    the work ran but its result is wrong: rows that failed in `batch`, figures
            that moved in `check`, no airport found by `airports`, a type that failed
            in `pdb build --all`, an output that could not be written
-      2    bad usage or bad input: a missing file, an invalid plan, route file,
-           baseline or PDB
+      2    bad usage or bad input: a missing file, an unknown option, an invalid
+           plan, route file, baseline or PDB; in `cost` of several plans, any plan
+           that could not be costed (the others are)
       130  interrupted (Ctrl-C)
       143  terminated (SIGTERM: kill, a service manager, a job scheduler)
     """
