@@ -133,6 +133,14 @@ def test_json_and_json_lines_route_files_are_read_as_lists_of_plans(tmp_path: Pa
     lines.write_text(f"{json.dumps(plans[0])}\n[1, 2]\n")
     code, out, _ = run("batch", lines, "-q")
     assert code == 1 and "r.jsonl:2: expected a flight-plan mapping" in out
+    # a line that is no JSON is refused, naming it (the YAML reader named the file's end)
+    lines.write_text(f'{json.dumps(plans[0])}\n{{"origin": "LFPG", "destination":\n\n')
+    code, out, err = run("batch", lines, "-q")
+    assert (code, out) == (2, "")
+    assert "r.jsonl:2: not a line of JSON Lines: Expecting value at column 34" in err
+    lines.write_text("[" * 100_000 + "\n")
+    code, _, err = run("batch", lines, "-q")
+    assert code == 2 and "r.jsonl:1: not a line of JSON Lines: nested too deep" in err
     # the results vnav batch writes are no route file: each row names its first output key
     results = tmp_path / "out.jsonl"
     assert run("batch", as_yaml, "-q", "-o", results)[0] == 0

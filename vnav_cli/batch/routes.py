@@ -295,6 +295,30 @@ YAML_SUFFIXES = (".yaml", ".yml", ".json")
 JSON_LINES_SUFFIX = ".jsonl"
 
 
+def _json_lines_as_yaml(text: str, source: str) -> str:
+    """JSON Lines as the YAML list it means, each line an item on its own line (`- {...}`): a
+    line that is not one JSON value is refused here, naming it (the YAML reader would run on
+    into the next lines, and name the end of the file)."""
+    import json
+
+    lines = text.split("\n")
+    for number, line in enumerate(lines, start=1):
+        if line.strip():
+            try:
+                json.loads(line)
+            except (ValueError, RecursionError) as exc:  # (RecursionError: nested too deep)
+                why = (
+                    f"{exc.msg} at column {exc.colno}"
+                    if isinstance(exc, json.JSONDecodeError)
+                    else "nested too deep"
+                )
+                raise BatchError(
+                    f"{source}:{number}: not a line of JSON Lines: {why}; give one JSON object, "
+                    "a flight plan, a line"
+                ) from None
+    return "\n".join(f"- {line}" if line.strip() else line for line in lines)
+
+
 def _kind_of(path: Path) -> str:
     suffix = path.suffix.lower()
     return "yaml" if suffix in YAML_SUFFIXES or suffix == JSON_LINES_SUFFIX else "csv"
@@ -395,8 +419,7 @@ class RouteFile:
         rules = Rules(BatchError, "a route file", max_nodes=MAX_YAML_VALUES, too_many=too_many)
         text = _read_text(self.path, MAX_YAML_BYTES, "route file", self.source)
         if self.path.suffix.lower() == JSON_LINES_SUFFIX:
-            # each line a JSON object, an item of a YAML list (its line kept): `- {...}`
-            text = "\n".join(f"- {line}" if line.strip() else line for line in text.split("\n"))
+            text = _json_lines_as_yaml(text, self.source)
         root = compose_plan_yaml(text, self.source, rules)
         if root is None or not isinstance(root.value, list):
             line = 1 if root is None else root.line
