@@ -141,6 +141,13 @@ def test_json_and_json_lines_route_files_are_read_as_lists_of_plans(tmp_path: Pa
     lines.write_text("[" * 100_000 + "\n")
     code, _, err = run("batch", lines, "-q")
     assert code == 2 and "r.jsonl:1: not a line of JSON Lines: nested too deep" in err
+    # a .json file of objects a line is JSON Lines (vnav batch -o x.json writes that); one
+    # object over several lines is neither
+    as_json.write_text(lines_text := f"{json.dumps(plans[0])}\n{json.dumps(plans[1])}\n")
+    assert run("batch", as_json, "-q")[:2] == (0, expected), lines_text
+    as_json.write_text(json.dumps(plans[0], indent=2))
+    code, _, err = run("batch", as_json, "-q")
+    assert code == 2 and "r.json:1: one JSON object over several lines" in err
     # the results vnav batch writes are no route file: each row names its first output key
     results = tmp_path / "out.jsonl"
     assert run("batch", as_yaml, "-q", "-o", results)[0] == 0

@@ -307,6 +307,11 @@ def _json_lines_as_yaml(text: str, source: str) -> str:
             try:
                 json.loads(line)
             except (ValueError, RecursionError) as exc:  # (RecursionError: nested too deep)
+                if _one_object(text):
+                    raise BatchError(
+                        f"{source}:1: one JSON object over several lines; a JSON route file is "
+                        "a list of flight plans ([{...}, ...]) or JSON Lines (one plan a line)"
+                    ) from None
                 why = (
                     f"{exc.msg} at column {exc.colno}"
                     if isinstance(exc, json.JSONDecodeError)
@@ -317,6 +322,16 @@ def _json_lines_as_yaml(text: str, source: str) -> str:
                     "a flight plan, a line"
                 ) from None
     return "\n".join(f"- {line}" if line.strip() else line for line in lines)
+
+
+def _one_object(text: str) -> bool:
+    """Whether JSON text is one object (a plan written over several lines)."""
+    import json
+
+    try:
+        return isinstance(json.loads(text), dict)
+    except (ValueError, RecursionError):
+        return False
 
 
 def _kind_of(path: Path) -> str:
@@ -418,7 +433,9 @@ class RouteFile:
         too_many = "; use a CSV route file, read row by row"
         rules = Rules(BatchError, "a route file", max_nodes=MAX_YAML_VALUES, too_many=too_many)
         text = _read_text(self.path, MAX_YAML_BYTES, "route file", self.source)
-        if self.path.suffix.lower() == JSON_LINES_SUFFIX:
+        suffix = self.path.suffix.lower()
+        # (a .json file of objects, not a list, is JSON Lines: what `vnav batch -o x.json` writes)
+        if suffix == JSON_LINES_SUFFIX or (suffix == ".json" and text.lstrip().startswith("{")):
             text = _json_lines_as_yaml(text, self.source)
         root = compose_plan_yaml(text, self.source, rules)
         if root is None or not isinstance(root.value, list):
