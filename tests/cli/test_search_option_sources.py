@@ -141,6 +141,21 @@ def test_json_and_json_lines_route_files_are_read_as_lists_of_plans(tmp_path: Pa
     lines.write_text("[" * 100_000 + "\n")
     code, _, err = run("batch", lines, "-q")
     assert code == 2 and "r.jsonl:1: not a line of JSON Lines: nested too deep" in err
+    # read as JSON means it, not as YAML would read the line: a character beyond U+FFFF that
+    # JSON escapes as a surrogate pair is itself (YAML read two lone surrogates); a key given
+    # twice, NaN and a number beyond a float are refused (JSON readers take them silently)
+    lines.write_text(json.dumps({**plans[0], "name": "F\U0001f600\u2028x"}) + "\n")
+    code, out, err = run("batch", lines, "-q", "-f", "json")
+    assert code == 0, err
+    assert json.loads(out)["name"] == "F\U0001f600\u2028x"
+    for line, said in (
+        ('{"origin": "CYUL", "origin": "LFPG"}', "'origin' is given twice in one object"),
+        ('{"origin": "CYUL", "weight_kg": NaN}', "NaN is no JSON number"),
+        ('{"origin": "CYUL", "weight_kg": 1e999}', "1e999 is beyond a float"),
+    ):
+        lines.write_text(f"{json.dumps(plans[0])}\n{line}\n")
+        code, out, err = run("batch", lines, "-q")
+        assert (code, out) == (2, "") and f"r.jsonl:2: {said}" in err, err
     # a .json file of objects a line is JSON Lines (vnav batch -o x.json writes that); one
     # object over several lines is neither
     as_json.write_text(lines_text := f"{json.dumps(plans[0])}\n{json.dumps(plans[1])}\n")

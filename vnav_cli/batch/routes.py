@@ -11,6 +11,8 @@ from __future__ import annotations
 import contextlib
 import csv
 import difflib
+import json
+import math
 import os
 import re
 import stat
@@ -296,32 +298,77 @@ JSON_LINES_SUFFIX = ".jsonl"
 
 
 def _json_lines_as_yaml(text: str, source: str) -> str:
-    """JSON Lines as the YAML list it means, each line an item on its own line (`- {...}`): a
-    line that is not one JSON value is refused here, naming it (the YAML reader would run on
-    into the next lines, and name the end of the file)."""
-    import json
+    """JSON Lines as the YAML list it means, each line an item on its own line (`- {...}`).
 
+    Each line is read as JSON first and written again as YAML reads JSON the same way: a
+    character beyond U+FFFF as itself (JSON's surrogate pair escape would be two lone
+    surrogates in YAML), a character YAML does not take as it is (a line or paragraph
+    separator, which it would read as a line break; a C1 control) as an escape. A line that is
+    not one JSON value is refused here, naming it (the YAML reader would run on into the next
+    lines, and name the end of the file), as is a key given twice (which JSON readers take the
+    last of, silently), NaN, Infinity and a number beyond a float (no JSON numbers)."""
     lines = text.split("\n")
+    out = []
     for number, line in enumerate(lines, start=1):
-        if line.strip():
-            try:
-                json.loads(line)
-            except (ValueError, RecursionError) as exc:  # (RecursionError: nested too deep)
-                if _one_object(text):
-                    raise BatchError(
-                        f"{source}:1: one JSON object over several lines; a JSON route file is "
-                        "a list of flight plans ([{...}, ...]) or JSON Lines (one plan a line)"
-                    ) from None
-                why = (
-                    f"{exc.msg} at column {exc.colno}"
-                    if isinstance(exc, json.JSONDecodeError)
-                    else "nested too deep"
-                )
+        if not line.strip():
+            out.append(line)
+            continue
+        try:
+            value = _json_value(line)
+        except _NotJsonError as exc:
+            raise BatchError(f"{source}:{number}: {exc}") from None
+        except (ValueError, RecursionError) as exc:  # (RecursionError: nested too deep)
+            if _one_object(text):
                 raise BatchError(
-                    f"{source}:{number}: not a line of JSON Lines: {why}; give one JSON object, "
-                    "a flight plan, a line"
+                    f"{source}:1: one JSON object over several lines; a JSON route file is "
+                    "a list of flight plans ([{...}, ...]) or JSON Lines (one plan a line)"
                 ) from None
-    return "\n".join(f"- {line}" if line.strip() else line for line in lines)
+            why = (
+                f"{exc.msg} at column {exc.colno}"
+                if isinstance(exc, json.JSONDecodeError)
+                else "nested too deep"
+            )
+            raise BatchError(
+                f"{source}:{number}: not a line of JSON Lines: {why}; give one JSON object, "
+                "a flight plan, a line"
+            ) from None
+        out.append("- " + _yaml_safe(json.dumps(value, ensure_ascii=False)))
+    return "\n".join(out)
+
+
+class _NotJsonError(ValueError):
+    """A line that JSON readers take but that is no JSON a plan can mean what it says by."""
+
+
+def _json_value(line: str) -> Any:
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for key, value in items:
+            if key in out:
+                raise _NotJsonError(f"{key!r} is given twice in one object; give each key once")
+            out[key] = value
+        return out
+
+    def constant(name: str) -> Any:
+        raise _NotJsonError(f"{name} is no JSON number; give a finite number")
+
+    def number(text: str) -> float:
+        value = float(text)
+        if not math.isfinite(value):
+            raise _NotJsonError(f"{text} is beyond a float; give a finite number")
+        return value
+
+    return json.loads(line, object_pairs_hook=pairs, parse_constant=constant, parse_float=number)
+
+
+def _yaml_safe(text: str) -> str:
+    """JSON text with each character YAML would not read as it is, inside a string, escaped."""
+    if text.isprintable():
+        return text
+    return "".join(
+        c if c.isprintable() else f"\\u{ord(c):04x}" if ord(c) < 0x10000 else f"\\U{ord(c):08x}"
+        for c in text
+    )
 
 
 def _one_object(text: str) -> bool:
