@@ -156,6 +156,11 @@ def test_json_and_json_lines_route_files_are_read_as_lists_of_plans(tmp_path: Pa
         lines.write_text(f"{json.dumps(plans[0])}\n{line}\n")
         code, out, err = run("batch", lines, "-q")
         assert (code, out) == (2, "") and f"r.jsonl:2: {said}" in err, err
+    # so does a JSON list's: the pair is one character, an escaped backslash before it kept
+    name = "a\U0001f600 \\ud83d \\\U0001f600"
+    as_json.write_text(json.dumps([{**plans[0], "name": name}]))
+    code, out, err = run("batch", as_json, "-q", "-f", "json")
+    assert code == 0 and json.loads(out)["name"] == name, err
     # a .json file of objects a line is JSON Lines (vnav batch -o x.json writes that); one
     # object over several lines is neither
     as_json.write_text(lines_text := f"{json.dumps(plans[0])}\n{json.dumps(plans[1])}\n")

@@ -336,6 +336,26 @@ def _json_lines_as_yaml(text: str, source: str) -> str:
     return "\n".join(out)
 
 
+#: A JSON string's surrogate pair escape (a backslash, ud83d, a backslash, ude00), not one
+#: that follows an escaped backslash (an even run of backslashes before it is kept).
+_SURROGATE_PAIR = re.compile(
+    r"(?<!\\)((?:\\\\)*)" r"\\u(d[89ab][0-9a-f]{2})\\u(d[c-f][0-9a-f]{2})", re.IGNORECASE
+)
+
+
+def _joined_surrogates(text: str) -> str:
+    """JSON text with each surrogate pair escape as the one character it means, escaped as
+    YAML escapes it (the YAML reader would read two lone surrogates)."""
+    if "\\u" not in text:
+        return text
+
+    def joined(m: re.Match[str]) -> str:
+        high, low = int(m[2], 16), int(m[3], 16)
+        return f"{m[1]}\\U{0x10000 + ((high - 0xD800) << 10) + (low - 0xDC00):08x}"
+
+    return _SURROGATE_PAIR.sub(joined, text)
+
+
 class _NotJsonError(ValueError):
     """A line that JSON readers take but that is no JSON a plan can mean what it says by."""
 
@@ -484,6 +504,8 @@ class RouteFile:
         # (a .json file of objects, not a list, is JSON Lines: what `vnav batch -o x.json` writes)
         if suffix == JSON_LINES_SUFFIX or (suffix == ".json" and text.lstrip().startswith("{")):
             text = _json_lines_as_yaml(text, self.source)
+        elif suffix == ".json":
+            text = _joined_surrogates(text)
         root = compose_plan_yaml(text, self.source, rules)
         if root is None or not isinstance(root.value, list):
             line = 1 if root is None else root.line
