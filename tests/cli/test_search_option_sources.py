@@ -195,3 +195,55 @@ def test_the_schema_refuses_a_step_climb_at_the_origin() -> None:
     assert code == 0
     at_nm = json.loads(out)["properties"]["step_climbs"]["items"]["properties"]["at_nm"]
     assert at_nm["exclusiveMinimum"] == 0.0 and "minimum" not in at_nm
+
+
+def test_json_route_files_that_yaml_would_misread(tmp_path: Path) -> None:
+    """A review of the JSON route files: a tab-indented JSON list (jq --tab) and a line of a
+    tab alone were 'malformed YAML'; U+0085 in a name became a space and U+2028 moved the lines
+    after it down one; a DEL refused the file; NaN in a JSON list was the text 'NaN'."""
+    plan = {"aircraft": "A320", "origin": "CYUL", "destination": "CYYZ", "weight_kg": 60000}
+    routes = tmp_path / "r.json"
+    name = "a\x85b\u2028c\x7fd"
+    # (the characters raw in the file, as json.dumps(..., ensure_ascii=False) writes them)
+    raw = json.dumps(
+        [{**plan, "name": name}, {**plan, "weight_kg": 1}], indent="\t", ensure_ascii=False
+    )
+    routes.write_text(raw, encoding="utf-8")
+    assert json.loads(routes.read_text(encoding="utf-8"))[0]["name"] == name
+    code, out, err = run("batch", routes, "-q", "-f", "json")
+    assert code == 1, err
+    first, second = (json.loads(line) for line in out.splitlines())
+    assert first["name"] == name and first["status"] == "ok"
+    # (the second route's weight_kg is on line 13 of the file)
+    assert second["error"].endswith("r.json:13: weight_kg: 1 is below the aircraft's OEW 42600 kg")
+    lines = tmp_path / "r.jsonl"
+    lines.write_text(f"{json.dumps({**plan, 'name': 'a'})}\n\t\n{json.dumps(plan)}\n")
+    code, out, err = run("batch", lines, "-q")
+    assert code == 0, err
+    routes.write_text(f'[{json.dumps(plan)[:-1]}, "name": NaN}}]')
+    code, out, err = run("batch", routes, "-q")
+    assert (code, out) == (2, "") and "r.json: NaN is no JSON number" in err
+    routes.write_text('[{"aircraft": "A320",\n "origin": }]')
+    code, _, err = run("batch", routes, "-q")
+    assert code == 2 and "r.json:2: not JSON: Expecting value at column 12" in err
+
+
+def test_an_option_left_as_its_default_or_typed_over_is_no_contradiction(tmp_path: Path) -> None:
+    """A review: VNAV_BATCH_EVERY_STEP_POINT=0 (a flag set to false) counted as given; --mach
+    0.72000 was refused for its zeros; a step option kept in a variable refused --steps none
+    typed on the command line."""
+    routes = tmp_path / "r.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n")
+    code, _, err = run("batch", routes, "-q", env={"VNAV_BATCH_EVERY_STEP_POINT": "0"})
+    assert code == 0, err
+    env = {"VNAV_OPTIMIZE_EVERY_STEP_POINT": "false"}
+    assert run("optimize", E190, *ONE_CELL, env=env)[0] == 0
+    code, _, err = run(
+        "optimize", E190, "--altitudes", "FL350", "--mach", "0.78000", "--steps", "none"
+    )
+    assert code == 0, err
+    env = {"VNAV_OPTIMIZE_MIN_STEP_NM": "50"}
+    assert run("optimize", E190, *ONE_CELL, env=env)[0] == 0
+    env = {**env, "VNAV_OPTIMIZE_STEPS": "none"}
+    code, _, err = run("optimize", E190, "--altitudes", "FL350", "--mach", "0.78", env=env)
+    assert code == 2 and "--min-step-nm (from VNAV_OPTIMIZE_MIN_STEP_NM) is an option of" in err

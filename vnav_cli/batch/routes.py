@@ -311,7 +311,7 @@ def _json_lines_as_yaml(text: str, source: str) -> str:
     out = []
     for number, line in enumerate(lines, start=1):
         if not line.strip():
-            out.append(line)
+            out.append("")  # (a tab, which YAML refuses there)
             continue
         try:
             value = _json_value(line)
@@ -341,6 +341,34 @@ def _json_lines_as_yaml(text: str, source: str) -> str:
 _SURROGATE_PAIR = re.compile(
     r"(?<!\\)((?:\\\\)*)" r"\\u(d[89ab][0-9a-f]{2})\\u(d[c-f][0-9a-f]{2})", re.IGNORECASE
 )
+
+
+def _json_list_as_yaml(text: str, source: str) -> str:
+    """A JSON route file's text as YAML reads JSON the same way, its lines kept: read as JSON
+    first (refused, naming the line, when it is not: a key given twice, NaN, Infinity or a
+    number beyond a float too), then each tab, JSON's whitespace but not YAML's in a flow,
+    a space, each character YAML does not take as it is inside a string (a line or paragraph
+    separator, which it reads as a line break; a control) escaped, and each surrogate pair
+    escape the character it means. (Outside its strings, valid JSON holds only spaces, tabs
+    and line ends; inside them, no raw tab or line end.)"""
+    try:
+        _json_value(text)
+    except _NotJsonError as exc:
+        raise BatchError(f"{source}: {exc}") from None
+    except (ValueError, RecursionError) as exc:
+        if isinstance(exc, json.JSONDecodeError):
+            where, why = f"{exc.lineno}", f"{exc.msg} at column {exc.colno}"
+        else:
+            where, why = "1", "nested too deep"
+        raise BatchError(f"{source}:{where}: not JSON: {why}") from None
+    text = text.replace("\t", " ")
+    if not text.isprintable():
+        text = "".join(c if c.isprintable() or c in "\n\r" else _yaml_escape(c) for c in text)
+    return _joined_surrogates(text)
+
+
+def _yaml_escape(c: str) -> str:
+    return f"\\u{ord(c):04x}" if ord(c) < 0x10000 else f"\\U{ord(c):08x}"
 
 
 def _joined_surrogates(text: str) -> str:
@@ -385,10 +413,7 @@ def _yaml_safe(text: str) -> str:
     """JSON text with each character YAML would not read as it is, inside a string, escaped."""
     if text.isprintable():
         return text
-    return "".join(
-        c if c.isprintable() else f"\\u{ord(c):04x}" if ord(c) < 0x10000 else f"\\U{ord(c):08x}"
-        for c in text
-    )
+    return "".join(c if c.isprintable() else _yaml_escape(c) for c in text)
 
 
 def _one_object(text: str) -> bool:
@@ -505,7 +530,7 @@ class RouteFile:
         if suffix == JSON_LINES_SUFFIX or (suffix == ".json" and text.lstrip().startswith("{")):
             text = _json_lines_as_yaml(text, self.source)
         elif suffix == ".json":
-            text = _joined_surrogates(text)
+            text = _json_list_as_yaml(text, self.source)
         root = compose_plan_yaml(text, self.source, rules)
         if root is None or not isinstance(root.value, list):
             line = 1 if root is None else root.line

@@ -103,7 +103,7 @@ def _mach_bounds(_ctx: click.Context, _param: click.Parameter, value: str) -> tu
             hint = f"{whole[0]} has no decimal point (Mach 0.78 is M0.78, 0.78 or .78); "
         raise click.BadParameter(f"{value!r}: {hint}expected {_MACH_FORMS}")
     for end in (m[1], m[2]):
-        if end and len(end.partition(".")[2]) > MACH_DECIMALS:
+        if end and len(end.partition(".")[2].rstrip("0")) > MACH_DECIMALS:
             # (the grid's Mach numbers are rounded to 1e-4: M0.8200001 was searched as M0.82)
             raise click.BadParameter(
                 f"{value!r}: {end} has more than {MACH_DECIMALS} decimals; give Mach numbers to "
@@ -240,14 +240,15 @@ _SEARCH_OPTIONS = (
 
 def given(ctx: click.Context | None, name: str) -> bool:
     """Whether the user gave the option of parameter `name`: on the command line or in its
-    VNAV_ variable (not its default)."""
+    VNAV_ variable (not its default); a flag its variable sets to false is not given (there is
+    no --no-FLAG to say so on the command line)."""
     if ctx is None:
         return False
     source = ctx.get_parameter_source(name)
-    return source in (
-        click.core.ParameterSource.COMMANDLINE,
-        click.core.ParameterSource.ENVIRONMENT,
-    )
+    if source == click.core.ParameterSource.ENVIRONMENT:
+        param = _param(ctx, name)
+        return not (isinstance(param, click.Option) and param.is_flag and not ctx.params.get(name))
+    return source == click.core.ParameterSource.COMMANDLINE
 
 
 def option_named(ctx: click.Context | None, name: str, shown: str = "") -> str:
@@ -311,7 +312,14 @@ def search_grid(
     step_ft = None if steps == "none" else float(steps)
     if step_ft is None:
         for name in _STEP_OPTIONS:
-            if given(ctx, name):
+            # (a step option kept in its variable, a standing default, gives way to --steps
+            # none typed on the command line; given with it, or both from variables, it is
+            # refused)
+            typed_none = ctx is not None and (
+                ctx.get_parameter_source("steps") == click.core.ParameterSource.COMMANDLINE
+            )
+            from_variable = came_from(ctx, name) != ""
+            if given(ctx, name) and not (from_variable and typed_none):
                 raise click.UsageError(
                     f"{option_named(ctx, name)} is an option of the step climbs, which "
                     f"{option_named(ctx, 'steps', 'none')} leaves out: give one or the other"
