@@ -18,6 +18,7 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
+from vnav_cli import strict_json
 from vnav_cli.engine.result import PHASE_NAMES
 from vnav_cli.errors import EXIT_RESULT, VnavError, encoding_hint
 from vnav_cli.outputs import reason, show, write_text
@@ -315,26 +316,13 @@ def read_baseline(path: Path) -> dict[str, Entry]:
 
 def _parse_json(text: str, path: Path) -> Any:
     try:
-        return json.loads(text, parse_constant=_refuse_constant, object_pairs_hook=_no_duplicates)
+        return strict_json.loads(text, "is not a number a baseline holds")
     except json.JSONDecodeError as exc:
         raise BaselineError(f"{path}:{exc.lineno}: not valid JSON: {exc.msg}") from None
     except ValueError as exc:  # NaN or Infinity, or a key given twice
         raise BaselineError(f"{path}: not valid JSON: {exc}") from None
     except RecursionError:
         raise BaselineError(f"{path}: not valid JSON: nested too deeply") from None
-
-
-def _refuse_constant(name: str) -> float:
-    raise ValueError(f"{name} is not a number a baseline holds")
-
-
-def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in pairs:
-        if key in out:
-            raise ValueError(f"{show(key)[:200]}: duplicate key; give each key once")
-        out[key] = value
-    return out
 
 
 #: How a YAML baseline is read (vnav_cli/safe_yaml.py): a duplicate plan key is refused, so that

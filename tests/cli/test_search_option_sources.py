@@ -149,7 +149,7 @@ def test_json_and_json_lines_route_files_are_read_as_lists_of_plans(tmp_path: Pa
     assert code == 0, err
     assert json.loads(out)["name"] == "F\U0001f600\u2028x"
     for line, said in (
-        ('{"origin": "CYUL", "origin": "LFPG"}', "'origin' is given twice in one object"),
+        ('{"origin": "CYUL", "origin": "LFPG"}', "origin: duplicate key; give each key once"),
         ('{"origin": "CYUL", "weight_kg": NaN}', "NaN is no JSON number"),
         ('{"origin": "CYUL", "weight_kg": 1e999}', "1e999 is beyond a float"),
     ):

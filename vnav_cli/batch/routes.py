@@ -12,7 +12,6 @@ import contextlib
 import csv
 import difflib
 import json
-import math
 import os
 import re
 import stat
@@ -22,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from vnav_cli import strict_json
 from vnav_cli.errors import EXIT_RESULT, FlightPlanError, VnavError, encoding_hint, one_line
 from vnav_cli.outputs import reason, show
 
@@ -315,7 +315,7 @@ def _json_lines_as_yaml(text: str, source: str) -> str:
             continue
         try:
             value = _json_value(line)
-        except _NotJsonError as exc:
+        except strict_json.StrictJsonError as exc:
             raise BatchError(f"{source}:{number}: {exc}") from None
         except (ValueError, RecursionError) as exc:  # (RecursionError: nested too deep)
             if _one_object(text):
@@ -353,7 +353,7 @@ def _json_list_as_yaml(text: str, source: str) -> str:
     and line ends; inside them, no raw tab or line end.)"""
     try:
         _json_value(text)
-    except _NotJsonError as exc:
+    except strict_json.StrictJsonError as exc:
         raise BatchError(f"{source}: {exc}") from None
     except (ValueError, RecursionError) as exc:
         if isinstance(exc, json.JSONDecodeError):
@@ -384,29 +384,8 @@ def _joined_surrogates(text: str) -> str:
     return _SURROGATE_PAIR.sub(joined, text)
 
 
-class _NotJsonError(ValueError):
-    """A line that JSON readers take but that is no JSON a plan can mean what it says by."""
-
-
-def _json_value(line: str) -> Any:
-    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
-        out: dict[str, Any] = {}
-        for key, value in items:
-            if key in out:
-                raise _NotJsonError(f"{key!r} is given twice in one object; give each key once")
-            out[key] = value
-        return out
-
-    def constant(name: str) -> Any:
-        raise _NotJsonError(f"{name} is no JSON number; give a finite number")
-
-    def number(text: str) -> float:
-        value = float(text)
-        if not math.isfinite(value):
-            raise _NotJsonError(f"{text} is beyond a float; give a finite number")
-        return value
-
-    return json.loads(line, object_pairs_hook=pairs, parse_constant=constant, parse_float=number)
+def _json_value(text: str) -> Any:
+    return strict_json.loads(text, "is no JSON number; give a finite number", finite=True)
 
 
 def _yaml_safe(text: str) -> str:

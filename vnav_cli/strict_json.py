@@ -1,0 +1,42 @@
+"""JSON read strictly, for the files vnav reads as JSON (a baseline, a route file): Python's
+reader takes a key given twice in an object (keeping the last, without a word) and NaN,
+Infinity and -Infinity (which JSON does not have); here each is refused. Light: json only."""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import Any
+
+from vnav_cli.outputs import show
+
+
+class StrictJsonError(ValueError):
+    """JSON that Python's reader takes but no file of vnav's may hold: its message says what."""
+
+
+def loads(text: str, constants: str, finite: bool = False) -> Any:
+    """json.loads, refusing a key given twice and NaN or Infinity (`constants`: what follows
+    the constant's name in the message); with `finite`, a number beyond a float (1e999) too.
+    StrictJsonError for those; json's own errors (JSONDecodeError, RecursionError) as json
+    raises them."""
+
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for key, value in items:
+            if key in out:
+                raise StrictJsonError(f"{show(key)[:200]}: duplicate key; give each key once")
+            out[key] = value
+        return out
+
+    def constant(name: str) -> float:
+        raise StrictJsonError(f"{name} {constants}")
+
+    def number(digits: str) -> float:
+        value = float(digits)
+        if not math.isfinite(value):
+            raise StrictJsonError(f"{digits[:40]} is beyond a float; give a finite number")
+        return value
+
+    floats = number if finite else None
+    return json.loads(text, object_pairs_hook=pairs, parse_constant=constant, parse_float=floats)
