@@ -11,7 +11,6 @@ from __future__ import annotations
 import contextlib
 import csv
 import difflib
-import json
 import os
 import re
 import stat
@@ -21,7 +20,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from vnav_cli import strict_json
 from vnav_cli.errors import EXIT_RESULT, FlightPlanError, VnavError, encoding_hint, one_line
 from vnav_cli.outputs import reason, show
 
@@ -297,114 +295,6 @@ YAML_SUFFIXES = (".yaml", ".yml", ".json")
 JSON_LINES_SUFFIX = ".jsonl"
 
 
-def _json_lines_as_yaml(text: str, source: str) -> str:
-    """JSON Lines as the YAML list it means, each line an item on its own line (`- {...}`).
-
-    Each line is read as JSON first and written again as YAML reads JSON the same way: a
-    character beyond U+FFFF as itself (JSON's surrogate pair escape would be two lone
-    surrogates in YAML), a character YAML does not take as it is (a line or paragraph
-    separator, which it would read as a line break; a C1 control) as an escape. A line that is
-    not one JSON value is refused here, naming it (the YAML reader would run on into the next
-    lines, and name the end of the file), as is a key given twice (which JSON readers take the
-    last of, silently), NaN, Infinity and a number beyond a float (no JSON numbers)."""
-    lines = text.split("\n")
-    out = []
-    for number, line in enumerate(lines, start=1):
-        if not line.strip():
-            out.append("")  # (a tab, which YAML refuses there)
-            continue
-        try:
-            value = _json_value(line)
-        except strict_json.StrictJsonError as exc:
-            raise BatchError(f"{source}:{number}: {exc}") from None
-        except (ValueError, RecursionError) as exc:  # (RecursionError: nested too deep)
-            if _one_object(text):
-                raise BatchError(
-                    f"{source}:1: one JSON object over several lines; a JSON route file is "
-                    "a list of flight plans ([{...}, ...]) or JSON Lines (one plan a line)"
-                ) from None
-            why = (
-                f"{exc.msg} at column {exc.colno}"
-                if isinstance(exc, json.JSONDecodeError)
-                else "nested too deep"
-            )
-            raise BatchError(
-                f"{source}:{number}: not a line of JSON Lines: {why}; give one JSON object, "
-                "a flight plan, a line"
-            ) from None
-        out.append("- " + _yaml_safe(json.dumps(value, ensure_ascii=False)))
-    return "\n".join(out)
-
-
-#: A JSON string's surrogate pair escape (a backslash, ud83d, a backslash, ude00), not one
-#: that follows an escaped backslash (an even run of backslashes before it is kept).
-_SURROGATE_PAIR = re.compile(
-    r"(?<!\\)((?:\\\\)*)" r"\\u(d[89ab][0-9a-f]{2})\\u(d[c-f][0-9a-f]{2})", re.IGNORECASE
-)
-
-
-def _json_list_as_yaml(text: str, source: str) -> str:
-    """A JSON route file's text as YAML reads JSON the same way, its lines kept: read as JSON
-    first (refused, naming the line, when it is not: a key given twice, NaN, Infinity or a
-    number beyond a float too), then each tab, JSON's whitespace but not YAML's in a flow,
-    a space, each character YAML does not take as it is inside a string (a line or paragraph
-    separator, which it reads as a line break; a control) escaped, and each surrogate pair
-    escape the character it means. (Outside its strings, valid JSON holds only spaces, tabs
-    and line ends; inside them, no raw tab or line end.)"""
-    try:
-        _json_value(text)
-    except strict_json.StrictJsonError as exc:
-        raise BatchError(f"{source}: {exc}") from None
-    except (ValueError, RecursionError) as exc:
-        if isinstance(exc, json.JSONDecodeError):
-            where, why = f"{exc.lineno}", f"{exc.msg} at column {exc.colno}"
-        else:
-            where, why = "1", "nested too deep"
-        raise BatchError(f"{source}:{where}: not JSON: {why}") from None
-    text = text.replace("\t", " ")
-    if not text.isprintable():
-        text = "".join(c if c.isprintable() or c in "\n\r" else _yaml_escape(c) for c in text)
-    return _joined_surrogates(text)
-
-
-def _yaml_escape(c: str) -> str:
-    return f"\\u{ord(c):04x}" if ord(c) < 0x10000 else f"\\U{ord(c):08x}"
-
-
-def _joined_surrogates(text: str) -> str:
-    """JSON text with each surrogate pair escape as the one character it means, escaped as
-    YAML escapes it (the YAML reader would read two lone surrogates)."""
-    if "\\u" not in text:
-        return text
-
-    def joined(m: re.Match[str]) -> str:
-        high, low = int(m[2], 16), int(m[3], 16)
-        return f"{m[1]}\\U{0x10000 + ((high - 0xD800) << 10) + (low - 0xDC00):08x}"
-
-    return _SURROGATE_PAIR.sub(joined, text)
-
-
-def _json_value(text: str) -> Any:
-    return strict_json.loads(text, "is no JSON number; give a finite number", finite=True)
-
-
-def _yaml_safe(text: str) -> str:
-    """JSON text with each character YAML would not read as it is, inside a string, escaped."""
-    if text.isprintable():
-        return text
-    return "".join(c if c.isprintable() else _yaml_escape(c) for c in text)
-
-
-def _one_object(text: str) -> bool:
-    """Whether JSON text is one object (a plan written over several lines)."""
-    import json
-
-    try:
-        return isinstance(json.loads(text), dict)
-    except (ValueError, RecursionError):
-        return False
-
-
 def _kind_of(path: Path) -> str:
     suffix = path.suffix.lower()
     return "yaml" if suffix in YAML_SUFFIXES or suffix == JSON_LINES_SUFFIX else "csv"
@@ -506,10 +396,13 @@ class RouteFile:
         text = _read_text(self.path, MAX_YAML_BYTES, "route file", self.source)
         suffix = self.path.suffix.lower()
         # (a .json file of objects, not a list, is JSON Lines: what `vnav batch -o x.json` writes)
-        if suffix == JSON_LINES_SUFFIX or (suffix == ".json" and text.lstrip().startswith("{")):
-            text = _json_lines_as_yaml(text, self.source)
-        elif suffix == ".json":
-            text = _json_list_as_yaml(text, self.source)
+        if suffix in (".json", JSON_LINES_SUFFIX):
+            from vnav_cli.batch.json_routes import json_lines_as_yaml, json_list_as_yaml
+
+            if suffix == JSON_LINES_SUFFIX or text.lstrip().startswith("{"):
+                text = json_lines_as_yaml(text, self.source)
+            else:
+                text = json_list_as_yaml(text, self.source)
         root = compose_plan_yaml(text, self.source, rules)
         if root is None or not isinstance(root.value, list):
             line = 1 if root is None else root.line
