@@ -2,9 +2,10 @@
 a command's first few small problems kept on disk so that asking again needs no pyproj at all.
 
 Importing pyproj takes about 0.1 s (its package loads PROJ and its CRS, transformer and network
-modules), a quarter of what `vnav cost` of a plan took, to solve a handful of geodesics. The
-first MEMO_CALLS problems of a process of at most MEMO_POINTS points each are therefore kept in
-the cache folder of the PDBs (vnav_cli/pdb/cache.py: the same location, the same
+modules), a quarter of what `vnav cost` of a plan took, to solve a handful of geodesics: pyproj's
+geod module is loaded alone (_light_geod_class, some 15 ms), and for a command's first problems
+not even that. The first MEMO_CALLS problems of a process of at most MEMO_POINTS points each are
+kept in the cache folder of the PDBs (vnav_cli/pdb/cache.py: the same location, the same
 VNAV_CACHE_DIR=off), one small file each, under a digest of the problem, its inputs' exact bytes
 and the installed pyproj (the name, size and modification time of each file of its package and
 of the libraries its wheel ships, the rule Python's own bytecode cache follows), so an entry
@@ -51,9 +52,68 @@ def memo_off() -> None:
 
 @functools.cache
 def _geod() -> Geod:
+    return _geod_class()(ellps="WGS84")
+
+
+def _geod_class() -> type[Geod]:
+    """pyproj's public Geod class (pyproj.geod.Geod), loaded by _light_geod_class where that
+    works, else by importing the pyproj package as usual."""
+    import sys
+
+    if "pyproj" not in sys.modules:
+        with contextlib.suppress(Exception):
+            return _light_geod_class()
     from pyproj import Geod
 
-    return Geod(ellps="WGS84")
+    return Geod
+
+
+def _light_geod_class() -> type[Geod]:
+    """pyproj.geod.Geod, loaded without running the pyproj package's __init__ until something
+    asks the package for more. The package's __init__ imports its CRS, transformer, database and
+    network modules (60-80 ms on this project's machines, as much as the rest of a batch
+    worker's start-up), none of which a geodesic needs; pyproj.geod and the six small modules it
+    imports load in some 15 ms. The package module is made from pyproj's own spec and put in
+    sys.modules with a module __getattr__ and __dir__ (PEP 562): the first name asked of it
+    that it does not have yet (`pyproj.CRS`, `from pyproj import Transformer`,
+    `pyproj.__version__`; or dir()) runs the real __init__ in it, which finds its submodules
+    loaded, and then answers. So the package is
+    pyproj's own, whole as soon as anyone looks, and `pyproj.Geod` is this class. What goes
+    wrong on the way (another pyproj layout) drops every pyproj module it loaded and raises."""
+    import importlib.util
+    import sys
+
+    spec = importlib.util.find_spec("pyproj")
+    if spec is None or spec.loader is None or spec.submodule_search_locations is None:
+        raise ImportError("pyproj is not a package here")
+    loader = spec.loader
+    package = importlib.util.module_from_spec(spec)
+
+    def whole() -> None:
+        delattr(package, "__getattr__")
+        delattr(package, "__dir__")
+        loader.exec_module(package)
+
+    def complete(name: str) -> Any:
+        whole()
+        return getattr(package, name)
+
+    def listed() -> list[str]:
+        whole()
+        return dir(package)
+
+    setattr(package, "__getattr__", complete)  # noqa: B010 (a module's own, PEP 562)
+    setattr(package, "__dir__", listed)  # noqa: B010
+    before = set(sys.modules)
+    sys.modules["pyproj"] = package
+    try:
+        from pyproj.geod import Geod as Light
+    except BaseException:
+        for name in set(sys.modules) - before:
+            if name == "pyproj" or name.startswith("pyproj."):
+                del sys.modules[name]
+        raise
+    return Light
 
 
 def inverse(lon1: Any, lat1: Any, lon2: Any, lat2: Any) -> Any:

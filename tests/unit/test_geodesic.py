@@ -120,3 +120,59 @@ def test_a_batch_keeps_none_of_its_routes(tmp_path: Path, jobs: str) -> None:
     subprocess.run([*command, "-o", str(tmp_path / "out.csv")], env=env, check=True)
     assert _entries(tmp_path / "cache" / "geodesic") == []
     assert (tmp_path / "out.csv").read_text(encoding="utf-8").count(",ok,") == len(pairs)
+
+
+_LIGHT = """
+import sys
+from vnav_cli import geodesic
+geod = geodesic._geod()
+light = "pyproj.crs" not in sys.modules and "pyproj.transformer" not in sys.modules
+answer = geod.inv(-73.74, 45.47, -123.18, 49.19)
+import pyproj
+from pyproj import Transformer
+print(light, answer == {expected!r}, pyproj.Geod is type(geod), pyproj.geod.Geod is type(geod),
+      pyproj.__version__ == {version!r}, "CRS" in dir(pyproj), pyproj.CRS("EPSG:4326").name,
+      Transformer.from_crs(4326, 3857).transform(0, 0) == (0.0, 0.0), hasattr(pyproj, "nothing"))
+"""
+
+
+def test_the_geodesic_loads_pyprojs_geod_alone_and_leaves_the_package_whole() -> None:
+    """pyproj.geod is loaded without the package's CRS and transformer modules (60-80 ms);
+    the package is whole as soon as anything asks it for more, and its Geod is the one used."""
+    import pyproj
+
+    code = _LIGHT.format(
+        expected=GEOD.inv(-73.74, 45.47, -123.18, 49.19), version=pyproj.__version__
+    )
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
+    assert out.stdout.split() == ["True"] * 6 + ["WGS", "84", "True", "False"]
+
+
+def test_a_pyproj_the_light_load_fails_on_is_imported_as_usual() -> None:
+    """Whatever goes wrong loading pyproj.geod alone (another pyproj layout), the modules it
+    loaded go and the package is imported whole."""
+    code = (
+        "import builtins, sys\n"
+        "real = builtins.__import__\n"
+        "failed = []\n"
+        "def once(name, *args, **kwargs):\n"
+        "    if name == 'pyproj.geod' and not failed:\n"
+        "        failed.append(name)\n"
+        "        raise ImportError('another layout')\n"
+        "    return real(name, *args, **kwargs)\n"
+        "builtins.__import__ = once\n"
+        "from vnav_cli import geodesic\n"
+        "geod = geodesic._geod()\n"
+        "builtins.__import__ = real\n"
+        "import pyproj\n"
+        "print(bool(failed), 'pyproj.crs' in sys.modules, pyproj.Geod is type(geod),\n"
+        "      geod.inv(2.55, 49.01, 12.25, 41.8)[2] > 0)\n"
+    )
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
+    assert out.stdout.split() == ["True"] * 4
