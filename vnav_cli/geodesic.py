@@ -57,10 +57,13 @@ def _geod() -> Geod:
 
 def _geod_class() -> type[Geod]:
     """pyproj's public Geod class (pyproj.geod.Geod), loaded by _light_geod_class where that
-    works, else by importing the pyproj package as usual."""
+    works in a process of the vnav command's own (launch.COMMAND_PROCESS), else by importing the
+    pyproj package as usual."""
     import sys
 
-    if "pyproj" not in sys.modules:
+    from vnav_cli import launch
+
+    if launch.COMMAND_PROCESS[0] and "pyproj" not in sys.modules:
         with contextlib.suppress(Exception):
             return _light_geod_class()
     from pyproj import Geod
@@ -78,8 +81,10 @@ def _light_geod_class() -> type[Geod]:
     that it does not have yet (`pyproj.CRS`, `from pyproj import Transformer`,
     `pyproj.__version__`; or dir()) runs the real __init__ in it, which finds its submodules
     loaded, and then answers. So the package is
-    pyproj's own, whole as soon as anyone looks, and `pyproj.Geod` is this class. What goes
-    wrong on the way (another pyproj layout) drops every pyproj module it loaded and raises."""
+    pyproj's own, whole as soon as anyone looks, and `pyproj.Geod` is this class (a submodule
+    imported directly before that, `import pyproj.transformer`, would find the package
+    half-loaded: hence launch.COMMAND_PROCESS). What goes wrong on the way (another pyproj
+    layout) drops every pyproj module it loaded and raises."""
     import importlib.util
     import sys
 

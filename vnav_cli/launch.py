@@ -16,11 +16,19 @@ import sys
 #: OPENBLAS_NUM_THREADS, else GOTO_NUM_THREADS, else OMP_NUM_THREADS).
 BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "1")
 BLAS_THREAD_SETTINGS = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")
+#: Whether this process is the vnav command's own (main() ran; the workers its pool forks
+#: inherit it), where nothing asks pyproj for more than its geodesics: pyproj's geod module
+#: is then loaded alone (vnav_cli/geodesic.py, _light_geod_class). Anywhere else (the Python
+#: API in someone's notebook or study, a Dask worker) pyproj is imported whole: there, code of
+#: someone else's might import a pyproj submodule directly (`from pyproj.transformer import
+#: Transformer`), which the half-loaded package would not survive.
+COMMAND_PROCESS = [False]
 
 
 def main() -> None:
     if not any(os.environ.get(name) for name in BLAS_THREAD_SETTINGS):
         os.environ.setdefault(*BLAS_THREADS)  # (before anything imports numpy)
+    COMMAND_PROCESS[0] = True
     try:
         # (light: the signal module and a few lines; SIGTERM is then handled from here on)
         from vnav_cli.cli.signals import (

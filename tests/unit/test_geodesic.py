@@ -124,7 +124,8 @@ def test_a_batch_keeps_none_of_its_routes(tmp_path: Path, jobs: str) -> None:
 
 _LIGHT = """
 import sys
-from vnav_cli import geodesic
+from vnav_cli import geodesic, launch
+launch.COMMAND_PROCESS[0] = True  # (as launch.main sets it)
 geod = geodesic._geod()
 light = "pyproj.crs" not in sys.modules and "pyproj.transformer" not in sys.modules
 answer = geod.inv(-73.74, 45.47, -123.18, 49.19)
@@ -136,9 +137,10 @@ print(light, answer == {expected!r}, pyproj.Geod is type(geod), pyproj.geod.Geod
 """
 
 
-def test_the_geodesic_loads_pyprojs_geod_alone_and_leaves_the_package_whole() -> None:
-    """pyproj.geod is loaded without the package's CRS and transformer modules (60-80 ms);
-    the package is whole as soon as anything asks it for more, and its Geod is the one used."""
+def test_the_command_loads_pyprojs_geod_alone_and_leaves_the_package_whole() -> None:
+    """In the command's own process pyproj.geod is loaded without the package's CRS and
+    transformer modules (60-80 ms); the package is whole as soon as anything asks it for more,
+    and its Geod is the one used."""
     import pyproj
 
     code = _LIGHT.format(
@@ -164,7 +166,8 @@ def test_a_pyproj_the_light_load_fails_on_is_imported_as_usual() -> None:
         "        raise ImportError('another layout')\n"
         "    return real(name, *args, **kwargs)\n"
         "builtins.__import__ = once\n"
-        "from vnav_cli import geodesic\n"
+        "from vnav_cli import geodesic, launch\n"
+        "launch.COMMAND_PROCESS[0] = True\n"
         "geod = geodesic._geod()\n"
         "builtins.__import__ = real\n"
         "import pyproj\n"
@@ -176,3 +179,22 @@ def test_a_pyproj_the_light_load_fails_on_is_imported_as_usual() -> None:
         [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
     )
     assert out.stdout.split() == ["True"] * 4
+
+
+def test_a_process_not_the_commands_imports_pyproj_whole() -> None:
+    """The Python API (someone's notebook, a Dask worker) imports pyproj as usual: code of
+    theirs may import a pyproj submodule directly, which a half-loaded package would not
+    survive."""
+    code = (
+        "import sys\n"
+        "from vnav_cli import geodesic\n"
+        "geodesic._geod()\n"
+        "light = 'pyproj.transformer' not in sys.modules\n"
+        "from pyproj.transformer import Transformer\n"
+        "print(light, Transformer.from_crs(4326, 3857).transform(0, 0) == (0.0, 0.0))\n"
+    )
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
+    assert out.stdout.split() == ["False", "True"]
