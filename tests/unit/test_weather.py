@@ -70,6 +70,41 @@ def test_bounded_by_the_grid(a: float, b: float, c: float, d: float) -> None:
     assert f.east_kt.min() - 1e-9 <= float(east) <= f.east_kt.max() + 1e-9
 
 
+@given(
+    st.integers(3, 400),
+    st.floats(0.01, 10.0),
+    st.sampled_from([0.0, 1e-9, 1.5e-5, 0.1, 0.24, 0.3, 0.49]),
+    st.integers(0, 2**32 - 1),
+)
+def test_a_cell_found_by_division_is_the_binary_searchs(
+    nodes: int, step: float, jitter: float, seed: int
+) -> None:
+    """On an evenly spaced axis (or one a little off, as 32-bit coordinates are), a point's
+    cell is found by division and corrected to the nodes: the same cell as searchsorted, at
+    the nodes, a bit either side of them, beyond both ends and at infinities."""
+    from vnav_cli.weather.field import _Grid
+
+    rng = np.random.default_rng(seed)
+    axis = -50.0 + step * (np.arange(nodes) + rng.uniform(-jitter, jitter, nodes))
+    axis.sort()
+    if not np.all(np.diff(axis) > 0.0):
+        return
+    grid = _Grid(axis, 1, False)
+    span = axis[-1] - axis[0]
+    q = np.concatenate(
+        [
+            rng.uniform(axis[0] - span, axis[-1] + span, 500),
+            axis,
+            np.nextafter(axis, np.inf),
+            np.nextafter(axis, -np.inf),
+            [np.inf, -np.inf],
+        ]
+    )
+    assert (grid._lower_node(q) == grid.interior.searchsorted(q, side="right")).all()
+    if jitter <= 0.1:  # (well within a quarter step of even: found by division)
+        assert grid.step > 0.0
+
+
 def test_linear_between_nodes_by_hand() -> None:
     """Half way in time and altitude, a quarter in latitude: the mean of the corners, weighted."""
     f = _field()
