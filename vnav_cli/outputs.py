@@ -133,13 +133,31 @@ def read_as_input(path: Path) -> None:
 
 
 def refuse_inputs(output: Path, inputs: Iterable[Path | str], what: str = "the output") -> None:
-    """OutputRefusedError when output is one of the inputs (a file the command reads)."""
+    """OutputRefusedError when output is one of the inputs (a file the command reads): `-`,
+    standard input, is the file the shell opened for it (`vnav cost - -o p.yaml < p.yaml`)."""
     for given in inputs:
+        if str(given) == "-" and _stdin_is(output):
+            raise OutputRefusedError(
+                f"{show(output)}: {what} is also an input (standard input reads it); vnav "
+                "never writes over a file it reads: choose another output file"
+            )
         if str(given) != "-" and same_file(output, given):
             raise OutputRefusedError(
                 f"{show(output)}: {what} is also an input ({show(given)}); vnav never writes "
                 "over a file it reads: choose another output file"
             )
+
+
+def _stdin_is(path: Path) -> bool:
+    """Whether standard input is a regular file, and path that file (the same inode)."""
+    try:
+        given = os.fstat(0)
+        if not stat.S_ISREG(given.st_mode):
+            return False
+        out = os.stat(path)
+    except (OSError, ValueError):
+        return False
+    return (given.st_dev, given.st_ino) == (out.st_dev, out.st_ino)
 
 
 def through_links(path: Path) -> Path:

@@ -164,6 +164,31 @@ def test_an_output_that_is_an_input_is_refused_untouched(tmp_path: Path, routes:
     assert not (tmp_path / "res.csv").exists()
 
 
+@pytest.mark.parametrize(
+    "command",
+    [
+        "vnav cost - -o plan.yaml < plan.yaml",
+        "vnav cost - --format csv -o ./plan.yaml < plan.yaml",
+        "vnav batch - -o routes.csv < routes.csv",
+        "vnav optimize - --steps none -o plan.yaml < plan.yaml",
+        "vnav check - --baseline plan.yaml --update < plan.yaml",
+    ],
+)
+def test_an_output_that_standard_input_reads_is_refused_untouched(
+    tmp_path: Path, command: str
+) -> None:
+    """`-` is the file the shell opened for it: found by a hostile-input review, `vnav cost -
+    -o p.yaml < p.yaml` replaced the plan with its table."""
+    (tmp_path / "plan.yaml").write_bytes(PLAN.read_bytes())
+    (tmp_path / "routes.csv").write_text(ROUTES, encoding="utf-8")
+    before = {p: p.read_bytes() for p in tmp_path.iterdir()}
+    done = _shell(command, tmp_path)
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert len(done.stderr.splitlines()) == 1, done.stderr
+    assert "is also an input" in done.stderr or "not a vnav baseline" in done.stderr
+    assert {p: p.read_bytes() for p in tmp_path.iterdir()} == before
+
+
 def test_check_update_rewrites_a_baseline_and_a_missing_file(tmp_path: Path) -> None:
     baseline = tmp_path / "baseline.yml"
     for _ in range(2):  # written afresh, then rewritten
