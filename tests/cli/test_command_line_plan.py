@@ -197,3 +197,34 @@ def test_a_set_value_with_a_yaml_comment_is_refused_not_cut(value: str, key: str
 def test_a_set_value_with_a_line_break_is_refused_not_folded() -> None:
     code, _, err = run("cost", str(E190), "--set", "name=a\nb")
     assert code == 2 and "name: a line break in a value; give it on one line" in err, err
+
+
+@pytest.mark.parametrize("files", [["LIRF"], ["LFPG", "LIRF"]])
+def test_airport_codes_that_are_also_files_here_are_refused_as_ambiguous(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, files: list[str]
+) -> None:
+    """Found by a hostile-input review: with a plan file named LIRF in the folder, `vnav cost
+    LFPG LIRF --aircraft A320 ...` said LFPG was no such file and costed the file as an A320
+    (with files of both names, two CYUL-CYVR flights and exit 0)."""
+    for name in files:
+        (tmp_path / name).write_bytes(E190.read_bytes())
+    monkeypatch.chdir(tmp_path)
+    for command, *extra in (["cost"], ["optimize"], ["plot", "-o", "flight.png"]):
+        code, out, err = run(
+            command, "LFPG", "LIRF", "--aircraft", "A320", "--weight-kg", "60000", *extra
+        )
+        assert code == 2 and out == "", (command, err)
+        assert err == (
+            f"Error: {files[0]}: both a file here and an airport code: write "
+            + " ".join(f"./{name}" for name in files)
+            + f" to cost the plan file{'s' if len(files) > 1 else ''}, or run vnav from a folder "
+            "without files named as the airports for the flight between them\n"
+        )
+    assert not (tmp_path / "flight.png").exists()
+    # written as paths, they are the plan files; plan files not named as airports are too
+    code, out, err = run("cost", *(f"./{name}" for name in files), "--format", "csv", "--totals")
+    assert code == 0 and out.count("E190 CYUL-CYVR flight 4") == len(files), err
+    for name in ("plan", "test"):
+        (tmp_path / name).write_bytes(E190.read_bytes())
+    code, out, err = run("cost", "plan", "test", "--format", "csv", "--totals")
+    assert code == 0 and out.count("E190 CYUL-CYVR flight 4") == 2, err

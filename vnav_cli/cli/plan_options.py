@@ -129,12 +129,40 @@ def _refuse_twice(overrides: list[Any]) -> None:
 
 
 def _airports(args: tuple[str, ...]) -> bool:
+    """Whether two arguments are an origin and a destination: neither is `-`, a plan file's
+    name (.yaml, .yml) or a path that exists. Two airport codes of which one or both are also
+    files here (a folder of plans named LFPG, LIRF) are refused as ambiguous: found by a
+    hostile-input review, `vnav cost LFPG LIRF --aircraft A320` with a plan file named LIRF
+    said LFPG was no such file and costed that plan as an A320."""
     if len(args) != 2:
         return False
-    return not any(
-        arg == "-" or Path(arg).suffix.lower() in PLAN_SUFFIXES or Path(arg).exists()
-        for arg in args
-    )
+    if any(arg == "-" or Path(arg).suffix.lower() in PLAN_SUFFIXES for arg in args):
+        return False
+    files = [arg for arg in args if Path(arg).exists()]
+    if not files:
+        return True
+    if all(_airport_code(arg) for arg in args):
+        from vnav_cli.errors import FlightPlanError
+
+        shown = " ".join(f"./{arg}" for arg in files)
+        raise FlightPlanError(
+            f"{files[0]}: both a file here and an airport code: write {shown} to cost the plan "
+            f"file{'s' if len(files) > 1 else ''}, or run vnav from a folder without files "
+            "named as the airports for the flight between them"
+        )
+    return False
+
+
+def _airport_code(arg: str) -> bool:
+    """Whether an argument is an airport's ICAO or IATA code (as the plan's places read it)."""
+    from vnav_cli.errors import VnavError
+    from vnav_cli.route import find_airport
+
+    try:
+        find_airport(arg)
+    except VnavError:
+        return False
+    return True
 
 
 def plan_source(spec: PlanSpec) -> tuple[str, str]:
