@@ -5,6 +5,8 @@ option named, no traceback, and no work done."""
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -424,3 +426,41 @@ def test_cost_leaves_its_output_alone_when_no_plan_could_be_costed(tmp_path: Pat
     assert "2 of 2 plans could not be costed; " in result.stderr
     assert "Traceback" not in result.stderr
     assert target.read_text() == "an earlier run's results\n"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--bogus"], "Error: No such option '--bogus'. (see 'vnav --help')"),
+        (["bogus"], "Error: No such command 'bogus'. (see 'vnav --help')"),
+        (["pdb", "bogus"], "Error: No such command 'bogus'. (see 'vnav pdb --help')"),
+        (["pdb", "info"], "Error: Missing argument 'NAME'. (see 'vnav pdb info --help')"),
+        (
+            ["cost", "-o", "/tmp"],
+            "Error: Invalid value for '-o' / '--output': File '/tmp' is a directory. "
+            "(see 'vnav cost --help')",
+        ),
+        (
+            ["airports", "-n", "0", "x"],
+            "Error: Invalid value for '-n' / '--limit': 0 is not in the range x>=1. "
+            "(see 'vnav airports --help')",
+        ),
+    ],
+)
+def test_a_usage_error_is_one_line(args: list[str], message: str) -> None:
+    """Found by a hostile-input review: click printed the usage, a hint and a blank line before
+    an option's error, four lines where every other error takes one."""
+    invoked = CliRunner().invoke(cli, args, prog_name="vnav")
+    assert invoked.exit_code == 2 and invoked.stderr == message + "\n"
+    command = [sys.executable, "-m", "vnav_cli", *args]
+    run = subprocess.run(command, capture_output=True, text=True, check=False)
+    assert run.returncode == 2 and run.stderr == message + "\n"
+
+
+def test_a_group_without_its_command_prints_its_help_as_it_is() -> None:
+    """`vnav pdb` prints its help (exit 2, as click has it): the one-line rule for errors had
+    made it one line of escaped line breaks."""
+    result = CliRunner().invoke(cli, ["pdb"], prog_name="vnav")
+    assert result.exit_code == 2
+    assert "\\n" not in result.output
+    assert result.output.startswith("Usage: vnav pdb [OPTIONS] COMMAND [ARGS]...\n")

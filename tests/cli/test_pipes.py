@@ -24,7 +24,7 @@ ROUTES_YAML = (
 
 
 def run(*args: str, stdin: str | None = None) -> tuple[int, str, str]:
-    result = CliRunner().invoke(cli, list(args), input=stdin)
+    result = CliRunner().invoke(cli, list(args), input=stdin, prog_name="vnav")
     return result.exit_code, result.stdout, result.stderr
 
 
@@ -158,7 +158,7 @@ def test_check_refuses_piped_plans(tmp_path: Path) -> None:
     assert code == 2
     assert err.splitlines()[-1] == (
         f"Error: {pipes[0]} (a pipe): check reads plan files, as a baseline keys plans by file "
-        "name; save the plan to a file"
+        "name; save the plan to a file (see 'vnav check --help')"
     )
     assert not baseline.exists()
 

@@ -125,6 +125,20 @@ class VnavGroup(click.Group):
         _refuse_repeats(command)
         return command
 
+    def make_context(
+        self,
+        info_name: str | None,
+        args: list[str],
+        parent: click.Context | None = None,
+        **extra: Any,
+    ) -> click.Context:
+        try:
+            return super().make_context(info_name, args, parent, **extra)
+        except click.exceptions.NoArgsIsHelpError:
+            raise
+        except click.UsageError as exc:  # (`vnav --bogus`)
+            raise one_line_usage(exc) from None
+
     def invoke(self, ctx: click.Context) -> Any:
         from vnav_cli.cli.stdout import unsettled
 
@@ -137,6 +151,10 @@ class VnavGroup(click.Group):
             raise error from None
         except KeyboardInterrupt as exc:  # (or SIGTERM: signals.Terminated)
             raise CommandInterrupted(exc) from None  # click would print "Aborted!"
+        except click.exceptions.NoArgsIsHelpError:  # (`vnav pdb`: its help, as it is)
+            raise
+        except click.UsageError as exc:
+            raise one_line_usage(exc) from None
         except click.ClickException as exc:
             exc.message = one_line(exc.message)  # a file name may hold a newline
             raise
@@ -151,6 +169,16 @@ class VnavGroup(click.Group):
             if is_closed_pipe(exc):
                 raise ClosedPipe from None
             raise click.ClickException(f"cannot write the output: {exc.strerror}") from None
+
+
+def one_line_usage(exc: click.UsageError) -> click.ClickException:
+    """A usage error (an unknown option, a bad option value) as one line, as every other error
+    is, with the command's --help to look at: click would print the usage and a hint first,
+    three more lines."""
+    where = f" (see '{exc.ctx.command_path} --help')" if exc.ctx is not None else ""
+    error = click.ClickException(one_line(exc.format_message()) + where)
+    error.exit_code = exc.exit_code
+    return error
 
 
 def _version(ctx: click.Context, _param: click.Parameter, value: bool) -> None:
