@@ -7,6 +7,7 @@ line where there is one) and the reason, no traceback, and nothing on stdout.
 from __future__ import annotations
 
 import gzip
+import re
 import shutil
 from collections.abc import Callable
 from pathlib import Path
@@ -825,8 +826,11 @@ def test_pdb_check_lists_the_problems_of_a_broken_pdb(
     code, out, err = run(["pdb", "check", str(folder)])
     assert code == 2 and out == "" and "Traceback" not in err, (code, out, err)
     # pdb check lists every problem, then counts them: here each problem names a file of the PDB.
+    # (a line '... and N more problems in its rows' stands for N)
     *problems, summary = err.splitlines()
-    assert problems and summary == f"{folder}: {len(problems)} problem(s)"
+    more = [re.search(r": \.\.\. and (\d+) more ", p) for p in problems]
+    count = sum(int(m[1]) if m else 1 for m in more)
+    assert problems and summary == f"{folder}: {count} problem(s)"
     assert problems[0].startswith(_where(folder, file, line)), problems[0]
     assert reason in problems[0], problems[0]
     assert all(p.startswith(f"{folder}/") for p in problems), problems

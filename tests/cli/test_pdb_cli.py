@@ -92,6 +92,25 @@ def test_check_valid_and_broken(tmp_path: Path) -> None:
     assert "3 problem(s)" in err
 
 
+def test_check_counts_the_problems_it_does_not_list(tmp_path: Path) -> None:
+    """Found by a hostile-input review: 20 problems listed and '... and 148 more problems in
+    its rows', then '21 problem(s)' (the line that stands for 148 counted as one)."""
+    bad = tmp_path / "B738"
+    plain_copy(ROOT / "pdb" / "B738", bad)
+    lines = (bad / "holding.csv").read_text().splitlines()
+    header = lines.index(next(line for line in lines if line.startswith("weight_kg")))
+    rows = [k for k in range(header + 1, len(lines)) if lines[k] and not lines[k].startswith("#")]
+    for k in rows[:30]:
+        head, ias = lines[k].rsplit(",", 1)
+        lines[k] = f"{head},-{ias}"  # a negative IAS
+    (bad / "holding.csv").write_text("\n".join(lines) + "\n")
+    code, _, err = run("pdb", "check", str(bad))
+    *listed, more, summary = err.splitlines()
+    assert code == 2 and len(listed) == 20, err
+    assert more.endswith(": ... and 10 more problems in its rows"), err
+    assert summary == f"{bad}: 30 problem(s)"
+
+
 @pytest.fixture
 def small_grid(monkeypatch: pytest.MonkeyPatch) -> None:
     """Build on a coarse grid: the tests check the command, not the tables."""

@@ -139,6 +139,7 @@ def check_cmd(path: Path) -> None:
       vnav pdb check pdb/A320
     """
     from vnav_cli.pdb.format import check_pdb
+    from vnav_cli.pdb.tables_csv import problem_count
 
     problems = check_pdb(path)
     if problems:
@@ -147,7 +148,7 @@ def check_cmd(path: Path) -> None:
         failing(2)
         for problem in problems:
             click.echo(show(problem), err=True)
-        click.echo(show(f"{path}: {len(problems)} problem(s)"), err=True)
+        click.echo(show(f"{path}: {problem_count(problems)} problem(s)"), err=True)
         raise SystemExit(2)
     click.echo(f"{path}: valid vnav-pdb/1")
 
@@ -441,13 +442,15 @@ def _check_built(out_dir: Path, aircraft: str) -> None:
     """A BADA aircraft far from the jets the builder's grid is made for (a slow business jet)
     can give tables a flight cannot use: say so, exit 1."""
     from vnav_cli.pdb.format import check_pdb
+    from vnav_cli.pdb.tables_csv import problem_count
 
     problems = check_pdb(out_dir)
     if problems:
         click.echo(
             show(
                 f"{out_dir}: {aircraft} lies outside the builder's grid (IAS 220-340 kt, "
-                f"accelerations up to 120 kt): {len(problems)} problem(s) in its tables, the "
+                f"accelerations up to 120 kt): {problem_count(problems)} problem(s) in its "
+                "tables, the "
                 f"first {problems[0]}; this PDB is not usable"
             ),
             err=True,

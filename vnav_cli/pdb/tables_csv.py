@@ -43,6 +43,24 @@ MAX_TABLE_BYTES = 64 << 20
 # ones are counted, not listed: a systematic error should not bury the rest of the report.
 _MAX_LISTED = 20
 
+
+class Unlisted(str):
+    """The line that stands for the problems of a kind not listed (`stands_for` of them): a
+    report's count of problems counts them, not the line (vnav pdb check)."""
+
+    stands_for: int
+
+    def __new__(cls, text: str, stands_for: int) -> Unlisted:
+        line = super().__new__(cls, text)
+        line.stands_for = stands_for
+        return line
+
+
+def problem_count(problems: list[str]) -> int:
+    """How many problems a report's lines stand for (an Unlisted line for its count)."""
+    return sum(p.stands_for if isinstance(p, Unlisted) else 1 for p in problems)
+
+
 # --- tables ----------------------------------------------------------------------------------
 
 
@@ -169,7 +187,8 @@ def _read_table(file: Path, name: str, spec: TableSpec, problems: list[str]) -> 
     found.sort(key=lambda f: f[0])
     problems.extend(message for _, message in found[:_MAX_LISTED])
     if len(found) > _MAX_LISTED:
-        problems.append(f"{file}: ... and {len(found) - _MAX_LISTED} more problems in its rows")
+        more = len(found) - _MAX_LISTED
+        problems.append(Unlisted(f"{file}: ... and {more} more problems in its rows", more))
     if not header_ok or axes is None:
         return None
     axis_cols = [header.index(a) for a in axes]
@@ -352,16 +371,21 @@ def _place_rows(
                 f"is also on line {earlier}"
             )
         if repeats.size > _MAX_LISTED:
-            problems.append(f"{file}: ... and {repeats.size - _MAX_LISTED} more duplicate rows")
+            more = int(repeats.size) - _MAX_LISTED
+            problems.append(Unlisted(f"{file}: ... and {more} more duplicate rows", more))
     holes = np.flatnonzero(counts == 0)
     if holes.size:
         _report_rare_values(file, axes, grids, index, source, problems)
         for cell in holes[:_MAX_LISTED]:
             problems.append(f"{file}: hole in the grid: no row for {combination(int(cell))}")
         if holes.size > _MAX_LISTED:
+            more = int(holes.size) - _MAX_LISTED
             problems.append(
-                f"{file}: ... and {holes.size - _MAX_LISTED} more holes "
-                f"({holes.size} of the grid's {counts.size} combinations have no row)"
+                Unlisted(
+                    f"{file}: ... and {more} more holes "
+                    f"({holes.size} of the grid's {counts.size} combinations have no row)",
+                    more,
+                )
             )
     if len(problems) > n_before:
         return None
