@@ -492,6 +492,13 @@ PDB_CASES: dict[str, tuple[Edit, str, int | str | None, str]] = {
         "name: B738",
         "name: duplicate key (first given at line",
     ),
+    "lto-fuel-beyond-capacity": (  # (found by a hostile-input review: it was valid)
+        yaml_replace("  - 199.17\n", "  - 20000\n"),
+        "aircraft.yaml",
+        "takeoff_fuel_kg:",
+        "lto.takeoff_fuel_kg: 20000 kg is not below the aircraft's fuel capacity "
+        "(limits.fuel_capacity_kg), 12680 kg",
+    ),
     "default-misspelt-key": (
         yaml_replace("descent_mach: 0.78", "decent_mach: 0.78"),
         "aircraft.yaml",

@@ -135,6 +135,8 @@ def _read_aircraft(file: Path, problems: list[str]) -> AircraftInfo | None:
     defaults = _read_section(doc, "defaults", fail, numbers=True, known=DEFAULT_KEYS)
     build = _read_section(doc, "build", fail, numbers=False)
     lto = _read_lto(doc, fail)
+    if limits is not None and lto:
+        _check_lto_fuel(lto, limits, fail)
     # In file order, so that read_pdb's one message is the first defect.
     found.sort(key=lambda f: f[0])
     problems.extend(f"{file}:{line}:{column}: {message}" for (line, column), message in found)
@@ -203,6 +205,28 @@ def _read_lto(doc: dict[str, object], fail: Callable[..., None]) -> dict[str, tu
             )
             return {}
     return out
+
+
+def _check_lto_fuel(
+    lto: dict[str, tuple[float, ...]], limits: dict[str, float], fail: Callable[..., None]
+) -> None:
+    """The take-off and approach fuel below what the aircraft can carry (its fuel capacity,
+    else MTOW less OEW): found by a hostile-input review, a take-off fuel of 20,000 kg on an
+    E190 (capacity 12,680 kg) was valid, and its fuel plans' errors then named a ZFW below
+    the OEW."""
+    capacity = limits.get("fuel_capacity_kg")
+    most, what = (
+        (capacity, "fuel capacity (limits.fuel_capacity_kg)")
+        if capacity is not None
+        else (limits["mtow_kg"] - limits["oew_kg"], "MTOW less its OEW")
+    )
+    for key in ("takeoff_fuel_kg", "approach_fuel_kg"):
+        high = max(lto[key])
+        if high >= most:
+            fail(
+                ("lto", key),
+                f"lto.{key}: {high:g} kg is not below the aircraft's {what}, {most:g} kg",
+            )
 
 
 def _read_limits(doc: dict[str, object], fail: Callable[..., None]) -> dict[str, float] | None:
