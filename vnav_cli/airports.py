@@ -63,8 +63,9 @@ def _airport(entry: dict[str, Any]) -> Airport:
     )
 
 
-def search_airports(query: str, limit: int) -> list[Airport]:
-    """The airports a query finds (codes first, then name or city matches), at most limit."""
+def search_airports(query: str, limit: int) -> tuple[list[Airport], int]:
+    """The airports a query finds (codes first, then name or city matches), at most limit, and
+    how many it finds in all."""
     from vnav_cli.route import all_airports
 
     # (split as names are: a word of the query holding `-`, `.` or `'` matched no name)
@@ -92,4 +93,5 @@ def search_airports(query: str, limit: int) -> list[Airport]:
         key=lambda e: (" ".join(_words(str(e.get("city") or ""))) != wanted, not e.get("iata"),
                        e["icao"])
     )  # fmt: skip
-    return [_airport(e) for e in (exact + matches)[:limit]]
+    found = exact + matches
+    return [_airport(e) for e in found[:limit]], len(found)

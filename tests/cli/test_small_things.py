@@ -93,6 +93,18 @@ def test_airports_tsv_and_nothing_found() -> None:
     assert (code, out, err) == (1, "", "no airport matches 'qxqxqxq'\n")
 
 
+def test_airports_says_how_many_it_did_not_show() -> None:
+    """Found by a hostile-input review: `vnav airports international` printed 20 rows and no
+    word of the hundreds more that match."""
+    code, out, err = run("airports", "paris", "--format", "tsv")
+    rows = out.splitlines()[1:]
+    total = int(err.split(" of ")[1].split()[0])
+    assert code == 0 and len(rows) == 20 and total > 20
+    assert err == f"20 of {total} airports shown; -n {total} shows all\n"
+    code, out, err = run("airports", "paris", "-n", str(total), "--format", "tsv")
+    assert code == 0 and len(out.splitlines()) == total + 1 and err == ""
+
+
 def _complete(*words: str) -> list[str]:
     env = {
         **os.environ,

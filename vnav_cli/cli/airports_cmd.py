@@ -35,7 +35,7 @@ def airports(query: tuple[str, ...], limit: int, fmt: str) -> None:
     """
     from vnav_cli.airports import search_airports
 
-    found = search_airports(" ".join(query), limit)
+    found, total = search_airports(" ".join(query), limit)
     if not found:
         from vnav_cli.cli.stdout import failing
 
@@ -49,3 +49,5 @@ def airports(query: tuple[str, ...], limit: int, fmt: str) -> None:
         for a in found
     ]  # fmt: skip
     echo_rows(headers, rows, fmt, colalign=("left",) * 5 + ("right",) * 3)
+    if total > len(found):  # (on standard error: the rows stay a table a program reads)
+        click.echo(f"{len(found)} of {total} airports shown; -n {total} shows all", err=True)
