@@ -193,3 +193,14 @@ def test_each_command_starts_with_nothing_settled() -> None:
 
     assert run("airports", "zzzzzq")[0] == 1 and stdout.settled_status() == 1
     assert run("airports", "LFPG")[0] == 0 and stdout.settled_status() == 0
+
+
+@pytest.mark.parametrize("command", ["cost", "optimize", "plot", "check", "validate"])
+def test_standard_input_given_twice_is_refused(command: str) -> None:
+    """Found by a hostile-input review: `vnav cost - -` costed standard input, then called the
+    second `-` an empty plan."""
+    code, out, err = run(command, "-", "-", stdin=PLAN.read_text(encoding="utf-8"))
+    assert code == 2 and out == "", err
+    assert err.startswith("Error: Invalid value for 'PLAN")
+    assert "'-' (standard input) is given twice; it can be read once" in err
+    assert len(err.splitlines()) == 1

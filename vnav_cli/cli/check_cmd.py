@@ -14,6 +14,7 @@ from vnav_cli.baseline import ABS_FLOOR, DECIMALS, DEFAULT_RTOL_PCT, SUFFIXES, D
 from vnav_cli.cli.completion import complete_plan
 from vnav_cli.cli.numbers import DecimalRange
 from vnav_cli.cli.paths import FilePath
+from vnav_cli.cli.plan_input import stdin_once
 from vnav_cli.cli.stdout import output_file, stdout_if_dash
 
 
@@ -25,7 +26,7 @@ def _baseline_path(ctx: click.Context, param: click.Parameter, value: Path) -> P
 
 
 @click.command()
-@click.argument("plans", nargs=-1, required=True, shell_complete=complete_plan)
+@click.argument("plans", nargs=-1, required=True, shell_complete=complete_plan, callback=stdin_once)
 @click.option(
     "--baseline",
     "baseline_path",

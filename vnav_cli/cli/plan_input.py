@@ -10,6 +10,17 @@ from vnav_cli.errors import FlightPlanError
 STDIN = "<stdin>"
 
 
+def stdin_once(_ctx: object, _param: object, plans: tuple[str, ...]) -> tuple[str, ...]:
+    """A plans argument's callback: `-`, standard input, can be read once (found by a
+    hostile-input review: `vnav cost - -` costed it, then called the second `-` an empty
+    plan)."""
+    if plans.count("-") > 1:
+        import click
+
+        raise click.BadParameter("'-' (standard input) is given twice; it can be read once")
+    return plans
+
+
 def plan_text(spec: str) -> tuple[str, str]:
     """The text of the plan `spec` (a file, or - for stdin) and the name messages give it."""
     # Imported here: the command modules import this one, and `vnav --help` should stay light.

@@ -14,6 +14,7 @@ from typing import Any
 import click
 
 from vnav_cli.cli.completion import complete_pdb, complete_plan
+from vnav_cli.cli.plan_input import stdin_once
 
 #: The file names a plan argument has (anything else, two of them, may be two airports).
 PLAN_SUFFIXES = (".yaml", ".yml")
@@ -183,4 +184,5 @@ plans_argument = click.argument(
     required=True,
     metavar="PLAN... | ORIGIN DESTINATION",
     shell_complete=complete_plan,
+    callback=stdin_once,
 )

@@ -10,7 +10,7 @@ import click
 from vnav_cli.cli.completion import complete_plan
 from vnav_cli.cli.numbers import DecimalRange, plain_number
 from vnav_cli.cli.paths import FilePath
-from vnav_cli.cli.plan_input import plan_text
+from vnav_cli.cli.plan_input import plan_text, stdin_once
 from vnav_cli.cli.progress import stderr_is_terminal
 from vnav_cli.cli.stdout import output_file, stdout_if_dash
 from vnav_cli.outputs import show
@@ -35,7 +35,7 @@ def _spacings(_ctx: click.Context, _param: click.Parameter, value: str | None) -
 
 
 @click.command()
-@click.argument("plans", nargs=-1, required=True, shell_complete=complete_plan)
+@click.argument("plans", nargs=-1, required=True, shell_complete=complete_plan, callback=stdin_once)
 @click.option(
     "-f",
     "--format",
