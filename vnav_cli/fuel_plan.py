@@ -320,7 +320,8 @@ def _evaluate(
             out.append(
                 s.plan.error(
                     "alternate",
-                    f"the flight to the alternate, {length_nm:.0f} nm from the destination, "
+                    # (to a tenth, as the engine's message names its route: 0.3 nm, not 0)
+                    f"the flight to the alternate, {length_nm:.1f} nm from the destination, "
                     f"cannot be flown: {reason}; choose another alternate",
                 )
             )

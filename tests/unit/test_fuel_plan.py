@@ -127,7 +127,7 @@ def test_an_alternate_beyond_the_aircrafts_reach_says_so_and_what_to_change() ->
         cost_plan_text(plan_text(alternate="YSSY", zfw_kg=43000), "plan.yaml")
     message = str(info.value)
     assert message.startswith(
-        "plan.yaml:4: alternate: the flight to the alternate, 9544 nm from the destination, "
+        "plan.yaml:4: alternate: the flight to the alternate, 9544.2 nm from the destination, "
         "cannot be flown: the weight falls to "
     ), message
     assert "below the aircraft's OEW" in message and "plan.yaml: the weight" not in message
@@ -136,7 +136,8 @@ def test_an_alternate_beyond_the_aircrafts_reach_says_so_and_what_to_change() ->
     # an alternate too near: the same advice holds (a review found 'choose a nearer' there)
     with pytest.raises(FlightPlanError) as info:
         cost_plan_text(plan_text(alternate="LETO"), "plan.yaml")
-    assert "6 nm from the destination, cannot be flown: the route of " in str(info.value)
+    # (the same distance twice, to a tenth: it said 6 nm, then a route of 5.5 nm)
+    assert "5.5 nm from the destination, cannot be flown: the route of 5.5 nm " in str(info.value)
     assert str(info.value).endswith("; choose another alternate")
 
 
