@@ -24,6 +24,7 @@ from typing import Any
 import yaml
 
 from vnav_cli.errors import VnavError, encoding_hint, one_line
+from vnav_cli.strict_json import underflows
 
 
 @dataclass(frozen=True)
@@ -63,14 +64,26 @@ _INF_NAN = re.compile(r"[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN)")
 
 
 def decimal(text: str) -> float | None:
-    """The number a text writes in plain decimal, else None (not written as a number)."""
-    return float(text) if _DECIMAL.fullmatch(text) else None
+    """The number a text writes in plain decimal, else None (not written as a number, or too
+    small a number to hold: number_problem says so)."""
+    if not _DECIMAL.fullmatch(text):
+        return None
+    number = float(text)
+    return None if number == 0.0 and underflows(text) else number
 
 
 def number_problem(text: str) -> str | None:
     """Why text that YAML 1.1 or Python would read as a number, but not as the plain decimal
-    number it seems to be, is refused (031000, 0x1F, 1_000, 1:30, 045000), else None."""
-    if _DECIMAL.fullmatch(text) or _INF_NAN.fullmatch(text) or not any(map(str.isdigit, text)):
+    number it seems to be, is refused (031000, 0x1F, 1_000, 1:30, 045000; 1e-400, which would
+    read as 0), else None."""
+    if _DECIMAL.fullmatch(text):
+        if float(text) == 0.0 and underflows(text):  # (found by a hostile-input review)
+            return (
+                f"{text[:20]!r} is smaller than any number vnav can hold (about 1e-308) and "
+                "would read as 0; write 0, or the number you mean"
+            )
+        return None
+    if _INF_NAN.fullmatch(text) or not any(map(str.isdigit, text)):
         return None
     meant = _yaml11_value(text)
     if meant is None:

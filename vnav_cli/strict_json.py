@@ -17,7 +17,8 @@ class StrictJsonError(ValueError):
 
 def loads(text: str, constants: str, finite: bool = False) -> Any:
     """json.loads, refusing a key given twice and NaN or Infinity (`constants`: what follows
-    the constant's name in the message); with `finite`, a number beyond a float (1e999) too.
+    the constant's name in the message); with `finite`, a number beyond a float (1e999) or
+    below one (1e-400, which would read as 0) too.
     StrictJsonError for those; json's own errors (JSONDecodeError, RecursionError) as json
     raises them."""
 
@@ -36,7 +37,19 @@ def loads(text: str, constants: str, finite: bool = False) -> Any:
         value = float(digits)
         if not math.isfinite(value):
             raise StrictJsonError(f"{digits[:40]} is beyond a float; give a finite number")
+        if value == 0.0 and underflows(digits):
+            raise StrictJsonError(
+                f"{digits[:40]} is smaller than any number vnav can hold (about 1e-308) and "
+                "would read as 0; give 0, or the number you mean"
+            )
         return value
 
     floats = number if finite else None
     return json.loads(text, object_pairs_hook=pairs, parse_constant=constant, parse_float=floats)
+
+
+def underflows(digits: str) -> bool:
+    """Whether a decimal number that reads as 0 was not written as 0 (1e-400): smaller than any
+    float, it would be read as 0 without a word (found by a hostile-input review)."""
+    mantissa = digits.replace("E", "e").split("e")[0]
+    return any(c in "123456789" for c in mantissa)

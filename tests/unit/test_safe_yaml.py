@@ -59,3 +59,31 @@ def test_an_unquoted_tagged_number_in_plain_decimal_is_read(
 ) -> None:
     got = load(f"fuel_kg: {text}\n", "f.yaml", rules)["fuel_kg"]
     assert got == value and type(got) is type(value)
+
+
+@pytest.mark.parametrize("rules", KINDS)
+@pytest.mark.parametrize("text", ["1e-400", "-2.5E-330", "0.000001e-320", '!!float "1e-400"'])
+def test_a_number_too_small_to_hold_is_refused_not_read_as_0(rules: Rules, text: str) -> None:
+    """Found by a hostile-input review: `tolerance_nm: 1e-400` was read as 0 ('0 is below the
+    minimum'), `isa_dev_c: 1e-400` as 0 without a word."""
+    with pytest.raises(VnavError, match=r"f\.yaml:1.*smaller than any number vnav can hold"):
+        load(f"fuel_kg: {text}\n", "f.yaml", rules)
+
+
+@pytest.mark.parametrize("rules", KINDS)
+@pytest.mark.parametrize(("text", "value"), [("0e5", 0.0), ("-0.0e-400", 0.0), ("1e-310", 1e-310)])
+def test_zero_written_as_zero_and_a_tiny_number_are_read(
+    rules: Rules, text: str, value: float
+) -> None:
+    assert load(f"fuel_kg: {text}\n", "f.yaml", rules)["fuel_kg"] == value
+
+
+def test_strict_json_refuses_a_number_too_small_to_hold() -> None:
+    from vnav_cli.strict_json import StrictJsonError, loads
+
+    with pytest.raises(StrictJsonError, match="1e-400 is smaller than any number vnav can hold"):
+        loads('{"isa_dev_c": 1e-400}', "is not JSON", finite=True)
+    assert loads('{"a": 0e-400, "b": 1e-310}', "is not JSON", finite=True) == {
+        "a": 0.0,
+        "b": 1e-310,
+    }
