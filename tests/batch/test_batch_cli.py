@@ -426,6 +426,40 @@ def test_interrupted_run_then_resume_gives_the_same_bytes(
     assert not partial.exists()
 
 
+def test_a_route_without_a_name_is_named_as_cost_names_it_and_resumes(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A route without a name is named after its airports as `vnav cost yul yvr` names the
+    flight, CYUL-CYVR (its raw cells named it yul-yvr); a row that fails keeps its cells' name,
+    and an interrupted run of such routes resumes to the same bytes."""
+    routes = tmp_path / "routes.csv"
+    ends = [("yul", "yvr"), ("CYUL", "cyyz"), ("lfpg", "LIRF"), ("xxx", "CYVR")] * 3
+    routes.write_text(
+        "origin,destination,aircraft,weight_kg\n"
+        + "".join(
+            f"{o},{d},E190,{45000 - k}\n" if k % 2 else f"{o},{d},A320,{60000 - k}\n"
+            for k, (o, d) in enumerate(ends)
+        ),
+        encoding="utf-8",
+    )
+    code, out, err = run("batch", str(routes), "--jobs", "1")
+    names = [row["name"] for row in csv.DictReader(io.StringIO(out))]
+    assert names == ["CYUL-CYVR", "CYUL-CYYZ", "LFPG-LIRF", "xxx-CYVR"] * 3, err
+    _, cost, _ = run("cost", "yul", "yvr", "--aircraft", "A320", "--weight-kg", "60000")
+    assert cost.startswith("CYUL-CYVR (A320): ")
+    reference = tmp_path / "reference.csv"
+    extra = ["--jobs", "1", "--chunk-rows", "2"]
+    run("batch", str(routes), "-o", str(reference), *extra)
+    target = tmp_path / "results.csv"
+    with monkeypatch.context() as patch:
+        _interrupt_after(patch, 3)
+        code, _, err = run("batch", str(routes), "-o", str(target), *extra)
+    assert code == 130 and (tmp_path / "results.csv.partial").exists()
+    code, _, err = run("batch", str(routes), "-o", str(target), "--resume", *extra)
+    assert code == 1 and "kept from the interrupted run" in err, err
+    assert target.read_bytes() == reference.read_bytes()
+
+
 def test_resume_refuses_a_partial_file_of_another_batch(tmp_path: Path, mixed: Path) -> None:
     target = tmp_path / "results.csv"
     Path(f"{target}.partial").write_text("row,name,other\n1,x,y\n")

@@ -92,10 +92,23 @@ def warm(job: BatchJob) -> None:
 
 
 def _default_name(row: RouteRow, merged: Mapping[str, Any]) -> str:
-    ends = [
-        _plain_label(row.shown.get(key) or merged.get(key)) for key in ("origin", "destination")
-    ]
+    """A route without a name is named after its ends: an airport by its ICAO code, as `vnav
+    cost yul yvr` names the flight (CYUL-CYVR; its cells named it yul-yvr), another place as
+    written."""
+    ends = [_end_label(row.shown.get(key) or merged.get(key)) for key in ("origin", "destination")]
     return "-".join(ends) if all(ends) else f"row {row.row}"
+
+
+def _end_label(value: Any) -> str:
+    label = _plain_label(value)
+    if not label or not isinstance(getattr(value, "value", value), str):
+        return label
+    from vnav_cli.route import find_airport
+
+    try:
+        return find_airport(label).label()
+    except VnavError:  # (the row's error says so)
+        return label
 
 
 def _plain_label(value: Any) -> str:
