@@ -24,7 +24,7 @@ from typing import Any
 import yaml
 
 from vnav_cli.errors import VnavError, encoding_hint, one_line
-from vnav_cli.strict_json import underflows
+from vnav_cli.strict_json import TOO_SMALL, underflows
 
 
 @dataclass(frozen=True)
@@ -78,10 +78,7 @@ def number_problem(text: str) -> str | None:
     read as 0), else None."""
     if _DECIMAL.fullmatch(text):
         if float(text) == 0.0 and underflows(text):  # (found by a hostile-input review)
-            return (
-                f"{text[:20]!r} is smaller than any number vnav can hold (about 1e-308) and "
-                "would read as 0; write 0, or the number you mean"
-            )
+            return f"{text[:20]!r} is {TOO_SMALL}; write 0, or the number you mean"
         return None
     if _INF_NAN.fullmatch(text) or not any(map(str.isdigit, text)):
         return None

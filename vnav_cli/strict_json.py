@@ -10,6 +10,12 @@ from typing import Any
 
 from vnav_cli.outputs import show
 
+#: What a number too small for a float is (it would read as 0): the smallest a float holds is
+#: 5e-324 (a subnormal one; 2.2e-308 at full precision).
+TOO_SMALL = (
+    "smaller than any number vnav can hold (the smallest is about 5e-324) and would read as 0"
+)
+
 
 class StrictJsonError(ValueError):
     """JSON that Python's reader takes but no file of vnav's may hold: its message says what."""
@@ -17,8 +23,8 @@ class StrictJsonError(ValueError):
 
 def loads(text: str, constants: str, finite: bool = False) -> Any:
     """json.loads, refusing a key given twice and NaN or Infinity (`constants`: what follows
-    the constant's name in the message); with `finite`, a number beyond a float (1e999) or
-    below one (1e-400, which would read as 0) too.
+    the constant's name in the message), and a number smaller than a float holds (1e-400,
+    which would read as 0); with `finite`, a number beyond a float (1e999) too.
     StrictJsonError for those; json's own errors (JSONDecodeError, RecursionError) as json
     raises them."""
 
@@ -35,17 +41,13 @@ def loads(text: str, constants: str, finite: bool = False) -> Any:
 
     def number(digits: str) -> float:
         value = float(digits)
-        if not math.isfinite(value):
+        if finite and not math.isfinite(value):
             raise StrictJsonError(f"{digits[:40]} is beyond a float; give a finite number")
         if value == 0.0 and underflows(digits):
-            raise StrictJsonError(
-                f"{digits[:40]} is smaller than any number vnav can hold (about 1e-308) and "
-                "would read as 0; give 0, or the number you mean"
-            )
+            raise StrictJsonError(f"{digits[:40]} is {TOO_SMALL}; give 0, or the number you mean")
         return value
 
-    floats = number if finite else None
-    return json.loads(text, object_pairs_hook=pairs, parse_constant=constant, parse_float=floats)
+    return json.loads(text, object_pairs_hook=pairs, parse_constant=constant, parse_float=number)
 
 
 def underflows(digits: str) -> bool:

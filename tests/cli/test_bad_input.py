@@ -456,6 +456,12 @@ PDB_CASES: dict[str, tuple[Edit, str, int | str | None, str]] = {
         3,
         "altitude_gain_ft: 10000000 is not a value a flight can use (altitude_gain_ft must be at",
     ),
+    "number-too-small": (  # (read as 0 by np.loadtxt: found by a review)
+        set_cell("cruise_mach.csv", 4, -1, "1e-400"),
+        "cruise_mach.csv",
+        4,
+        "column fuel_flow_kg_h: '1e-400' is smaller than any number vnav can hold",
+    ),
     "negative-altitude-gain": (
         set_cell("climb_accel.csv", 4, -1, "-300"),
         "climb_accel.csv",

@@ -195,6 +195,11 @@ def test_a_missing_or_broken_baseline(folder: Path) -> None:
     (folder / "none.json").write_text('{"format": "vnav-baseline/1", "plans": NaN}')
     code, _, err = check(folder, baseline="none.json")
     assert code == 2 and "NaN is not a number a baseline holds" in err
+    # (a review found 1e-400 read as 0 in a JSON baseline: 'baseline 0.00 ... beyond tolerance')
+    (folder / "none.json").write_text('{"format": "vnav-baseline/1", "plans": {"a": 1e-400}}')
+    code, _, err = check(folder, baseline="none.json")
+    assert code == 2 and len(err.splitlines()) == 1, err
+    assert "1e-400 is smaller than any number vnav can hold" in err, err
     # --update writes a broken baseline afresh.
     code, _, _ = check(folder, "--update", baseline="none.yml")
     assert code == 0 and check(folder, baseline="none.yml")[0] == 0

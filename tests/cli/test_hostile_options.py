@@ -464,3 +464,20 @@ def test_a_group_without_its_command_prints_its_help_as_it_is() -> None:
     assert result.exit_code == 2
     assert "\\n" not in result.output
     assert result.output.startswith("Usage: vnav pdb [OPTIONS] COMMAND [ARGS]...\n")
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["check", "p.yaml", "--baseline", "b.yml", "--rtol", "1e-400"],
+        ["optimize", "p.yaml", "--ci", "0,1e-400"],
+        ["validate", "p.yaml", "--spacing", "5,1e-400"],
+        ["cost", "CYUL", "CYVR", "--aircraft", "E190", "--weight-kg", "45000", "--set",
+         "isa_dev_c=1e-400"],
+    ],
+)  # fmt: skip
+def test_a_number_too_small_to_hold_on_the_command_line_says_so(args: list[str]) -> None:
+    """A review found `--rtol 1e-400` called 'not a number in plain decimal'."""
+    result = CliRunner().invoke(cli, args, prog_name="vnav")
+    assert result.exit_code == 2 and len(result.stderr.splitlines()) == 1, result.stderr
+    assert "'1e-400' is smaller than any number vnav can hold" in result.stderr

@@ -21,6 +21,15 @@ def plain_number(text: str) -> float | None:
     return number + 0.0 if number is not None and math.isfinite(number) else None
 
 
+def too_small(text: str) -> str | None:
+    """What is wrong with a number too small for a float (1e-400, which would read as 0), the
+    one plain decimal number plain_number refuses, else None."""
+    from vnav_cli.safe_yaml import number_problem
+
+    problem = number_problem(text.strip())
+    return problem if problem is not None and " would read as 0" in problem else None
+
+
 class DecimalRange(click.FloatRange):
     """click.FloatRange that takes only finite numbers in plain decimal."""
 
@@ -29,7 +38,8 @@ class DecimalRange(click.FloatRange):
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
         if isinstance(value, str) and plain_number(value) is None:
             self.fail(
-                f"{value!r} is not a number in plain decimal (finite, e.g. 0.5); allowed: "
+                too_small(value)
+                or f"{value!r} is not a number in plain decimal (finite, e.g. 0.5); allowed: "
                 f"{self._describe_range()}",
                 param,
                 ctx,

@@ -9,7 +9,7 @@ from typing import Any
 
 import click
 
-from vnav_cli.cli.numbers import DecimalRange, plain_number
+from vnav_cli.cli.numbers import DecimalRange, plain_number, too_small
 from vnav_cli.planning.limits import MIN_STEP_LIMITS_NM, STEP_EVERY_LIMITS_NM
 
 # One end of --altitudes: FL and a flight level, or a number: a flight level below 1,000, else
@@ -46,7 +46,8 @@ def _cost_indexes(
         ci = plain_number(part)
         if ci is None:
             raise click.BadParameter(
-                f"{part.strip()!r} is not a number in plain decimal (finite); give cost "
+                too_small(part)
+                or f"{part.strip()!r} is not a number in plain decimal (finite); give cost "
                 "indexes in kg/h, e.g. 0,30,60"
             )
         if (problem := cost_index_problem(ci, out)) is not None:

@@ -8,7 +8,7 @@ from pathlib import Path
 import click
 
 from vnav_cli.cli.completion import complete_plan
-from vnav_cli.cli.numbers import DecimalRange, plain_number
+from vnav_cli.cli.numbers import DecimalRange, plain_number, too_small
 from vnav_cli.cli.paths import FilePath
 from vnav_cli.cli.plan_input import plan_text, stdin_once
 from vnav_cli.cli.progress import stderr_is_terminal
@@ -21,8 +21,10 @@ def _spacings(_ctx: click.Context, _param: click.Parameter, value: str | None) -
         return ()
     numbers = tuple(plain_number(v) for v in value.split(","))
     if any(v is None for v in numbers):
+        tiny = next(filter(None, map(too_small, value.split(","))), None)
         raise click.BadParameter(
-            f"{value!r}: give spacings in nm in plain decimal separated by commas, e.g. "
+            tiny
+            or f"{value!r}: give spacings in nm in plain decimal separated by commas, e.g. "
             "5,10,25,50,100"
         )
     out = tuple(v for v in numbers if v is not None)

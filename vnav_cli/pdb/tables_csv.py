@@ -15,6 +15,7 @@ from vnav_cli.pdb.compressed import is_compressed, read_gzip_text
 from vnav_cli.pdb.table import Table, TableSpec
 from vnav_cli.pdb.table import fmt_number as _n
 from vnav_cli.safe_yaml import without_leading_zeros
+from vnav_cli.strict_json import TOO_SMALL, underflows
 
 #: The values a flight can use, per column (low, high; an axis' low is exclusive when it is 0,
 #: as no weight, speed or Mach is): anything outside is a defect that `pdb check` names, such as
@@ -104,6 +105,9 @@ _LEADING_ZERO = re.compile(r"[-+]?0\d")
 #: Where a cell with a leading zero starts, in the text of the rows (a row's first cell after
 #: the newline before it): the search takes about 8 ms a MB, far less than the parsing.
 _LEADING_ZERO_CELL = re.compile(r"[,\n][ \t]*[-+]?0\d")
+#: A cell that may be a number too small for a float, which np.loadtxt reads as 0 (1e-400; or
+#: hundreds of zeros after the point): only such a file takes the slow pass, which names each.
+_TINY_NUMBER = re.compile(r"[eE]-\d{3}|\.0{300}")
 
 
 def _find_header(text: str) -> tuple[int, str, int] | None:
@@ -173,6 +177,8 @@ def _read_table(file: Path, name: str, spec: TableSpec, problems: list[str]) -> 
         whole = io.StringIO(text) if is_compressed(file) else file
         if _LEADING_ZERO_CELL.search(text, body_start - 1):  # (from the header's newline)
             raise ValueError("a cell with a leading zero")
+        if _TINY_NUMBER.search(text, body_start):
+            raise ValueError("a number that may be too small to hold")
         if not text.isascii():  # a digit such as ١ or ４, which loadtxt reads (or a comment)
             raise ValueError("a character that is not ASCII")
         data = _loadtxt(whole, skiprows=hline) if body is None else _loadtxt(body)
@@ -266,6 +272,11 @@ def _parse_slowly(
                 row.append(float(cell))
             except ValueError:
                 what = "empty cell" if not cell else f"{_show(cell)} is not a number"
+                found.append((line, f"{file}:{line}: column {col or '?'}: {what}"))
+                continue
+            if row[-1] == 0.0 and underflows(cell):  # (found by a review: read as 0)
+                row.pop()
+                what = f"{_show(cell)} is {TOO_SMALL}"
                 found.append((line, f"{file}:{line}: column {col or '?'}: {what}"))
                 continue
             plain = without_leading_zeros(cell) if _LEADING_ZERO.match(cell) else None
