@@ -21,6 +21,7 @@ import contextlib
 import functools
 import hashlib
 import os
+import threading
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -50,9 +51,18 @@ def memo_off() -> None:
     _calls[0] = max(_calls[0], MEMO_CALLS)
 
 
-@functools.cache
+_GEOD: list[Geod] = []
+#: The first solver is made under this lock: threads that ask at once would each load pyproj,
+#: one of them finding it half-loaded (found by a review: 8 threads, "cannot import name").
+_GEOD_LOCK = threading.Lock()
+
+
 def _geod() -> Geod:
-    return _geod_class()(ellps="WGS84")
+    if not _GEOD:
+        with _GEOD_LOCK:
+            if not _GEOD:
+                _GEOD.append(_geod_class()(ellps="WGS84"))
+    return _GEOD[0]
 
 
 def _geod_class() -> type[Geod]:
@@ -94,10 +104,14 @@ def _light_geod_class() -> type[Geod]:
     loader = spec.loader
     package = importlib.util.module_from_spec(spec)
 
+    lock = threading.Lock()
+
     def whole() -> None:
-        delattr(package, "__getattr__")
-        delattr(package, "__dir__")
-        loader.exec_module(package)
+        with lock:  # (once, whichever thread asks first)
+            if hasattr(package, "__getattr__"):
+                delattr(package, "__getattr__")
+                delattr(package, "__dir__")
+                loader.exec_module(package)
 
     def complete(name: str) -> Any:
         whole()

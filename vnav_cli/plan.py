@@ -501,7 +501,11 @@ def read_plan_text(path: Path, source: str | None = None) -> str:
     name = str(path) if source is None else source
     if name == "":  # Path("") is the current folder
         raise FlightPlanError("'': an empty file name; give a flight plan file")
-    if path.is_dir():
+    try:
+        folder = path.is_dir()
+    except (OSError, ValueError):  # (a name too long to look up: open() below says so)
+        folder = False
+    if folder:
         raise FlightPlanError(f"{name}: a folder, not a flight plan file")
     if (how := folder_name(name)) is not None:  # Path("plan.yaml/.") is Path("plan.yaml")
         raise FlightPlanError(f"{name}: {how}, which names a folder; give a plan file")

@@ -481,3 +481,20 @@ def test_a_number_too_small_to_hold_on_the_command_line_says_so(args: list[str])
     result = CliRunner().invoke(cli, args, prog_name="vnav")
     assert result.exit_code == 2 and len(result.stderr.splitlines()) == 1, result.stderr
     assert "'1e-400' is smaller than any number vnav can hold" in result.stderr
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["cost", "A" * 5000],
+        ["cost", "A" * 5000, "LIRF", "--aircraft", "A320", "--weight-kg", "60000"],
+        ["pdb", "check", "A" * 5000],
+    ],
+)
+def test_a_name_too_long_to_look_up_is_a_one_line_error(args: list[str]) -> None:
+    """A review found a traceback for a 5,000-character plan or PDB name (the system's 'File
+    name too long' raised by the check of whether it exists)."""
+    result = CliRunner().invoke(cli, args, prog_name="vnav")
+    assert result.exit_code == 2 and "Traceback" not in result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit)
+    assert len(result.stderr.splitlines()) <= 2 and result.stderr.startswith(("Error: ", "A"))

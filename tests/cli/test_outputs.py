@@ -171,7 +171,7 @@ def test_an_output_that_is_an_input_is_refused_untouched(tmp_path: Path, routes:
         "vnav cost - --format csv -o ./plan.yaml < plan.yaml",
         "vnav batch - -o routes.csv < routes.csv",
         "vnav optimize - --steps none -o plan.yaml < plan.yaml",
-        "vnav check - --baseline plan.yaml --update < plan.yaml",
+        "vnav validate - -o plan.yaml < plan.yaml",
     ],
 )
 def test_an_output_that_standard_input_reads_is_refused_untouched(
@@ -185,7 +185,7 @@ def test_an_output_that_standard_input_reads_is_refused_untouched(
     done = _shell(command, tmp_path)
     assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
     assert len(done.stderr.splitlines()) == 1, done.stderr
-    assert "is also an input" in done.stderr or "not a vnav baseline" in done.stderr
+    assert "is also an input (standard input reads it)" in done.stderr, done.stderr
     assert {p: p.read_bytes() for p in tmp_path.iterdir()} == before
 
 

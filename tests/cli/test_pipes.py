@@ -199,8 +199,9 @@ def test_each_command_starts_with_nothing_settled() -> None:
 def test_standard_input_given_twice_is_refused(command: str) -> None:
     """Found by a hostile-input review: `vnav cost - -` costed standard input, then called the
     second `-` an empty plan."""
-    code, out, err = run(command, "-", "-", stdin=PLAN.read_text(encoding="utf-8"))
-    assert code == 2 and out == "", err
-    assert err.startswith("Error: Invalid value for 'PLAN")
-    assert "'-' (standard input) is given twice; it can be read once" in err
-    assert len(err.splitlines()) == 1
+    for plans, named in [(["-", "-"], "'-'"), (["-", "/dev/stdin"], "- and /dev/stdin")]:
+        code, out, err = run(command, *plans, stdin=PLAN.read_text(encoding="utf-8"))
+        assert code == 2 and out == "", err
+        assert err.startswith("Error: Invalid value for 'PLAN")
+        assert f"{named} (standard input) is given twice; it can be read once" in err, err
+        assert len(err.splitlines()) == 1

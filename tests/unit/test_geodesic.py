@@ -198,3 +198,34 @@ def test_a_process_not_the_commands_imports_pyproj_whole() -> None:
         [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
     )
     assert out.stdout.split() == ["False", "True"]
+
+
+def test_threads_that_ask_at_once_share_one_light_load() -> None:
+    """A review found 8 threads of a command's process asking for their first geodesic at once
+    failing 1 run in 5 ('cannot import name Geod', a partially initialized pyproj.proj)."""
+    code = (
+        "import threading\n"
+        "from vnav_cli import geodesic, launch\n"
+        "launch.COMMAND_PROCESS[0] = True\n"
+        "geodesic.memo_off()\n"
+        "out = []\n"
+        "gate = threading.Barrier(8)\n"
+        "def ask():\n"
+        "    gate.wait()\n"
+        "    try:\n"
+        "        out.append(round(geodesic.inverse(2.55, 49.01, 12.25, 41.8)[2]))\n"
+        "    except BaseException as exc:\n"
+        "        out.append(repr(exc))\n"
+        "threads = [threading.Thread(target=ask) for _ in range(8)]\n"
+        "[t.start() for t in threads]\n"
+        "[t.join() for t in threads]\n"
+        "import pyproj\n"
+        "print(sorted(set(map(str, out))), pyproj.CRS('EPSG:4326').name)\n"
+    )
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    expected = round(GEOD.inv(2.55, 49.01, 12.25, 41.8)[2])
+    for _ in range(4):
+        out = subprocess.run(
+            [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+        )
+        assert out.stdout.strip() == f"['{expected}'] WGS 84", out.stdout

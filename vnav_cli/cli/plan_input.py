@@ -14,11 +14,24 @@ def stdin_once(_ctx: object, _param: object, plans: tuple[str, ...]) -> tuple[st
     """A plans argument's callback: `-`, standard input, can be read once (found by a
     hostile-input review: `vnav cost - -` costed it, then called the second `-` an empty
     plan)."""
-    if plans.count("-") > 1:
+    read = [p for p in plans if p == "-" or _names_stdin(p)]
+    if len(read) > 1:
         import click
 
-        raise click.BadParameter("'-' (standard input) is given twice; it can be read once")
+        shown = "'-'" if read.count("-") > 1 else f"{' and '.join(dict.fromkeys(read))}"
+        raise click.BadParameter(f"{shown} (standard input) is given twice; it can be read once")
     return plans
+
+
+def _names_stdin(plan: str) -> bool:
+    """Whether a plan's name is standard input's descriptor (/dev/stdin, /dev/fd/0, ...): a
+    review found `vnav cost - /dev/stdin` reading it twice."""
+    from vnav_cli.outputs import descriptor_of
+
+    try:
+        return descriptor_of(plan) == 0
+    except (OSError, ValueError):
+        return False
 
 
 def plan_text(spec: str) -> tuple[str, str]:

@@ -139,7 +139,7 @@ def _airports(args: tuple[str, ...]) -> bool:
         return False
     if any(arg == "-" or Path(arg).suffix.lower() in PLAN_SUFFIXES for arg in args):
         return False
-    files = [arg for arg in args if Path(arg).exists()]
+    files = [arg for arg in args if _exists(arg)]
     if not files:
         return True
     if all(_airport_code(arg) for arg in args):
@@ -152,6 +152,15 @@ def _airports(args: tuple[str, ...]) -> bool:
             "named as the airports for the flight between them"
         )
     return False
+
+
+def _exists(arg: str) -> bool:
+    """Whether a path exists; a name the system cannot look up (5,000 characters long) does
+    not (a review found it a traceback)."""
+    try:
+        return Path(arg).exists()
+    except (OSError, ValueError):
+        return False
 
 
 def _airport_code(arg: str) -> bool:

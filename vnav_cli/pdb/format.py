@@ -30,7 +30,11 @@ from vnav_cli.pdb.compressed import (
     write_table_file,
 )
 from vnav_cli.pdb.table import OPTIONAL_TABLE_SPECS, TABLE_SPECS, Table, fmt_number
-from vnav_cli.pdb.tables_csv import MAX_TABLE_BYTES, _read_table  # noqa: F401 - re-exported
+from vnav_cli.pdb.tables_csv import (  # noqa: F401 - MAX_TABLE_BYTES, _read_table re-exported
+    MAX_TABLE_BYTES,
+    _read_table,
+    problem_count,
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -138,7 +142,7 @@ def _one_line(problems: list[str], path: Path) -> str:
     """The first problem, and how many more there are."""
     if not problems:  # not expected: every defect found comes with a message
         return f"{path}: not a valid PDB"
-    more = len(problems) - 1
+    more = problem_count(problems) - 1  # (a line '... and N more' stands for N)
     if not more:
         return problems[0]
     noun = "problem" if more == 1 else "problems"
@@ -147,8 +151,12 @@ def _one_line(problems: list[str], path: Path) -> str:
 
 def _scan(path: Path) -> tuple[list[str], Pdb | None]:
     """Read everything that can be read, collecting problems rather than stopping at the first."""
-    if not path.is_dir():
-        what = "is not a folder" if path.exists() else "no such PDB folder"
+    try:
+        folder = path.is_dir()
+        what = "is not a folder" if not folder and path.exists() else "no such PDB folder"
+    except (OSError, ValueError) as exc:  # (a name too long to look up)
+        folder, what = False, f"cannot be read: {getattr(exc, 'strerror', None) or exc}"
+    if not folder:
         return [f"{path}: {what}"], None
     problems: list[str] = _unknown_files(path)
     aircraft = _read_aircraft(path / AIRCRAFT_FILE, problems)
