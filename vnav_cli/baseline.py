@@ -308,7 +308,7 @@ def read_baseline(path: Path) -> dict[str, Entry]:
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
         raise BaselineError(f"{path}:{line}: not UTF-8 text{encoding_hint(data)}") from None
-    if suffix == ".json":  # (json gives no lines: its messages name the key path only)
+    if suffix == ".json":  # (json gives no lines: its messages name the key path, or a line)
         return _entries(_parse_json(text, path), path, None)
     doc, lines = _parse_yaml(text, path)
     return _entries(doc, path, lines)
@@ -319,8 +319,10 @@ def _parse_json(text: str, path: Path) -> Any:
         return strict_json.loads(text, "is not a number a baseline holds")
     except json.JSONDecodeError as exc:
         raise BaselineError(f"{path}:{exc.lineno}: not valid JSON: {exc.msg}") from None
-    except ValueError as exc:  # NaN or Infinity, or a key given twice
-        raise BaselineError(f"{path}: not valid JSON: {exc}") from None
+    except ValueError as exc:  # NaN or Infinity, a key given twice, a number too small
+        line = strict_json.problem_line(text)
+        where = f"{path}:{line}" if line else f"{path}"
+        raise BaselineError(f"{where}: not valid JSON: {exc}") from None
     except RecursionError:
         raise BaselineError(f"{path}: not valid JSON: nested too deeply") from None
 

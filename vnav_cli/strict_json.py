@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from typing import Any
 
 from vnav_cli.outputs import show
@@ -55,3 +56,48 @@ def underflows(digits: str) -> bool:
     float, it would be read as 0 without a word (found by a hostile-input review)."""
     mantissa = digits.replace("E", "e").split("e")[0]
     return any(c in "123456789" for c in mantissa)
+
+
+#: The tokens of JSON text that Python's reader takes (its NaN and Infinity too).
+_TOKEN = re.compile(
+    r'"(?:[^"\\]|\\.)*"|[{}\[\]:,]|-?Infinity|NaN|true|false|null'
+    r"|-?(?:0|[1-9]\d*)(?:\.\d+)?(?:[eE][-+]?\d+)?|\s+"
+)
+
+
+def problem_line(text: str, finite: bool = False) -> int | None:
+    """The line of the first thing `loads` refuses in JSON text that Python's reader takes (a
+    key given twice in one object, NaN or Infinity, a number a float cannot hold; `finite` as
+    loads has it), None when none is found: json's hooks see the values, not where they are,
+    and a route file or a baseline of thousands of lines should name the line."""
+    stack: list[set[str] | None] = []  # each open object's keys so far (None: a list)
+    expect_key = False
+    for m in _TOKEN.finditer(text):
+        token = m.group()
+        first = token[0]
+        if token.isspace():
+            continue
+        problem = False
+        if first in "{[":
+            stack.append(set() if first == "{" else None)
+            expect_key = first == "{"
+        elif first in "}]:":
+            if first != ":" and stack:
+                stack.pop()
+            expect_key = False
+        elif first == ",":
+            expect_key = bool(stack) and stack[-1] is not None
+        elif first == '"':
+            keys = stack[-1] if stack and expect_key else None
+            if keys is not None:
+                key = json.loads(token)
+                problem = key in keys
+                keys.add(key)
+        elif token in ("NaN", "Infinity", "-Infinity"):
+            problem = True
+        elif (first == "-" or first.isdigit()) and any(c in token for c in ".eE"):
+            value = float(token)  # (as json reads a number with a point or an exponent)
+            problem = (finite and not math.isfinite(value)) or (value == 0.0 and underflows(token))
+        if problem:
+            return text.count("\n", 0, m.start()) + 1
+    return None

@@ -156,7 +156,7 @@ PLAN_CASES: dict[str, tuple[int | None, str]] = {
 }
 # Baselines for `vnav check flightplans/e190-cyul-cyvr-4.yaml --baseline FILE`: (line, reason).
 BASELINE_CASES: dict[str, tuple[int | None, str]] = {
-    "duplicate-plan-key.json": (None, "e190-cyul-cyvr-4.yaml: duplicate key; give each key once"),
+    "duplicate-plan-key.json": (3, "e190-cyul-cyvr-4.yaml: duplicate key; give each key once"),
     "duplicate-plan-key.yml": (24, "plans.e190-cyul-cyvr-4.yaml: duplicate key (first given at"),
     "yaml11-octal-figure.yml": (19, f"totals.distance_nm: '01993' {N}"),
     # Value errors name the line, as a plan's do; a phase name or a figure no flight can have

@@ -222,7 +222,18 @@ def test_json_route_files_that_yaml_would_misread(tmp_path: Path) -> None:
     assert code == 0, err
     routes.write_text(f'[{json.dumps(plan)[:-1]}, "name": NaN}}]')
     code, out, err = run("batch", routes, "-q")
-    assert (code, out) == (2, "") and "r.json: NaN is no JSON number" in err
+    assert (code, out) == (2, "") and "r.json:1: NaN is no JSON number" in err
+    # the line of what strict JSON refuses in a list over many lines (json's hooks see no
+    # lines: the file alone was named, left undone last session)
+    body = json.dumps([plan, plan], indent=2).splitlines()
+    for k, line in enumerate(body):
+        if '"weight_kg"' in line and k > len(body) // 2:
+            body.insert(k, '    "origin": "KJFK",')  # (before the second plan's weight)
+            break
+    routes.write_text("\n".join(body), encoding="utf-8")
+    code, out, err = run("batch", routes, "-q")
+    assert (code, out) == (2, ""), err
+    assert err == f"Error: {routes}:{k + 1}: origin: duplicate key; give each key once\n", err
     routes.write_text('[{"aircraft": "A320",\n "origin": }]')
     code, _, err = run("batch", routes, "-q")
     assert code == 2 and "r.json:2: not JSON: Expecting value at column 12" in err

@@ -87,3 +87,26 @@ def test_strict_json_refuses_a_number_too_small_to_hold() -> None:
         "a": 0.0,
         "b": 1e-310,
     }
+
+
+@pytest.mark.parametrize(
+    ("text", "line"),
+    [
+        ('[\n {"a": 1,\n  "b": 2,\n  "a": 3}\n]', 4),
+        ('[\n {"a": {"a": 1}},\n {"a": 2, "x": "a"}\n]', None),
+        ('[\n {"a": 1},\n {"b": NaN}\n]', 3),
+        ('[\n {"name": "NaN \\" Infinity", "x": [1, 2,\n 1e999]}\n]', 3),
+        ('[{"a": "b"},\n{"c": 1e-400}]', 2),
+        ('[{"a": "b", "c": {"d": 1, "e": [{"d": 2}],\n "d": 3}}]', 2),
+        ('{"k": 1, "k2": {"k": 2},\n "\\u006b": 3}', 2),
+    ],
+)
+def test_strict_json_names_the_line_of_what_it_refuses(text: str, line: int | None) -> None:
+    """json's hooks see values, not lines: the line is found by a scan of the tokens (a key
+    given twice in one object, NaN or Infinity, a number a float cannot hold)."""
+    from vnav_cli.strict_json import StrictJsonError, loads, problem_line
+
+    assert problem_line(text, finite=True) == line
+    if line is not None:
+        with pytest.raises(StrictJsonError):
+            loads(text, "is not JSON", finite=True)

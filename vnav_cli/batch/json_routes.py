@@ -69,7 +69,8 @@ def json_list_as_yaml(text: str, source: str) -> str:
     try:
         _json_value(text)
     except strict_json.StrictJsonError as exc:
-        raise BatchError(f"{source}: {exc}") from None
+        line = strict_json.problem_line(text, finite=True)
+        raise BatchError(f"{source}:{line}: {exc}" if line else f"{source}: {exc}") from None
     except (ValueError, RecursionError) as exc:
         if isinstance(exc, json.JSONDecodeError):
             where, why = f"{exc.lineno}", f"{exc.msg} at column {exc.colno}"
