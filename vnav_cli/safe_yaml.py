@@ -24,7 +24,6 @@ from typing import Any
 import yaml
 
 from vnav_cli.errors import VnavError, encoding_hint, one_line
-from vnav_cli.strict_json import TOO_SMALL, underflows
 
 
 @dataclass(frozen=True)
@@ -69,7 +68,12 @@ def decimal(text: str) -> float | None:
     if not _DECIMAL.fullmatch(text):
         return None
     number = float(text)
-    return None if number == 0.0 and underflows(text) else number
+    if number == 0.0:
+        from vnav_cli.strict_json import underflows  # (only a zero needs it)
+
+        if underflows(text):
+            return None
+    return number
 
 
 def number_problem(text: str) -> str | None:
@@ -77,8 +81,11 @@ def number_problem(text: str) -> str | None:
     number it seems to be, is refused (031000, 0x1F, 1_000, 1:30, 045000; 1e-400, which would
     read as 0), else None."""
     if _DECIMAL.fullmatch(text):
-        if float(text) == 0.0 and underflows(text):  # (found by a hostile-input review)
-            return f"{text[:20]!r} is {TOO_SMALL}; write 0, or the number you mean"
+        if float(text) == 0.0:
+            from vnav_cli.strict_json import TOO_SMALL, underflows
+
+            if underflows(text):  # (found by a hostile-input review)
+                return f"{text[:20]!r} is {TOO_SMALL}; write 0, or the number you mean"
         return None
     if _INF_NAN.fullmatch(text) or not any(map(str.isdigit, text)):
         return None

@@ -58,8 +58,9 @@ def underflows(digits: str) -> bool:
     return any(c in "123456789" for c in mantissa)
 
 
-#: The tokens of JSON text that Python's reader takes (its NaN and Infinity too).
-_TOKEN = re.compile(
+#: The tokens of JSON text that Python's reader takes (its NaN and Infinity too); compiled
+#: when first used (re keeps it), not by every command that imports this module.
+_TOKEN = (
     r'"(?:[^"\\]|\\.)*"|[{}\[\]:,]|-?Infinity|NaN|true|false|null'
     r"|-?(?:0|[1-9]\d*)(?:\.\d+)?(?:[eE][-+]?\d+)?|\s+"
 )
@@ -72,7 +73,7 @@ def problem_line(text: str, finite: bool = False) -> int | None:
     and a route file or a baseline of thousands of lines should name the line."""
     stack: list[set[str] | None] = []  # each open object's keys so far (None: a list)
     expect_key = False
-    for m in _TOKEN.finditer(text):
+    for m in re.finditer(_TOKEN, text):
         token = m.group()
         first = token[0]
         if token.isspace():

@@ -15,7 +15,6 @@ from vnav_cli.pdb.compressed import is_compressed, read_gzip_text
 from vnav_cli.pdb.table import Table, TableSpec
 from vnav_cli.pdb.table import fmt_number as _n
 from vnav_cli.safe_yaml import without_leading_zeros
-from vnav_cli.strict_json import TOO_SMALL, underflows
 
 #: The values a flight can use, per column (low, high; an axis' low is exclusive when it is 0,
 #: as no weight, speed or Mach is): anything outside is a defect that `pdb check` names, such as
@@ -274,11 +273,14 @@ def _parse_slowly(
                 what = "empty cell" if not cell else f"{_show(cell)} is not a number"
                 found.append((line, f"{file}:{line}: column {col or '?'}: {what}"))
                 continue
-            if row[-1] == 0.0 and underflows(cell):  # (found by a review: read as 0)
-                row.pop()
-                what = f"{_show(cell)} is {TOO_SMALL}"
-                found.append((line, f"{file}:{line}: column {col or '?'}: {what}"))
-                continue
+            if row[-1] == 0.0:  # (1e-400 too, which a review found read as 0)
+                from vnav_cli.strict_json import TOO_SMALL, underflows
+
+                if underflows(cell):
+                    row.pop()
+                    what = f"{_show(cell)} is {TOO_SMALL}"
+                    found.append((line, f"{file}:{line}: column {col or '?'}: {what}"))
+                    continue
             plain = without_leading_zeros(cell) if _LEADING_ZERO.match(cell) else None
             if plain is not None:
                 row.pop()
