@@ -85,7 +85,7 @@ def number_problem(text: str) -> str | None:
             from vnav_cli.strict_json import TOO_SMALL, underflows
 
             if underflows(text):  # (found by a hostile-input review)
-                return f"{text[:20]!r} is {TOO_SMALL}; write 0, or the number you mean"
+                return f"{text[:20]!r} is {TOO_SMALL}; write the number you mean"
         return None
     if _INF_NAN.fullmatch(text) or not any(map(str.isdigit, text)):
         return None

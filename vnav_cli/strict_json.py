@@ -45,7 +45,7 @@ def loads(text: str, constants: str, finite: bool = False) -> Any:
         if finite and not math.isfinite(value):
             raise StrictJsonError(f"{digits[:40]} is beyond a float; give a finite number")
         if value == 0.0 and underflows(digits):
-            raise StrictJsonError(f"{digits[:40]} is {TOO_SMALL}; give 0, or the number you mean")
+            raise StrictJsonError(f"{digits[:40]} is {TOO_SMALL}; give the number you mean")
         return value
 
     return json.loads(text, object_pairs_hook=pairs, parse_constant=constant, parse_float=number)
@@ -67,11 +67,15 @@ _TOKEN = (
 
 
 def problem_line(text: str, finite: bool = False) -> int | None:
-    """The line of the first thing `loads` refuses in JSON text that Python's reader takes (a
-    key given twice in one object, NaN or Infinity, a number a float cannot hold; `finite` as
+    """The line of what `loads` refuses first in JSON text that Python's reader takes (a key
+    given twice in one object, NaN or Infinity, a number a float cannot hold; `finite` as
     loads has it), None when none is found: json's hooks see the values, not where they are,
-    and a route file or a baseline of thousands of lines should name the line."""
-    stack: list[set[str] | None] = []  # each open object's keys so far (None: a list)
+    and a route file or a baseline of thousands of lines should name the line. In loads' order:
+    a constant or a number when it is read, a key given twice when its object closes (json
+    gives an object's pairs to the hook then; its first duplicate, a review found a line of
+    another problem named)."""
+    # each open object's keys so far and the line of its first duplicate (None: a list)
+    stack: list[tuple[set[str], list[int]] | None] = []
     expect_key = False
     for m in re.finditer(_TOKEN, text):
         token = m.group()
@@ -80,19 +84,24 @@ def problem_line(text: str, finite: bool = False) -> int | None:
             continue
         problem = False
         if first in "{[":
-            stack.append(set() if first == "{" else None)
+            stack.append((set(), []) if first == "{" else None)
             expect_key = first == "{"
-        elif first in "}]:":
-            if first != ":" and stack:
-                stack.pop()
+        elif first in "}]":
+            closed = stack.pop() if stack else None
+            if closed is not None and closed[1]:
+                return closed[1][0]
+            expect_key = False
+        elif first == ":":
             expect_key = False
         elif first == ",":
             expect_key = bool(stack) and stack[-1] is not None
         elif first == '"':
-            keys = stack[-1] if stack and expect_key else None
-            if keys is not None:
+            top = stack[-1] if stack and expect_key else None
+            if top is not None:
+                keys, duplicates = top
                 key = json.loads(token)
-                problem = key in keys
+                if key in keys and not duplicates:
+                    duplicates.append(text.count("\n", 0, m.start()) + 1)
                 keys.add(key)
         elif token in ("NaN", "Infinity", "-Infinity"):
             problem = True

@@ -458,6 +458,17 @@ def test_a_route_without_a_name_is_named_as_cost_names_it_and_resumes(
     code, _, err = run("batch", str(routes), "-o", str(target), "--resume", *extra)
     assert code == 1 and "kept from the interrupted run" in err, err
     assert target.read_bytes() == reference.read_bytes()
+    # a partial file of a vnav that named these rows by their cells is refused as such (a
+    # review found it refused as 'row 1's name is not the route file's')
+    with monkeypatch.context() as patch:
+        _interrupt_after(patch, 3)
+        run("batch", str(routes), "-o", str(target), *extra)
+    record = tmp_path / "results.csv.partial.inputs"
+    recorded = json.loads(record.read_text(encoding="utf-8"))
+    del recorded["results"]
+    record.write_text(json.dumps(recorded), encoding="utf-8")
+    code, _, err = run("batch", str(routes), "-o", str(target), "--resume", *extra)
+    assert code == 2 and "what vnav writes in a results row (a newer vnav) changed" in err, err
 
 
 def test_resume_refuses_a_partial_file_of_another_batch(tmp_path: Path, mixed: Path) -> None:

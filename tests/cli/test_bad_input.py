@@ -462,6 +462,12 @@ PDB_CASES: dict[str, tuple[Edit, str, int | str | None, str]] = {
         4,
         "column fuel_flow_kg_h: '1e-400' is smaller than any number vnav can hold",
     ),
+    "number-too-small-by-zeros": (  # (1e-350 written with 250 zeros: a review found it read)
+        set_cell("cruise_mach.csv", 4, -1, "0." + "0" * 250 + "1e-99"),
+        "cruise_mach.csv",
+        4,
+        "000000000000000000001e-99' is smaller than any number vnav can hold",
+    ),
     "negative-altitude-gain": (
         set_cell("climb_accel.csv", 4, -1, "-300"),
         "climb_accel.csv",

@@ -109,6 +109,11 @@ def test_check_counts_the_problems_it_does_not_list(tmp_path: Path) -> None:
     assert code == 2 and len(listed) == 20, err
     assert more.endswith(": ... and 10 more problems in its rows"), err
     assert summary == f"{bad}: 30 problem(s)"
+    import pickle  # (the count survives a process pool's pickling)
+
+    from vnav_cli.pdb.tables_csv import Unlisted, problem_count
+
+    assert problem_count(pickle.loads(pickle.dumps([Unlisted("x", 10), "y"]))) == 11
     # a plan on it says as much in its one line (a review found '(and 20 more problems')
     code, _, err = run("cost", "LFPG", "LIRF", "--aircraft", str(bad), "--weight-kg", "60000")
     assert code == 2 and "(and 29 more problems; run `vnav pdb check" in err, err

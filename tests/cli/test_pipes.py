@@ -205,3 +205,15 @@ def test_standard_input_given_twice_is_refused(command: str) -> None:
         assert err.startswith("Error: Invalid value for 'PLAN")
         assert f"{named} (standard input) is given twice; it can be read once" in err, err
         assert len(err.splitlines()) == 1
+
+
+def test_batch_refuses_standard_input_as_routes_and_template() -> None:
+    """A review found `cat r.csv | vnav batch - -t /dev/stdin` reading the routes as the
+    template."""
+    routes = "origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n"
+    code, out, err = run("batch", "-", "-t", "/dev/stdin", stdin=routes)
+    assert code == 2 and out == "", err
+    assert err == (
+        "Error: ROUTES, -t and --weather: - and /dev/stdin (standard input) is given twice; "
+        "it can be read once (see 'vnav batch --help')\n"
+    )

@@ -99,6 +99,10 @@ def test_strict_json_refuses_a_number_too_small_to_hold() -> None:
         ('[{"a": "b"},\n{"c": 1e-400}]', 2),
         ('[{"a": "b", "c": {"d": 1, "e": [{"d": 2}],\n "d": 3}}]', 2),
         ('{"k": 1, "k2": {"k": 2},\n "\\u006b": 3}', 2),
+        # in loads' order (a review found another problem's line named): a number when read, a
+        # key given twice when its object closes, an inner object's before the outer one's
+        ('[{"o": 1,\n "o": 2,\n "d": 3,\n "i": 1e-400}]', 4),
+        ('[{"o": 1,\n "o": 2,\n "w": {"c": 5,\n"c": 6}}]', 4),
     ],
 )
 def test_strict_json_names_the_line_of_what_it_refuses(text: str, line: int | None) -> None:

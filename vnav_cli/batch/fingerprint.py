@@ -29,6 +29,13 @@ def file_digest(path: Path) -> str:
     return h.hexdigest()
 
 
+#: What a results row holds for the same inputs, by version: a resumed run refuses a partial
+#: file written by rules older than this one's, whose rows the new ones would not match (2: a
+#: route without a name is named by its airports' ICAO codes, not by its cells: a review found
+#: an older partial file refused as 'row N's name is not the route file's').
+RESULTS = 2
+
+
 def fingerprint(
     route_file: RouteFile,
     template: Template,
@@ -43,6 +50,7 @@ def fingerprint(
     return {
         **extra,
         "vnav": __version__,
+        "results": RESULTS,
         "format": fmt,
         "phases": phases,
         "route_file": file_digest(route_file.path),

@@ -359,6 +359,7 @@ class PartialFile:
 
 _WHAT = {
     "vnav": "the vnav version",
+    "results": "what vnav writes in a results row (a newer vnav)",
     "format": "the output format",
     "phases": "--phases",
     "optimize": "--optimize or its options",

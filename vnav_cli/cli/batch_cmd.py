@@ -188,6 +188,10 @@ def _batch(
         grid = search_grid(**search)
         optimizing = (grid, cost_indexes[0] if cost_indexes else None)
     inputs = [routes, *(p for p in (template_path, weather_path) if p is not None)]
+    from vnav_cli.cli.plan_input import stdin_twice
+
+    if (twice := stdin_twice(inputs)) is not None:  # (`- -t /dev/stdin`: found by a review)
+        raise click.UsageError(f"ROUTES, -t and --weather: {twice}")
     if output is not None:
         output = through_links(output)  # its partial file beside the file a link leads to
         refuse_inputs(output, inputs, "the output (-o)")

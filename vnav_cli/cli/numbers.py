@@ -37,13 +37,10 @@ class DecimalRange(click.FloatRange):
 
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
         if isinstance(value, str) and plain_number(value) is None:
-            self.fail(
-                too_small(value)
-                or f"{value!r} is not a number in plain decimal (finite, e.g. 0.5); allowed: "
-                f"{self._describe_range()}",
-                param,
-                ctx,
+            what = (
+                too_small(value) or f"{value!r} is not a number in plain decimal (finite, e.g. 0.5)"
             )
+            self.fail(f"{what}; allowed: {self._describe_range()}", param, ctx)
         return super().convert(value, param, ctx) + 0.0  # -0.0 is 0.0
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterable
 from pathlib import Path
 
 from vnav_cli.errors import FlightPlanError
@@ -14,13 +15,22 @@ def stdin_once(_ctx: object, _param: object, plans: tuple[str, ...]) -> tuple[st
     """A plans argument's callback: `-`, standard input, can be read once (found by a
     hostile-input review: `vnav cost - -` costed it, then called the second `-` an empty
     plan)."""
-    read = [p for p in plans if p == "-" or _names_stdin(p)]
-    if len(read) > 1:
+    problem = stdin_twice(plans)
+    if problem is not None:
         import click
 
-        shown = "'-'" if read.count("-") > 1 else f"{' and '.join(dict.fromkeys(read))}"
-        raise click.BadParameter(f"{shown} (standard input) is given twice; it can be read once")
+        raise click.BadParameter(problem)
     return plans
+
+
+def stdin_twice(names: Iterable[object]) -> str | None:
+    """What is wrong when standard input (`-`, or a name of its descriptor) is among the
+    inputs twice, else None."""
+    read = [str(n) for n in names if str(n) == "-" or _names_stdin(str(n))]
+    if len(read) < 2:
+        return None
+    shown = "'-'" if read.count("-") > 1 else f"{' and '.join(dict.fromkeys(read))}"
+    return f"{shown} (standard input) is given twice; it can be read once"
 
 
 def _names_stdin(plan: str) -> bool:

@@ -45,11 +45,8 @@ def _cost_indexes(
     for part in value.split(","):
         ci = plain_number(part)
         if ci is None:
-            raise click.BadParameter(
-                too_small(part)
-                or f"{part.strip()!r} is not a number in plain decimal (finite); give cost "
-                "indexes in kg/h, e.g. 0,30,60"
-            )
+            what = too_small(part) or f"{part.strip()!r} is not a number in plain decimal (finite)"
+            raise click.BadParameter(f"{what}; give cost indexes in kg/h, e.g. 0,30,60")
         if (problem := cost_index_problem(ci, out)) is not None:
             raise click.BadParameter(problem)
         out.append(ci)

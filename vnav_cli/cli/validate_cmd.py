@@ -23,9 +23,8 @@ def _spacings(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     if any(v is None for v in numbers):
         tiny = next(filter(None, map(too_small, value.split(","))), None)
         raise click.BadParameter(
-            tiny
-            or f"{value!r}: give spacings in nm in plain decimal separated by commas, e.g. "
-            "5,10,25,50,100"
+            f"{tiny if tiny else repr(value)}; give spacings in nm in plain decimal separated by "
+            "commas, each within 1..500 nm, e.g. 5,10,25,50,100"
         )
     out = tuple(v for v in numbers if v is not None)
     if any(not (1.0 <= v <= 500.0) for v in out):

@@ -55,6 +55,9 @@ class Unlisted(str):
         line.stands_for = stands_for
         return line
 
+    def __reduce__(self) -> tuple[type[Unlisted], tuple[str, int]]:
+        return (Unlisted, (str(self), self.stands_for))  # (pickled with its count)
+
 
 def problem_count(problems: list[str]) -> int:
     """How many problems a report's lines stand for (an Unlisted line for its count)."""
@@ -104,9 +107,10 @@ _LEADING_ZERO = re.compile(r"[-+]?0\d")
 #: Where a cell with a leading zero starts, in the text of the rows (a row's first cell after
 #: the newline before it): the search takes about 8 ms a MB, far less than the parsing.
 _LEADING_ZERO_CELL = re.compile(r"[,\n][ \t]*[-+]?0\d")
-#: A cell that may be a number too small for a float, which np.loadtxt reads as 0 (1e-400; or
-#: hundreds of zeros after the point): only such a file takes the slow pass, which names each.
-_TINY_NUMBER = re.compile(r"[eE]-\d{3}|\.0{300}")
+#: A cell that may be a number too small for a float, which np.loadtxt reads as 0: below about
+#: 2.5e-324, its exponent is -100 or lower, or 224 zeros or more follow its point (with an
+#: exponent of -99 at most). Only such a file takes the slow pass, which names each.
+_TINY_NUMBER = re.compile(r"[eE]-\d{3}|\.0{224}")
 
 
 def _find_header(text: str) -> tuple[int, str, int] | None:
