@@ -122,6 +122,14 @@ def test_a_batch_keeps_none_of_its_routes(tmp_path: Path, jobs: str) -> None:
     assert (tmp_path / "out.csv").read_text(encoding="utf-8").count(",ok,") == len(pairs)
 
 
+def _python(code: str) -> subprocess.CompletedProcess[str]:
+    """Python code run in a fresh interpreter (nothing of pyproj loaded), this project first."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    return subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
+
+
 _LIGHT = """
 import sys
 from vnav_cli import geodesic, launch
@@ -146,10 +154,7 @@ def test_the_command_loads_pyprojs_geod_alone_and_leaves_the_package_whole() -> 
     code = _LIGHT.format(
         expected=GEOD.inv(-73.74, 45.47, -123.18, 49.19), version=pyproj.__version__
     )
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    out = subprocess.run(
-        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
-    )
+    out = _python(code)
     assert out.stdout.split() == ["True"] * 6 + ["WGS", "84", "True", "False"]
 
 
@@ -174,10 +179,7 @@ def test_a_pyproj_the_light_load_fails_on_is_imported_as_usual() -> None:
         "print(bool(failed), 'pyproj.crs' in sys.modules, pyproj.Geod is type(geod),\n"
         "      geod.inv(2.55, 49.01, 12.25, 41.8)[2] > 0)\n"
     )
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    out = subprocess.run(
-        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
-    )
+    out = _python(code)
     assert out.stdout.split() == ["True"] * 4
 
 
@@ -193,10 +195,7 @@ def test_a_process_not_the_commands_imports_pyproj_whole() -> None:
         "from pyproj.transformer import Transformer\n"
         "print(light, Transformer.from_crs(4326, 3857).transform(0, 0) == (0.0, 0.0))\n"
     )
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    out = subprocess.run(
-        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
-    )
+    out = _python(code)
     assert out.stdout.split() == ["False", "True"]
 
 
@@ -222,10 +221,7 @@ def test_threads_that_ask_at_once_share_one_light_load() -> None:
         "import pyproj\n"
         "print(sorted(set(map(str, out))), pyproj.CRS('EPSG:4326').name)\n"
     )
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
     expected = round(GEOD.inv(2.55, 49.01, 12.25, 41.8)[2])
     for _ in range(4):
-        out = subprocess.run(
-            [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
-        )
+        out = _python(code)
         assert out.stdout.strip() == f"['{expected}'] WGS 84", out.stdout
