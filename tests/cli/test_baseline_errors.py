@@ -250,8 +250,8 @@ def test_an_infinite_figure_in_yaml(tmp_path: Path) -> None:
          "from line 2)"),
         ("baseline.json", b'{"format": "vnav-baseline/1",\n "plans": {,}}\n',
          "2: not valid JSON: Expecting property name enclosed in double quotes"),
-        ("baseline.json", b'{"format": "vnav-baseline/1", "plans": {"p.yaml": -Infinity}}',
-         " not valid JSON: -Infinity is not a number a baseline holds"),
+        ("baseline.json", b'{"format": "vnav-baseline/1",\n "plans": {"p.yaml": -Infinity}}',
+         "2: not valid JSON: -Infinity is not a number a baseline holds"),
         ("baseline.json", b"[" * 100_000, " not valid JSON: nested too deeply"),
     ],
 )  # fmt: skip
