@@ -90,11 +90,11 @@ def _light_geod_class() -> type[Geod]:
     sys.modules with a module __getattr__ and __dir__ (PEP 562): the first name asked of it
     that it does not have yet (`pyproj.CRS`, `from pyproj import Transformer`,
     `pyproj.__version__`; or dir()) runs the real __init__ in it, which finds its submodules
-    loaded, and then answers. So the package is
-    pyproj's own, whole as soon as anyone looks, and `pyproj.Geod` is this class (a submodule
-    imported directly before that, `import pyproj.transformer`, would find the package
-    half-loaded: hence launch.COMMAND_PROCESS). What goes wrong on the way (another pyproj
-    layout) drops every pyproj module it loaded and raises."""
+    loaded, and then answers. So the package is pyproj's own, whole as soon as anyone looks,
+    and `pyproj.Geod` is this class (a submodule imported directly before that, `import
+    pyproj.transformer`, would find the package half-loaded: hence launch.COMMAND_PROCESS).
+    What goes wrong on the way (another pyproj layout) drops every pyproj module it loaded
+    and raises."""
     import importlib.util
     import sys
 
