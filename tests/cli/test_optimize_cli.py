@@ -258,3 +258,25 @@ def test_o_dash_with_a_format_given_is_refused() -> None:
     assert (
         "-o - writes the best profile (YAML) instead of the report: it takes no --format csv" in err
     )
+
+
+def test_whole_altitudes_are_written_as_whole_numbers(tmp_path: Path) -> None:
+    """`41000`, as a plan writes it, not `41000.0` (left undone by an earlier session), in the
+    CSV, the JSON and the batch's best_altitude_ft."""
+    plan = str(ROOT / "flightplans" / "e190-cyul-cyvr-4.yaml")
+    options = ["--mach", "0.77-0.78", "--altitudes", "FL370-FL410"]
+    code, out, err = run("optimize", plan, *options, "--format", "csv")
+    (row,) = csv.DictReader(io.StringIO(out))
+    assert code == 0 and row["altitude_ft"].isdigit(), (out, err)
+    assert all(s.split(":")[1].isdigit() for s in row["step_climbs"].split()), row
+    code, out, err = run("optimize", plan, *options, "--format", "json")
+    (flight,) = json.loads(out)
+    best = flight["optima"][0]["best"]
+    assert code == 0 and type(best["altitude_ft"]) is int, err
+    assert all(type(a) is int for a in flight["search"]["altitudes_ft"])
+    assert all(type(s["altitude_ft"]) is int for s in best["step_climbs"])
+    routes = tmp_path / "routes.csv"
+    routes.write_text("origin,destination,aircraft,weight_kg\nCYUL,CYVR,E190,45000\n")
+    code, out, err = run("batch", str(routes), "--optimize", *options, "-q")
+    (row,) = csv.DictReader(io.StringIO(out))
+    assert code == 0 and row["best_altitude_ft"].isdigit(), (out, err)

@@ -222,6 +222,12 @@ def _r(x: float, digits: int) -> float | str:
     return "" if x is None or not math.isfinite(x) else round(x, digits)
 
 
+def _ft(altitude_ft: float) -> float | int:
+    """An altitude as the CSV and JSON give it: a whole number of feet as one (41000, not
+    41000.0, as a plan writes it), another as it is."""
+    return int(altitude_ft) if float(altitude_ft).is_integer() else altitude_ft
+
+
 def render_csv(runs: Sequence[Optimization], econ: bool = False) -> str:
     """A row per plan and cost index (the optimum; `step_climbs` as `AT_NM:ALTITUDE_FT ...`),
     or with `econ` a row per plan, cost index, initial altitude and Mach."""
@@ -246,7 +252,7 @@ def render_csv(runs: Sequence[Optimization], econ: bool = False) -> str:
                                 _steps_text(cell.profile.steps),
                             ]
                         writer.writerow(
-                            [name, aircraft, ci, alt, m, *figures, int((alt, m) == best)]
+                            [name, aircraft, ci, _ft(alt), m, *figures, int((alt, m) == best)]
                         )
                 continue
             writer.writerow(_summary_row(name, aircraft, op))
@@ -270,7 +276,7 @@ def _summary_row(name: str, aircraft: str, op: Optimum) -> list[Any]:
         name,
         aircraft,
         op.cost_index_kg_h,
-        p.altitude_ft,
+        _ft(p.altitude_ft),
         p.mach,
         _steps_text(p.steps),
         _r(t.fuel_kg, 1),
@@ -287,9 +293,9 @@ def _summary_row(name: str, aircraft: str, op: Optimum) -> list[Any]:
 
 def _profile_json(p: Profile) -> dict[str, Any]:
     return {
-        "altitude_ft": p.altitude_ft,
+        "altitude_ft": _ft(p.altitude_ft),
         "mach": p.mach,
-        "step_climbs": [{"at_nm": at, "altitude_ft": alt} for at, alt in p.steps],
+        "step_climbs": [{"at_nm": at, "altitude_ft": _ft(alt)} for at, alt in p.steps],
     }
 
 
@@ -352,9 +358,9 @@ def render_json(runs: Sequence[Optimization]) -> str:
                 "initial_track_deg": round(o.track_deg, 2),
                 "direction": _direction(o),
                 "search": {
-                    "altitudes_ft": list(o.levels_ft),
+                    "altitudes_ft": [_ft(a) for a in o.levels_ft],
                     "machs": list(g.machs),
-                    "step_ft": g.step_ft,
+                    "step_ft": None if g.step_ft is None else _ft(g.step_ft),
                     "min_step_nm": g.min_step_nm,
                     "step_every_nm": g.step_every_nm,
                     "flight_levels": g.flight_levels,
@@ -395,7 +401,7 @@ def batch_dict(run: Optimization) -> dict[str, Any]:
     given = None if isinstance(op.given, VnavError) else _r(op.given.totals.cost_kg, 2)
     return {
         "cost_index_kg_h": op.cost_index_kg_h,
-        "best_altitude_ft": p.altitude_ft,
+        "best_altitude_ft": _ft(p.altitude_ft),
         "best_mach": p.mach,
         "best_step_climbs": _steps_text(p.steps) or None,
         "fuel_kg": _r(t.fuel_kg, 2),
