@@ -324,7 +324,7 @@ def test_minus_zero_on_the_command_line_is_zero(tmp_path: Path) -> None:
     assert "cost index 0 kg/h" in best.read_text()
     code, out, err = run(*args, "-f", "csv")
     assert code == 0, err
-    assert ",E190,0.0,35000.0," in out and "-0.0" not in out
+    assert ",E190,0.0,35000," in out and "-0.0" not in out
 
 
 @pytest.mark.parametrize(
