@@ -81,12 +81,7 @@ def number_problem(text: str) -> str | None:
     number it seems to be, is refused (031000, 0x1F, 1_000, 1:30, 045000; 1e-400, which would
     read as 0), else None."""
     if _DECIMAL.fullmatch(text):
-        if float(text) == 0.0:
-            from vnav_cli.strict_json import TOO_SMALL, underflows
-
-            if underflows(text):  # (found by a hostile-input review)
-                return f"{text[:20]!r} is {TOO_SMALL}; write the number you mean"
-        return None
+        return too_small_problem(text)
     if _INF_NAN.fullmatch(text) or not any(map(str.isdigit, text)):
         return None
     meant = _yaml11_value(text)
@@ -105,6 +100,16 @@ def number_problem(text: str) -> str | None:
         f"{text[:20]!r} is not a plain decimal number ({reading}); write the number you mean "
         f"in decimal digits without leading zeros{example}"
     )
+
+
+def too_small_problem(text: str) -> str | None:
+    """Why a plain decimal number too small for a float (1e-400, which would read as 0) is
+    refused, else None (found by a hostile-input review)."""
+    if not _DECIMAL.fullmatch(text) or float(text) != 0.0:
+        return None
+    from vnav_cli.strict_json import TOO_SMALL, underflows  # (only a zero needs it)
+
+    return f"{text[:20]!r} is {TOO_SMALL}; write the number you mean" if underflows(text) else None
 
 
 def without_leading_zeros(text: str) -> str | None:

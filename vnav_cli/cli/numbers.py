@@ -24,10 +24,9 @@ def plain_number(text: str) -> float | None:
 def too_small(text: str) -> str | None:
     """What is wrong with a number too small for a float (1e-400, which would read as 0), the
     one plain decimal number plain_number refuses, else None."""
-    from vnav_cli.safe_yaml import number_problem
+    from vnav_cli.safe_yaml import too_small_problem
 
-    problem = number_problem(text.strip())
-    return problem if problem is not None and " would read as 0" in problem else None
+    return too_small_problem(text.strip())
 
 
 class DecimalRange(click.FloatRange):
